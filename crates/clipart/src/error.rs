@@ -1,0 +1,18 @@
+/// Why an SVG could not become a clipart.
+///
+/// The messages name what is wrong; the file name is added by the caller, which knows it.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum Error {
+    /// The input has no bytes (or only white space).
+    #[error("the file is empty")]
+    Empty,
+    /// The bytes are not an SVG document usvg can read.
+    #[error("not an SVG document: {0}")]
+    NotSvg(String),
+    /// The SVG parsed but holds no filled region and no closed outline.
+    #[error("the SVG has no parts: no filled path and no closed outline")]
+    NoParts,
+    /// A parse option is out of range.
+    #[error("invalid option `{name}`: {reason}")]
+    InvalidOption { name: &'static str, reason: String },
+}

@@ -1,0 +1,94 @@
+//! The annotation file as written (schema version 1).
+
+use std::collections::BTreeMap;
+
+use serde::{Deserialize, Serialize};
+
+use crate::resolve::Role;
+use crate::Error;
+
+/// The paper's ω, the weight of the thickness term of the extrusion cost.
+pub const DEFAULT_OMEGA: f64 = 100.0;
+
+/// An annotation file, schema version 1 (DESIGN.md §2). Every field is optional; a
+/// missing file is `Annotations::default()`.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Annotations {
+    /// Schema version; only 1 exists.
+    #[serde(default = "one")]
+    pub version: u64,
+    /// The input viewpoint (`front back left right top bottom`, `side` = `right`);
+    /// default `front`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub view: Option<String>,
+    /// In-plane rotation of the clipart, degrees counter-clockwise; default 0.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub roll: f64,
+    /// Per-part settings, keyed by part id. `thickness` and `depth` may also be keyed by
+    /// an instance id (`leg@1`) to lock one copy.
+    #[serde(default, skip_serializing_if = "BTreeMap::is_empty")]
+    pub parts: BTreeMap<String, PartAnnotation>,
+    /// Groups whose thickness `d` must be equal.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub same_thickness: Vec<Vec<String>>,
+    /// Groups whose depth centre `z` must be equal.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub same_depth: Vec<Vec<String>>,
+    /// Pairs `[a, b]`: a is in front of b.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub in_front: Vec<[String; 2]>,
+    /// Weight of the thickness term; default [`DEFAULT_OMEGA`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub omega: Option<f64>,
+}
+
+impl Annotations {
+    /// Parses an annotation file. Errors name the key at fault by its path in the
+    /// document (`parts.leg_l.copies`, `same_depth[1]`…).
+    pub fn from_json(text: &str) -> Result<Annotations, Error> {
+        let de = &mut serde_json::Deserializer::from_str(text);
+        let a: Annotations = serde_path_to_error::deserialize(de).map_err(|e| {
+            let path = e.path().to_string();
+            let path = if path == "." { "annotations".to_string() } else { path };
+            Error::Schema {
+                path,
+                message: e.into_inner().to_string(),
+            }
+        })?;
+        if a.version != 1 {
+            return Err(Error::Version(a.version));
+        }
+        Ok(a)
+    }
+
+    /// The file as pretty JSON, with empty fields left out.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string_pretty(self).expect("annotations always serialise")
+    }
+}
+
+/// What the user said about one part (or, for locks, one instance).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PartAnnotation {
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub role: Option<Role>,
+    /// Number of instances of the part ("multiple objects"), ≥ 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub copies: Option<i64>,
+    /// Locked thickness `d`, user units, > 0.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub thickness: Option<f64>,
+    /// Locked depth centre `z`, user units, along the view axis.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth: Option<f64>,
+}
+
+fn one() -> u64 {
+    1
+}
+
+fn is_zero(v: &f64) -> bool {
+    *v == 0.0
+}

@@ -1,0 +1,502 @@
+//! Annotations checked against a clipart: the structure the solver and renderer use.
+
+use std::collections::{BTreeMap, HashMap};
+
+use clipflip_clipart::{Clipart, PartId};
+use clipflip_geom::{Frame, View};
+use serde::{Deserialize, Serialize};
+
+use crate::overlap::{overlap_area, overlap_tolerance};
+use crate::{Annotations, Error, DEFAULT_OMEGA};
+
+/// Index into [`Structure::instances`].
+pub type InstanceIdx = usize;
+
+/// What a part is for.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Role {
+    /// Reconstructed as a 3D part (the default).
+    #[default]
+    Geometry,
+    /// Left out of the reconstruction: highlights, reflections, shadows. The renderer may
+    /// lay it back onto the cap it sits on.
+    Shading,
+    /// Left out entirely.
+    Ignore,
+}
+
+/// One part of the clipart as the structure sees it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct PartStructure {
+    pub id: PartId,
+    pub role: Role,
+    /// Number of instances (1 unless annotated); 0 for parts that are not geometry.
+    pub copies: usize,
+    /// Its instances, `instances[first..first + copies]`, front to back.
+    pub first_instance: InstanceIdx,
+}
+
+impl PartStructure {
+    pub fn instances(&self) -> std::ops::Range<InstanceIdx> {
+        self.first_instance..self.first_instance + self.copies
+    }
+}
+
+/// One 3D object: a geometry part, or one copy of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Instance {
+    /// `part` when the part has one copy, else `part@k`.
+    pub id: String,
+    /// Index of the part in [`Clipart::parts`] (and [`Structure::parts`]).
+    pub part: usize,
+    /// `k`: 0 is the front-most copy.
+    pub copy: usize,
+    /// Locked thickness `d`, if any.
+    pub thickness: Option<f64>,
+    /// Locked depth centre `z`, if any.
+    pub depth: Option<f64>,
+}
+
+/// An equality group (`same_thickness` or `same_depth`).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Group {
+    /// Where it was given, e.g. `same_depth[1]`.
+    pub key: String,
+    pub members: Vec<InstanceIdx>,
+}
+
+/// Where a depth-order pair comes from.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "lowercase")]
+pub enum OrderSource {
+    /// The two parts overlap and `front` is painted later.
+    Default,
+    /// An `in_front` entry, e.g. `in_front[0]`.
+    Explicit { key: String },
+    /// Copies of one part are numbered front to back.
+    Copies,
+}
+
+/// "`front` is in front of `back`": the front face of `front` is at least ε in front of
+/// the front face of `back` (the solver's reading, DESIGN.md §4).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct OrderPair {
+    pub front: InstanceIdx,
+    pub back: InstanceIdx,
+    pub source: OrderSource,
+}
+
+/// A validated structure: what the later stages consume.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Structure {
+    pub view: View,
+    pub roll: f64,
+    pub omega: f64,
+    /// One entry per clipart part, in paint order.
+    pub parts: Vec<PartStructure>,
+    /// The 3D objects, part by part in paint order, copies front to back.
+    pub instances: Vec<Instance>,
+    pub same_thickness: Vec<Group>,
+    pub same_depth: Vec<Group>,
+    /// Every depth-order pair in force.
+    pub order: Vec<OrderPair>,
+    /// Things that were accepted but ignored (a shading part named in a group, say).
+    pub warnings: Vec<String>,
+}
+
+impl Structure {
+    /// The frame of the clipart's view and roll.
+    pub fn frame(&self) -> Frame {
+        Frame::new(self.view, self.roll)
+    }
+
+    /// The instance with this id.
+    pub fn instance(&self, id: &str) -> Option<InstanceIdx> {
+        self.instances.iter().position(|i| i.id == id)
+    }
+
+    /// The default structure of a clipart: no annotations.
+    pub fn defaults(clipart: &Clipart) -> Structure {
+        Structure::resolve(&Annotations::default(), clipart)
+            .expect("default annotations are always valid")
+    }
+
+    /// Checks annotations against a clipart.
+    ///
+    /// Errors name the key and ids at fault: unknown ids, `copies` < 1, a group naming an
+    /// instance twice, contradictory locks, an order cycle (printed), an unknown view.
+    pub fn resolve(a: &Annotations, clipart: &Clipart) -> Result<Structure, Error> {
+        let view = match &a.view {
+            None => View::Front,
+            Some(v) => v.parse().map_err(|e: clipflip_geom::ParseViewError| Error::View(e.to_string()))?,
+        };
+        finite("roll", a.roll)?;
+        let omega = a.omega.unwrap_or(DEFAULT_OMEGA);
+        if !(omega.is_finite() && omega >= 0.0) {
+            return Err(Error::Value {
+                key: "omega".into(),
+                message: format!("must be a finite number ≥ 0, got {omega}"),
+            });
+        }
+        let part_index: HashMap<&str, usize> = clipart
+            .parts
+            .iter()
+            .enumerate()
+            .map(|(i, p)| (p.id.as_str(), i))
+            .collect();
+
+        // Part keys first (roles, copies), so instance ids exist before instance keys.
+        let mut roles = vec![Role::Geometry; clipart.parts.len()];
+        let mut copies = vec![1usize; clipart.parts.len()];
+        for (key, pa) in &a.parts {
+            let Some(&pi) = part_index.get(key.as_str()) else {
+                if split_instance(key).is_some_and(|(p, _)| part_index.contains_key(p)) {
+                    if pa.role.is_some() || pa.copies.is_some() {
+                        return Err(Error::Value {
+                            key: format!("parts.{key}"),
+                            message: "`role` and `copies` belong to the part, not one instance".into(),
+                        });
+                    }
+                    continue;
+                }
+                return Err(Error::UnknownId {
+                    key: format!("parts.{key}"),
+                    id: key.clone(),
+                });
+            };
+            if let Some(r) = pa.role {
+                roles[pi] = r;
+            }
+            if let Some(c) = pa.copies {
+                if c < 1 {
+                    return Err(Error::Copies {
+                        part: key.clone(),
+                        copies: c,
+                    });
+                }
+                copies[pi] = usize::try_from(c).unwrap_or(usize::MAX).min(MAX_COPIES);
+                if c as u64 > MAX_COPIES as u64 {
+                    return Err(Error::Value {
+                        key: format!("parts.{key}.copies"),
+                        message: format!("at most {MAX_COPIES} copies, got {c}"),
+                    });
+                }
+            }
+        }
+
+        let mut parts = Vec::with_capacity(clipart.parts.len());
+        let mut instances = Vec::new();
+        for (pi, p) in clipart.parts.iter().enumerate() {
+            let n = if roles[pi] == Role::Geometry { copies[pi] } else { 0 };
+            parts.push(PartStructure {
+                id: p.id.clone(),
+                role: roles[pi],
+                copies: n,
+                first_instance: instances.len(),
+            });
+            for k in 0..n {
+                instances.push(Instance {
+                    id: if n == 1 {
+                        p.id.to_string()
+                    } else {
+                        format!("{}@{k}", p.id)
+                    },
+                    part: pi,
+                    copy: k,
+                    thickness: None,
+                    depth: None,
+                });
+            }
+        }
+        let mut warnings = Vec::new();
+        let resolver = Names {
+            parts: &parts,
+            part_index: &part_index,
+        };
+
+        // Locks.
+        for (key, pa) in &a.parts {
+            let at = format!("parts.{key}");
+            let targets = resolver.resolve(key, &at, &mut warnings)?;
+            if let Some(t) = pa.thickness {
+                if !(t.is_finite() && t > 0.0) {
+                    return Err(Error::Value {
+                        key: format!("{at}.thickness"),
+                        message: format!("must be a finite number > 0, got {t}"),
+                    });
+                }
+                for &i in &targets {
+                    instances[i].thickness = Some(t);
+                }
+            }
+            if let Some(z) = pa.depth {
+                finite(&format!("{at}.depth"), z)?;
+                for &i in &targets {
+                    instances[i].depth = Some(z);
+                }
+            }
+        }
+
+        let same_thickness = groups("same_thickness", &a.same_thickness, &resolver, &mut warnings)?;
+        let same_depth = groups("same_depth", &a.same_depth, &resolver, &mut warnings)?;
+        check_locks("same_thickness", &same_thickness, &instances, |i| i.thickness)?;
+        check_locks("same_depth", &same_depth, &instances, |i| i.depth)?;
+
+        // Order: explicit pairs, then copies, then defaults for part pairs not given.
+        let mut order = Vec::new();
+        let mut explicit_parts: Vec<(usize, usize)> = Vec::new();
+        for (n, [f, b]) in a.in_front.iter().enumerate() {
+            let key = format!("in_front[{n}]");
+            let fronts = resolver.resolve(f, &key, &mut warnings)?;
+            let backs = resolver.resolve(b, &key, &mut warnings)?;
+            for &fi in &fronts {
+                for &bi in &backs {
+                    if fi == bi {
+                        return Err(Error::SelfOrder {
+                            key,
+                            id: instances[fi].id.clone(),
+                        });
+                    }
+                    order.push(OrderPair {
+                        front: fi,
+                        back: bi,
+                        source: OrderSource::Explicit { key: key.clone() },
+                    });
+                    let (pf, pb) = (instances[fi].part, instances[bi].part);
+                    explicit_parts.push((pf.min(pb), pf.max(pb)));
+                }
+            }
+        }
+        for p in &parts {
+            let r = p.instances();
+            for i in r.start..r.end.saturating_sub(1) {
+                order.push(OrderPair {
+                    front: i,
+                    back: i + 1,
+                    source: OrderSource::Copies,
+                });
+            }
+        }
+        let geometry: Vec<usize> = (0..parts.len()).filter(|&i| parts[i].copies > 0).collect();
+        for (n, &back) in geometry.iter().enumerate() {
+            for &front in &geometry[n + 1..] {
+                if explicit_parts.contains(&(back, front)) {
+                    continue;
+                }
+                let (ra, rb) = (&clipart.parts[back].region, &clipart.parts[front].region);
+                if overlap_area(ra, rb) > overlap_tolerance(ra, rb) {
+                    // For the input view only the front-most copies are visible, so the
+                    // paint order binds those; the copies order does the rest.
+                    order.push(OrderPair {
+                        front: parts[front].first_instance,
+                        back: parts[back].first_instance,
+                        source: OrderSource::Default,
+                    });
+                }
+            }
+        }
+        if let Some(cycle) = find_cycle(instances.len(), &order) {
+            return Err(Error::Cycle {
+                cycle: cycle.into_iter().map(|i| instances[i].id.clone()).collect(),
+            });
+        }
+
+        Ok(Structure {
+            view,
+            roll: a.roll,
+            omega,
+            parts,
+            instances,
+            same_thickness,
+            same_depth,
+            order,
+            warnings,
+        })
+    }
+}
+
+/// Copies of one part beyond this are surely a typo (and would blow up the solver).
+const MAX_COPIES: usize = 1000;
+
+fn finite(key: &str, v: f64) -> Result<(), Error> {
+    if v.is_finite() {
+        Ok(())
+    } else {
+        Err(Error::Value {
+            key: key.to_string(),
+            message: format!("must be a finite number, got {v}"),
+        })
+    }
+}
+
+/// `("leg", 1)` for `"leg@1"`.
+fn split_instance(name: &str) -> Option<(&str, usize)> {
+    let (p, k) = name.rsplit_once('@')?;
+    Some((p, k.parse().ok()?))
+}
+
+struct Names<'a> {
+    parts: &'a [PartStructure],
+    part_index: &'a HashMap<&'a str, usize>,
+}
+
+impl Names<'_> {
+    /// The instances a name stands for: a bare part id is every instance of the part,
+    /// `part@k` one. Names of shading or ignored parts resolve to nothing, with a warning.
+    fn resolve(&self, name: &str, key: &str, warnings: &mut Vec<String>) -> Result<Vec<InstanceIdx>, Error> {
+        let unknown = || Error::UnknownId {
+            key: key.to_string(),
+            id: name.to_string(),
+        };
+        let (pi, copy) = match self.part_index.get(name) {
+            Some(&pi) => (pi, None),
+            None => {
+                let (p, k) = split_instance(name).ok_or_else(unknown)?;
+                (*self.part_index.get(p).ok_or_else(unknown)?, Some(k))
+            }
+        };
+        let part = &self.parts[pi];
+        if part.role != Role::Geometry {
+            warnings.push(format!(
+                "{key}: `{name}` has role {:?} and takes no part in the reconstruction; ignored",
+                part.role
+            ).to_lowercase());
+            return Ok(Vec::new());
+        }
+        match copy {
+            None => Ok(part.instances().collect()),
+            // `part@0` is accepted for a single-copy part.
+            Some(k) if k < part.copies => Ok(vec![part.first_instance + k]),
+            Some(_) => Err(unknown()),
+        }
+    }
+}
+
+fn groups(
+    key: &str,
+    given: &[Vec<String>],
+    names: &Names<'_>,
+    warnings: &mut Vec<String>,
+) -> Result<Vec<Group>, Error> {
+    let mut out = Vec::new();
+    for (n, names_in_group) in given.iter().enumerate() {
+        let gkey = format!("{key}[{n}]");
+        let mut members: Vec<InstanceIdx> = Vec::new();
+        let mut seen: BTreeMap<InstanceIdx, &str> = BTreeMap::new();
+        for name in names_in_group {
+            for i in names.resolve(name, &gkey, warnings)? {
+                if seen.insert(i, name).is_some() {
+                    let id = if names.part_index.contains_key(name.as_str())
+                        && names.parts[names.part_index[name.as_str()]].copies > 1
+                    {
+                        format!("{name}@{}", i - names.parts[names.part_index[name.as_str()]].first_instance)
+                    } else {
+                        name.clone()
+                    };
+                    return Err(Error::Duplicate { key: gkey, id });
+                }
+                members.push(i);
+            }
+        }
+        if members.len() >= 2 {
+            out.push(Group { key: gkey, members });
+        }
+    }
+    Ok(out)
+}
+
+/// Every group, joined where groups share members, holds at most one locked value.
+fn check_locks(
+    key: &str,
+    groups: &[Group],
+    instances: &[Instance],
+    lock: impl Fn(&Instance) -> Option<f64>,
+) -> Result<(), Error> {
+    // Union-find over instances, one class per connected set of groups.
+    let mut parent: Vec<usize> = (0..instances.len()).collect();
+    fn root(parent: &mut [usize], mut i: usize) -> usize {
+        while parent[i] != i {
+            parent[i] = parent[parent[i]];
+            i = parent[i];
+        }
+        i
+    }
+    let mut class_key: HashMap<usize, String> = HashMap::new();
+    for g in groups {
+        for w in g.members.windows(2) {
+            let (a, b) = (root(&mut parent, w[0]), root(&mut parent, w[1]));
+            parent[a] = b;
+        }
+    }
+    for g in groups {
+        let r = root(&mut parent, g.members[0]);
+        class_key.entry(r).or_insert_with(|| g.key.clone());
+    }
+    let mut first_lock: HashMap<usize, (InstanceIdx, f64)> = HashMap::new();
+    for (i, inst) in instances.iter().enumerate() {
+        let Some(v) = lock(inst) else { continue };
+        let r = root(&mut parent, i);
+        match first_lock.get(&r) {
+            None => {
+                first_lock.insert(r, (i, v));
+            }
+            Some(&(j, w)) if (w - v).abs() > 1e-9 * w.abs().max(v.abs()).max(1.0) => {
+                let gkey = groups
+                    .iter()
+                    .find(|g| g.members.contains(&i) || g.members.contains(&j))
+                    .map(|g| g.key.clone())
+                    .unwrap_or_else(|| key.to_string());
+                return Err(Error::LockConflict {
+                    key: gkey,
+                    a: instances[j].id.clone(),
+                    va: w,
+                    b: inst.id.clone(),
+                    vb: v,
+                });
+            }
+            Some(_) => {}
+        }
+    }
+    Ok(())
+}
+
+/// A cycle in the order graph, as instance indices `a, b, …, a`.
+fn find_cycle(n: usize, order: &[OrderPair]) -> Option<Vec<InstanceIdx>> {
+    let mut adj = vec![Vec::new(); n];
+    for p in order {
+        adj[p.front].push(p.back);
+    }
+    // Iterative DFS with colours: 0 new, 1 on stack, 2 done.
+    let mut colour = vec![0u8; n];
+    let mut stack: Vec<(usize, usize)> = Vec::new();
+    for start in 0..n {
+        if colour[start] != 0 {
+            continue;
+        }
+        stack.push((start, 0));
+        colour[start] = 1;
+        while let Some(&mut (v, ref mut next)) = stack.last_mut() {
+            if let Some(&w) = adj[v].get(*next) {
+                *next += 1;
+                match colour[w] {
+                    0 => {
+                        colour[w] = 1;
+                        stack.push((w, 0));
+                    }
+                    1 => {
+                        let pos = stack.iter().position(|&(u, _)| u == w).unwrap_or(0);
+                        let mut cycle: Vec<usize> = stack[pos..].iter().map(|&(u, _)| u).collect();
+                        cycle.push(w);
+                        return Some(cycle);
+                    }
+                    _ => {}
+                }
+            } else {
+                colour[v] = 2;
+                stack.pop();
+            }
+        }
+    }
+    None
+}
