@@ -8,7 +8,9 @@ use i_overlay::float::single::SingleFloatOverlay;
 use kurbo::{Affine, BezPath, PathEl};
 use usvg::tiny_skia_path::PathSegment;
 
-use crate::part::{Clipart, Fill, FillRule, Outline, Part, PartId, StrokeStyle, Warning, WarningKind};
+use crate::part::{
+    Clipart, Fill, FillRule, Outline, Part, PartId, StrokeStyle, Warning, WarningKind,
+};
 use crate::Error;
 
 /// How finely curves are flattened into polylines.
@@ -239,7 +241,11 @@ impl Walker<'_> {
             usvg::FillRule::EvenOdd => FillRule::EvenOdd,
         };
         let fill = Fill {
-            color: self.paint_color(fill.paint(), f64::from(fill.opacity().get()) * opacity, &element),
+            color: self.paint_color(
+                fill.paint(),
+                f64::from(fill.opacity().get()) * opacity,
+                &element,
+            ),
             rule,
             from_gradient: !matches!(fill.paint(), usvg::Paint::Color(_)),
         };

@@ -30,11 +30,9 @@ impl Clipart {
     /// its outlines and its filled parts' own strokes, if it has any.
     pub fn outline_style(&self) -> Option<StrokeStyle> {
         let mut tally: Vec<(StrokeStyle, f64)> = Vec::new();
-        let mut add = |s: StrokeStyle, len: f64| {
-            match tally.iter_mut().find(|(t, _)| *t == s) {
-                Some((_, l)) => *l += len,
-                None => tally.push((s, len)),
-            }
+        let mut add = |s: StrokeStyle, len: f64| match tally.iter_mut().find(|(t, _)| *t == s) {
+            Some((_, l)) => *l += len,
+            None => tally.push((s, len)),
         };
         for o in &self.outlines {
             add(o.style, polyline_length(&o.points, o.closed));

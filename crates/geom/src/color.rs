@@ -75,7 +75,11 @@ impl FromStr for Rgba {
                 nib(2).map_err(|_| err())?,
             )),
             6 | 8 => {
-                let a = if hex.len() == 8 { byte(6).map_err(|_| err())? } else { 255 };
+                let a = if hex.len() == 8 {
+                    byte(6).map_err(|_| err())?
+                } else {
+                    255
+                };
                 Ok(Rgba::new(
                     byte(0).map_err(|_| err())?,
                     byte(2).map_err(|_| err())?,
@@ -94,7 +98,10 @@ mod tests {
 
     #[test]
     fn parses_and_prints_hex() {
-        assert_eq!("#A4523A".parse::<Rgba>().unwrap(), Rgba::rgb(0xa4, 0x52, 0x3a));
+        assert_eq!(
+            "#A4523A".parse::<Rgba>().unwrap(),
+            Rgba::rgb(0xa4, 0x52, 0x3a)
+        );
         assert_eq!("#fff".parse::<Rgba>().unwrap(), Rgba::WHITE);
         assert_eq!(Rgba::rgb(0xa4, 0x52, 0x3a).to_string(), "#a4523a");
         assert_eq!(Rgba::new(1, 2, 3, 4).to_string(), "#01020304");

@@ -205,7 +205,10 @@ mod tests {
             let f = Frame::new(view, 0.0);
             assert!(close(f.to_world(p), world), "{view}");
             assert!(close(f.to_view(world), p), "{view}");
-            assert!((f.to_world_matrix().determinant() - 1.0).abs() < 1e-12, "{view}");
+            assert!(
+                (f.to_world_matrix().determinant() - 1.0).abs() < 1e-12,
+                "{view}"
+            );
         }
     }
 
@@ -213,8 +216,14 @@ mod tests {
     fn roll_rotates_counter_clockwise_in_the_plane_first() {
         let f = Frame::new(View::Top, 90.0);
         // u = 1 rolled by +90° is v = 1, which the top view sends to Z = −1.
-        assert!(close(f.to_world(P3::new(1.0, 0.0, 0.0)), P3::new(0.0, 0.0, -1.0)));
-        assert!(close(f.to_world(P3::new(0.0, 0.0, 2.0)), P3::new(0.0, 2.0, 0.0)));
+        assert!(close(
+            f.to_world(P3::new(1.0, 0.0, 0.0)),
+            P3::new(0.0, 0.0, -1.0)
+        ));
+        assert!(close(
+            f.to_world(P3::new(0.0, 0.0, 2.0)),
+            P3::new(0.0, 2.0, 0.0)
+        ));
         let back = f.to_view(f.to_world(P3::new(0.3, -0.7, 0.2)));
         assert!(close(back, P3::new(0.3, -0.7, 0.2)));
     }

@@ -52,7 +52,10 @@ impl Ring {
     /// counter-clockwise there (clockwise as drawn on screen, y down).
     pub fn signed_area(&self) -> f64 {
         // Shoelace in SVG coordinates, negated for the y flip.
-        -0.5 * self.edges().map(|(a, b)| a.x * b.y - b.x * a.y).sum::<f64>()
+        -0.5 * self
+            .edges()
+            .map(|(a, b)| a.x * b.y - b.x * a.y)
+            .sum::<f64>()
     }
 
     pub fn reversed(mut self) -> Ring {
@@ -110,7 +113,13 @@ impl Region {
         };
         let holes = holes
             .into_iter()
-            .map(|h| if h.signed_area() > 0.0 { h.reversed() } else { h })
+            .map(|h| {
+                if h.signed_area() > 0.0 {
+                    h.reversed()
+                } else {
+                    h
+                }
+            })
             .collect();
         Region { outer, holes }
     }

@@ -2,4 +2,4 @@
 
 mod sample;
 
-pub use sample::{GuideSample, Guide};
+pub use sample::{Guide, GuideSample};

@@ -50,7 +50,11 @@ impl Annotations {
         let de = &mut serde_json::Deserializer::from_str(text);
         let a: Annotations = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
-            let path = if path == "." { "annotations".to_string() } else { path };
+            let path = if path == "." {
+                "annotations".to_string()
+            } else {
+                path
+            };
             Error::Schema {
                 path,
                 message: e.into_inner().to_string(),

@@ -129,7 +129,9 @@ impl Structure {
     pub fn resolve(a: &Annotations, clipart: &Clipart) -> Result<Structure, Error> {
         let view = match &a.view {
             None => View::Front,
-            Some(v) => v.parse().map_err(|e: clipflip_geom::ParseViewError| Error::View(e.to_string()))?,
+            Some(v) => v
+                .parse()
+                .map_err(|e: clipflip_geom::ParseViewError| Error::View(e.to_string()))?,
         };
         finite("roll", a.roll)?;
         let omega = a.omega.unwrap_or(DEFAULT_OMEGA);
@@ -155,7 +157,8 @@ impl Structure {
                     if pa.role.is_some() || pa.copies.is_some() {
                         return Err(Error::Value {
                             key: format!("parts.{key}"),
-                            message: "`role` and `copies` belong to the part, not one instance".into(),
+                            message: "`role` and `copies` belong to the part, not one instance"
+                                .into(),
                         });
                     }
                     continue;
@@ -188,7 +191,11 @@ impl Structure {
         let mut parts = Vec::with_capacity(clipart.parts.len());
         let mut instances = Vec::new();
         for (pi, p) in clipart.parts.iter().enumerate() {
-            let n = if roles[pi] == Role::Geometry { copies[pi] } else { 0 };
+            let n = if roles[pi] == Role::Geometry {
+                copies[pi]
+            } else {
+                0
+            };
             parts.push(PartStructure {
                 id: p.id.clone(),
                 role: roles[pi],
@@ -238,9 +245,16 @@ impl Structure {
             }
         }
 
-        let same_thickness = groups("same_thickness", &a.same_thickness, &resolver, &mut warnings)?;
+        let same_thickness = groups(
+            "same_thickness",
+            &a.same_thickness,
+            &resolver,
+            &mut warnings,
+        )?;
         let same_depth = groups("same_depth", &a.same_depth, &resolver, &mut warnings)?;
-        check_locks("same_thickness", &same_thickness, &instances, |i| i.thickness)?;
+        check_locks("same_thickness", &same_thickness, &instances, |i| {
+            i.thickness
+        })?;
         check_locks("same_depth", &same_depth, &instances, |i| i.depth)?;
 
         // Order: explicit pairs, then copies, then defaults for part pairs not given.
@@ -344,7 +358,12 @@ struct Names<'a> {
 impl Names<'_> {
     /// The instances a name stands for: a bare part id is every instance of the part,
     /// `part@k` one. Names of shading or ignored parts resolve to nothing, with a warning.
-    fn resolve(&self, name: &str, key: &str, warnings: &mut Vec<String>) -> Result<Vec<InstanceIdx>, Error> {
+    fn resolve(
+        &self,
+        name: &str,
+        key: &str,
+        warnings: &mut Vec<String>,
+    ) -> Result<Vec<InstanceIdx>, Error> {
         let unknown = || Error::UnknownId {
             key: key.to_string(),
             id: name.to_string(),
@@ -358,10 +377,13 @@ impl Names<'_> {
         };
         let part = &self.parts[pi];
         if part.role != Role::Geometry {
-            warnings.push(format!(
+            warnings.push(
+                format!(
                 "{key}: `{name}` has role {:?} and takes no part in the reconstruction; ignored",
                 part.role
-            ).to_lowercase());
+            )
+                .to_lowercase(),
+            );
             return Ok(Vec::new());
         }
         match copy {
@@ -390,7 +412,10 @@ fn groups(
                     let id = if names.part_index.contains_key(name.as_str())
                         && names.parts[names.part_index[name.as_str()]].copies > 1
                     {
-                        format!("{name}@{}", i - names.parts[names.part_index[name.as_str()]].first_instance)
+                        format!(
+                            "{name}@{}",
+                            i - names.parts[names.part_index[name.as_str()]].first_instance
+                        )
                     } else {
                         name.clone()
                     };

@@ -1,0 +1,10 @@
+//! `clipflip guide` (not written yet).
+
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {}
+
+pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
+    anyhow::bail!("`clipflip guide` is not available yet")
+}

@@ -1,0 +1,10 @@
+//! `clipflip sketch` (not written yet).
+
+use std::process::ExitCode;
+
+#[derive(clap::Args)]
+pub struct Args {}
+
+pub fn run(_args: Args) -> anyhow::Result<ExitCode> {
+    anyhow::bail!("`clipflip sketch` is not available yet")
+}

@@ -1,0 +1,5 @@
+//! Integration tests of the `clipflip` binary: one test binary, one module per subcommand.
+
+mod util;
+
+mod parts;
