@@ -27,10 +27,11 @@ pub enum Tolerance {
 }
 
 impl Default for Tolerance {
-    /// `Relative(5e-4)`: 0.018 units on a 36-unit Twemoji, about 1/30 of a pixel when it is
-    /// shown at 512 px, and a circle of radius 2 units becomes about 24 segments.
+    /// `Relative(2e-4)`: 0.0072 units on a 36-unit Twemoji, a tenth of a pixel when it is
+    /// shown at 512 px; a circle of radius 2 units becomes about 40 segments. A flattened
+    /// region loses at most `tolerance × perimeter` of area (chords cut inside convex arcs).
     fn default() -> Tolerance {
-        Tolerance::Relative(5e-4)
+        Tolerance::Relative(2e-4)
     }
 }
 

@@ -50,14 +50,17 @@ impl Annotations {
         let de = &mut serde_json::Deserializer::from_str(text);
         let a: Annotations = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();
-            let path = if path == "." {
-                "annotations".to_string()
+            let inner = e.into_inner();
+            if inner.is_syntax() || inner.is_eof() || path == "." || path == "?" {
+                Error::Schema {
+                    path: "annotations".to_string(),
+                    message: format!("not valid JSON of the annotation schema: {inner}"),
+                }
             } else {
-                path
-            };
-            Error::Schema {
-                path,
-                message: e.into_inner().to_string(),
+                Error::Schema {
+                    path,
+                    message: inner.to_string(),
+                }
             }
         })?;
         if a.version != 1 {

@@ -23,9 +23,13 @@ pub enum Error {
     /// A group names the same instance twice (directly or through a bare part id).
     #[error("{key}: names `{id}` twice")]
     Duplicate { key: String, id: String },
-    /// The `in_front` pairs (with the default pairs) contain a cycle.
-    #[error("in_front: the depth order has a cycle: {}", .cycle.join(" in front of "))]
-    Cycle { cycle: Vec<String> },
+    /// The `in_front` pairs (with the default pairs) contain a cycle: `cycle[i]` is in
+    /// front of `cycle[i + 1]` because of `because[i]` (a key, `paint order` or `copies`).
+    #[error("in_front: the depth order has a cycle: {}", cycle_text(.cycle, .because))]
+    Cycle {
+        cycle: Vec<String>,
+        because: Vec<String>,
+    },
     /// Two locks that cannot both hold: different values in one equality group.
     #[error("{key}: `{a}` is locked to {va} but `{b}` is locked to {vb}, and the group makes them equal")]
     LockConflict {
@@ -38,4 +42,13 @@ pub enum Error {
     /// An `in_front` pair names the same instance on both sides.
     #[error("{key}: `{id}` cannot be in front of itself")]
     SelfOrder { key: String, id: String },
+}
+
+fn cycle_text(cycle: &[String], because: &[String]) -> String {
+    cycle
+        .windows(2)
+        .zip(because)
+        .map(|(w, b)| format!("{} in front of {} ({b})", w[0], w[1]))
+        .collect::<Vec<_>>()
+        .join(", ")
 }

@@ -311,8 +311,20 @@ impl Structure {
             }
         }
         if let Some(cycle) = find_cycle(instances.len(), &order) {
+            let because = cycle
+                .windows(2)
+                .map(|w| {
+                    let pair = order.iter().find(|p| p.front == w[0] && p.back == w[1]);
+                    match pair.map(|p| &p.source) {
+                        Some(OrderSource::Explicit { key }) => key.clone(),
+                        Some(OrderSource::Copies) => "copies".to_string(),
+                        _ => "paint order".to_string(),
+                    }
+                })
+                .collect();
             return Err(Error::Cycle {
                 cycle: cycle.into_iter().map(|i| instances[i].id.clone()).collect(),
+                because,
             });
         }
 

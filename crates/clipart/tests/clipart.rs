@@ -1,0 +1,270 @@
+//! Stage 1 on real clipart and on small SVGs that pin each rule down.
+
+use clipflip_clipart::{Clipart, Error, FillRule, ParseOptions, WarningKind};
+use clipflip_geom::{Frame, Point, Rgba, View, P3};
+
+fn parse(svg: &str) -> Clipart {
+    Clipart::from_svg(svg.as_bytes(), &ParseOptions::default()).expect("parses")
+}
+
+fn fixture(rel: &str) -> Vec<u8> {
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/");
+    std::fs::read(format!("{path}{rel}")).expect("fixture exists")
+}
+
+fn ids(c: &Clipart) -> Vec<&str> {
+    c.parts.iter().map(|p| p.id.as_str()).collect()
+}
+
+fn svg(body: &str) -> String {
+    format!(r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">{body}</svg>"#)
+}
+
+#[test]
+fn twemoji_chair_has_nineteen_parts_from_eight_paths() {
+    let c = Clipart::from_svg(&fixture("corpus/twemoji/1fa91.svg"), &ParseOptions::default()).unwrap();
+    assert_eq!(c.parts.len(), 19);
+    assert_eq!(
+        ids(&c),
+        [
+            "path0/0", "path0/1", "path1", "path2/0", "path2/1", "path2/2", "path2/3", "path3/0",
+            "path3/1", "path3/2", "path4/0", "path4/1", "path5", "path6/0", "path6/1", "path6/2",
+            "path6/3", "path6/4", "path7"
+        ]
+    );
+    // The two legs of path0 are numbered by the order of their subpaths: left leg first.
+    let leg0 = c.part("path0/0").unwrap().region.bbox();
+    let leg1 = c.part("path0/1").unwrap().region.bbox();
+    assert!(leg0.x0 < leg1.x0);
+    assert!((leg0.x0 - 10.0).abs() < 1e-3 && (leg0.y1 - 34.0).abs() < 1e-3);
+    // Paint order is kept and every element is counted.
+    assert!(c.parts.iter().enumerate().all(|(i, p)| p.paint_index == i));
+    assert_eq!(c.parts.last().unwrap().element_index, 7);
+    assert_eq!(c.part("path1").unwrap().fill.unwrap().color, Rgba::rgb(0xc1, 0x69, 0x4f));
+    assert!((c.part("path1").unwrap().region.area() - 128.0).abs() < 1e-6);
+    assert!(c.outline_style().is_none());
+    assert!(c.warnings.is_empty());
+}
+
+#[test]
+fn openmoji_chair_has_filled_parts_and_a_black_width_2_outline() {
+    let c = Clipart::from_svg(&fixture("corpus/openmoji/1FA91.svg"), &ParseOptions::default()).unwrap();
+    assert_eq!(ids(&c), ["path0", "path1", "path2"]);
+    assert!(c.parts.iter().all(|p| p.fill.is_some()));
+    let outline = c.outline_style().expect("openmoji draws outlines");
+    assert_eq!(outline.color, Rgba::BLACK);
+    assert!((outline.width - 2.0).abs() < 1e-9);
+    assert!(!c.outlines.is_empty());
+    assert!(c.outlines.iter().all(|o| o.style == outline));
+}
+
+#[test]
+fn every_corpus_file_parses_with_parts_inside_its_view_box() {
+    for set in ["twemoji", "openmoji"] {
+        let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/corpus/");
+        for entry in std::fs::read_dir(format!("{dir}{set}")).unwrap() {
+            let path = entry.unwrap().path();
+            if path.extension().is_none_or(|e| e != "svg") {
+                continue;
+            }
+            let c = Clipart::from_svg(&std::fs::read(&path).unwrap(), &ParseOptions::default())
+                .unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+            assert!(!c.parts.is_empty(), "{}", path.display());
+            let vb = c.view_box.inflate(1.0, 1.0);
+            for p in &c.parts {
+                let b = p.region.bbox();
+                assert!(vb.contains(Point::new(b.x0, b.y0)) && vb.contains(Point::new(b.x1, b.y1)),
+                    "{}: {} outside the viewBox", path.display(), p.id);
+                assert!(p.region.area() > 0.0);
+            }
+        }
+    }
+}
+
+#[test]
+fn a_ring_is_one_part_with_one_hole() {
+    // Even-odd: the inner square is a hole whatever its direction.
+    let c = parse(&svg(r#"<path fill-rule="evenodd" d="M10 10h40v40H10z M20 20h20v20H20z"/>"#));
+    assert_eq!(c.parts.len(), 1);
+    let r = &c.parts[0].region;
+    assert_eq!(r.holes().len(), 1);
+    assert!((r.area() - 1200.0).abs() < 1e-6);
+    assert!(!r.contains(Point::new(30.0, 30.0)));
+    assert!(r.contains(Point::new(15.0, 30.0)));
+    // Non-zero: an inner square drawn the other way round is a hole too.
+    let c = parse(&svg(r#"<path d="M10 10h40v40H10z M20 20v20h20V20z"/>"#));
+    assert_eq!(c.parts.len(), 1);
+    assert_eq!(c.parts[0].region.holes().len(), 1);
+    assert_eq!(c.parts[0].fill.unwrap().rule, FillRule::NonZero);
+}
+
+#[test]
+fn non_zero_and_even_odd_give_different_parts() {
+    // Three nested squares, all drawn the same way round.
+    let d = "M0 0h60v60H0z M10 10h40v40H10z M20 20h20v20H20z";
+    let nonzero = parse(&svg(&format!(r#"<path d="{d}"/>"#)));
+    assert_eq!(nonzero.parts.len(), 1);
+    assert_eq!(nonzero.parts[0].region.holes().len(), 0);
+    assert!((nonzero.parts[0].region.area() - 3600.0).abs() < 1e-6);
+
+    let evenodd = parse(&svg(&format!(r#"<path fill-rule="evenodd" d="{d}"/>"#)));
+    // The outer ring (with a hole) and the island inside it.
+    assert_eq!(ids(&evenodd), ["path0/0", "path0/1"]);
+    assert_eq!(evenodd.parts[0].region.holes().len(), 1);
+    assert!((evenodd.parts[0].region.area() - 2000.0).abs() < 1e-6);
+    assert!((evenodd.parts[1].region.area() - 400.0).abs() < 1e-6);
+    assert_eq!(evenodd.parts[1].fill.unwrap().rule, FillRule::EvenOdd);
+}
+
+#[test]
+fn nested_transforms_land_in_user_space() {
+    let plain = parse(&svg(r#"<rect x="12" y="9" width="6" height="8"/>"#));
+    let nested = parse(&svg(
+        r#"<g transform="translate(10 5)"><g transform="scale(2)"><rect x="1" y="2" width="3" height="4"/></g></g>"#,
+    ));
+    let (a, b) = (&plain.parts[0].region, &nested.parts[0].region);
+    assert_eq!(a.bbox(), b.bbox());
+    assert!((a.area() - b.area()).abs() < 1e-9);
+    // The viewBox, not the pixel size, sets the units.
+    let scaled = parse(
+        r#"<svg xmlns="http://www.w3.org/2000/svg" width="400" height="200" viewBox="0 0 100 100"><rect x="12" y="9" width="6" height="8"/></svg>"#,
+    );
+    let r = scaled.parts[0].region.bbox();
+    assert!((r.x0 - 12.0).abs() < 1e-4 && (r.y1 - 17.0).abs() < 1e-4, "{r:?}");
+    assert_eq!((scaled.width, scaled.height), (400.0, 200.0));
+}
+
+#[test]
+fn roll_turns_the_clipart_counter_clockwise_before_the_view() {
+    let c = parse(&svg(r#"<rect x="10" y="0" width="2" height="2"/>"#));
+    let b = c.parts[0].region.bbox();
+    let p = Frame::svg_to_view(Point::new(b.x0, b.y0), 0.0); // (10, 0, 0)
+    let rolled = Frame::new(View::Front, 90.0).to_world(p);
+    assert!((rolled - P3::new(0.0, 10.0, 0.0)).norm() < 1e-9);
+}
+
+#[test]
+fn shapes_count_as_path_elements_and_ids_win() {
+    let c = parse(&svg(
+        r#"<rect width="10" height="10"/><ellipse id="eye" cx="50" cy="50" rx="5" ry="3"/><polygon points="70,70 90,70 80,90"/><path d="M0 90h5v5H0z M20 90h5v5h-5z"/>"#,
+    ));
+    assert_eq!(ids(&c), ["path0", "eye", "path2", "path3/0", "path3/1"]);
+    // The ellipse is flattened within the default tolerance (0.02 units here): chords
+    // lose at most tolerance × perimeter of its area π·5·3.
+    let eye = &c.part("eye").unwrap().region;
+    let lost = std::f64::consts::PI * 15.0 - eye.area();
+    assert!(lost > 0.0 && lost <= 0.02 * eye.perimeter(), "{lost}");
+}
+
+#[test]
+fn flattening_tolerance_is_honoured() {
+    let src = svg(r#"<circle cx="50" cy="50" r="40"/>"#);
+    let area = |t| {
+        let o = ParseOptions { tolerance: clipflip_clipart::Tolerance::Absolute(t) };
+        let c = Clipart::from_svg(src.as_bytes(), &o).unwrap();
+        (c.parts[0].region.outer().len(), c.parts[0].region.area())
+    };
+    let (coarse_n, coarse) = area(1.0);
+    let (fine_n, fine) = area(0.001);
+    let exact = std::f64::consts::PI * 1600.0;
+    assert!(fine_n > 4 * coarse_n);
+    assert!((fine - exact).abs() < (coarse - exact).abs());
+    // What is left is usvg's four-cubic circle, 0.03% off a true circle.
+    assert!((fine / exact - 1.0).abs() < 1e-3, "{fine} vs {exact}");
+    let bad = ParseOptions { tolerance: clipflip_clipart::Tolerance::Absolute(0.0) };
+    assert!(matches!(Clipart::from_svg(src.as_bytes(), &bad), Err(Error::InvalidOption { .. })));
+}
+
+#[test]
+fn opacity_and_gradients_give_a_flat_colour() {
+    let c = parse(&svg(
+        r##"<defs><linearGradient id="g"><stop offset="0" stop-color="#000"/><stop offset="1" stop-color="#fff"/></linearGradient></defs>
+        <g opacity="0.5"><rect width="10" height="10" fill="#ff0000" fill-opacity="0.5"/></g>
+        <rect id="grad" x="20" width="10" height="10" fill="url(#g)"/>"##,
+    ));
+    let red = c.parts[0].fill.unwrap();
+    assert_eq!((red.color.r, red.color.g, red.color.b), (255, 0, 0));
+    assert!((red.color.opacity() - 0.25).abs() < 0.01);
+    let g = c.part("grad").unwrap().fill.unwrap();
+    assert!(g.from_gradient);
+    assert!((i32::from(g.color.r) - 128).abs() <= 1, "{:?}", g.color);
+}
+
+#[test]
+fn stroke_only_paths_are_outlines_not_parts() {
+    let c = parse(&svg(
+        r##"<rect width="50" height="50" fill="#abcdef"/><path d="M0 0L50 50" fill="none" stroke="#123456" stroke-width="3"/>"##,
+    ));
+    assert_eq!(ids(&c), ["path0"]);
+    assert_eq!(c.outlines.len(), 1);
+    assert_eq!(c.outlines[0].element, "path1");
+    let s = c.outline_style().unwrap();
+    assert_eq!(s.color, "#123456".parse().unwrap());
+    assert!((s.width - 3.0).abs() < 1e-9);
+}
+
+#[test]
+fn closed_outlines_become_unfilled_parts_when_nothing_is_filled() {
+    let c = parse(&svg(
+        r##"<rect x="10" y="10" width="30" height="30" fill="none" stroke="#000"/><path d="M0 0L50 50" fill="none" stroke="#000"/>"##,
+    ));
+    assert_eq!(ids(&c), ["path0"]);
+    assert!(c.parts[0].fill.is_none());
+    assert!((c.parts[0].region.area() - 900.0).abs() < 1e-6);
+    assert_eq!(c.outlines.len(), 2);
+}
+
+#[test]
+fn text_images_filters_and_masks_are_named_in_warnings() {
+    let c = parse(&svg(
+        r##"<defs><filter id="blur"><feGaussianBlur stdDeviation="2"/></filter>
+        <mask id="m"><rect width="100" height="100" fill="#fff"/></mask></defs>
+        <text id="label" x="10" y="10">Hi</text>
+        <image id="photo" width="10" height="10" href="data:image/png;base64,iVBORw0KGgo="/>
+        <g id="blurred" filter="url(#blur)"><rect width="10" height="10"/></g>
+        <g id="masked" mask="url(#m)"><rect x="20" width="10" height="10"/></g>"##,
+    ));
+    let find = |k: WarningKind| c.warnings.iter().find(|w| w.kind == k).map(|w| w.element.clone());
+    assert_eq!(find(WarningKind::Text).as_deref(), Some(r#"<text id="label">"#));
+    assert_eq!(find(WarningKind::Filter).as_deref(), Some(r#"<g id="blurred">"#));
+    assert_eq!(find(WarningKind::Mask).as_deref(), Some(r#"<g id="masked">"#));
+    // Content under a filter or a mask is kept, unfiltered.
+    assert_eq!(c.parts.len(), 2);
+}
+
+#[test]
+fn clip_paths_cut_the_regions() {
+    let c = parse(&svg(
+        r#"<defs><clipPath id="c"><rect width="50" height="100"/></clipPath></defs>
+        <g clip-path="url(#c)"><rect x="25" y="0" width="50" height="10"/></g>"#,
+    ));
+    let b = c.parts[0].region.bbox();
+    assert!((b.x0 - 25.0).abs() < 1e-4 && (b.x1 - 50.0).abs() < 1e-4, "{b:?}");
+}
+
+#[test]
+fn duplicate_ids_stay_unique() {
+    let c = parse(&svg(
+        r##"<defs><rect id="r" width="5" height="5"/></defs><use href="#r"/><use href="#r" x="10"/>"##,
+    ));
+    let ids = ids(&c);
+    assert_eq!(ids.len(), 2);
+    assert_ne!(ids[0], ids[1]);
+}
+
+#[test]
+fn bad_input_is_an_error_not_a_panic() {
+    let o = ParseOptions::default();
+    assert_eq!(Clipart::from_svg(b"", &o), Err(Error::Empty));
+    assert_eq!(Clipart::from_svg(b"  \n", &o), Err(Error::Empty));
+    assert!(matches!(Clipart::from_svg(b"hello", &o), Err(Error::NotSvg(_))));
+    assert!(matches!(Clipart::from_svg(&[0xff, 0xfe, 0x00], &o), Err(Error::NotSvg(_))));
+    let html = Clipart::from_svg(b"<html><body/></html>", &o).unwrap_err();
+    assert!(html.to_string().contains("<html>"), "{html}");
+    assert!(matches!(Clipart::from_svg(b"<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1 1\"><rect", &o), Err(Error::NotSvg(_))));
+    assert_eq!(Clipart::from_svg(svg("").as_bytes(), &o), Err(Error::NoParts));
+    assert_eq!(
+        Clipart::from_svg(svg(r#"<path d="M0 0L10 10" stroke="black"/>"#).as_bytes(), &o),
+        Err(Error::NoParts)
+    );
+}
