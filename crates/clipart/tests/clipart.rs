@@ -22,7 +22,11 @@ fn svg(body: &str) -> String {
 
 #[test]
 fn twemoji_chair_has_nineteen_parts_from_eight_paths() {
-    let c = Clipart::from_svg(&fixture("corpus/twemoji/1fa91.svg"), &ParseOptions::default()).unwrap();
+    let c = Clipart::from_svg(
+        &fixture("corpus/twemoji/1fa91.svg"),
+        &ParseOptions::default(),
+    )
+    .unwrap();
     assert_eq!(c.parts.len(), 19);
     assert_eq!(
         ids(&c),
@@ -40,7 +44,10 @@ fn twemoji_chair_has_nineteen_parts_from_eight_paths() {
     // Paint order is kept and every element is counted.
     assert!(c.parts.iter().enumerate().all(|(i, p)| p.paint_index == i));
     assert_eq!(c.parts.last().unwrap().element_index, 7);
-    assert_eq!(c.part("path1").unwrap().fill.unwrap().color, Rgba::rgb(0xc1, 0x69, 0x4f));
+    assert_eq!(
+        c.part("path1").unwrap().fill.unwrap().color,
+        Rgba::rgb(0xc1, 0x69, 0x4f)
+    );
     assert!((c.part("path1").unwrap().region.area() - 128.0).abs() < 1e-6);
     assert!(c.outline_style().is_none());
     assert!(c.warnings.is_empty());
@@ -48,7 +55,11 @@ fn twemoji_chair_has_nineteen_parts_from_eight_paths() {
 
 #[test]
 fn openmoji_chair_has_filled_parts_and_a_black_width_2_outline() {
-    let c = Clipart::from_svg(&fixture("corpus/openmoji/1FA91.svg"), &ParseOptions::default()).unwrap();
+    let c = Clipart::from_svg(
+        &fixture("corpus/openmoji/1FA91.svg"),
+        &ParseOptions::default(),
+    )
+    .unwrap();
     assert_eq!(ids(&c), ["path0", "path1", "path2"]);
     assert!(c.parts.iter().all(|p| p.fill.is_some()));
     let outline = c.outline_style().expect("openmoji draws outlines");
@@ -73,8 +84,12 @@ fn every_corpus_file_parses_with_parts_inside_its_view_box() {
             let vb = c.view_box.inflate(1.0, 1.0);
             for p in &c.parts {
                 let b = p.region.bbox();
-                assert!(vb.contains(Point::new(b.x0, b.y0)) && vb.contains(Point::new(b.x1, b.y1)),
-                    "{}: {} outside the viewBox", path.display(), p.id);
+                assert!(
+                    vb.contains(Point::new(b.x0, b.y0)) && vb.contains(Point::new(b.x1, b.y1)),
+                    "{}: {} outside the viewBox",
+                    path.display(),
+                    p.id
+                );
                 assert!(p.region.area() > 0.0);
             }
         }
@@ -84,7 +99,9 @@ fn every_corpus_file_parses_with_parts_inside_its_view_box() {
 #[test]
 fn a_ring_is_one_part_with_one_hole() {
     // Even-odd: the inner square is a hole whatever its direction.
-    let c = parse(&svg(r#"<path fill-rule="evenodd" d="M10 10h40v40H10z M20 20h20v20H20z"/>"#));
+    let c = parse(&svg(
+        r#"<path fill-rule="evenodd" d="M10 10h40v40H10z M20 20h20v20H20z"/>"#,
+    ));
     assert_eq!(c.parts.len(), 1);
     let r = &c.parts[0].region;
     assert_eq!(r.holes().len(), 1);
@@ -130,7 +147,10 @@ fn nested_transforms_land_in_user_space() {
         r#"<svg xmlns="http://www.w3.org/2000/svg" width="400" height="200" viewBox="0 0 100 100"><rect x="12" y="9" width="6" height="8"/></svg>"#,
     );
     let r = scaled.parts[0].region.bbox();
-    assert!((r.x0 - 12.0).abs() < 1e-4 && (r.y1 - 17.0).abs() < 1e-4, "{r:?}");
+    assert!(
+        (r.x0 - 12.0).abs() < 1e-4 && (r.y1 - 17.0).abs() < 1e-4,
+        "{r:?}"
+    );
     assert_eq!((scaled.width, scaled.height), (400.0, 200.0));
 }
 
@@ -160,7 +180,9 @@ fn shapes_count_as_path_elements_and_ids_win() {
 fn flattening_tolerance_is_honoured() {
     let src = svg(r#"<circle cx="50" cy="50" r="40"/>"#);
     let area = |t| {
-        let o = ParseOptions { tolerance: clipflip_clipart::Tolerance::Absolute(t) };
+        let o = ParseOptions {
+            tolerance: clipflip_clipart::Tolerance::Absolute(t),
+        };
         let c = Clipart::from_svg(src.as_bytes(), &o).unwrap();
         (c.parts[0].region.outer().len(), c.parts[0].region.area())
     };
@@ -171,8 +193,13 @@ fn flattening_tolerance_is_honoured() {
     assert!((fine - exact).abs() < (coarse - exact).abs());
     // What is left is usvg's four-cubic circle, 0.03% off a true circle.
     assert!((fine / exact - 1.0).abs() < 1e-3, "{fine} vs {exact}");
-    let bad = ParseOptions { tolerance: clipflip_clipart::Tolerance::Absolute(0.0) };
-    assert!(matches!(Clipart::from_svg(src.as_bytes(), &bad), Err(Error::InvalidOption { .. })));
+    let bad = ParseOptions {
+        tolerance: clipflip_clipart::Tolerance::Absolute(0.0),
+    };
+    assert!(matches!(
+        Clipart::from_svg(src.as_bytes(), &bad),
+        Err(Error::InvalidOption { .. })
+    ));
 }
 
 #[test]
@@ -224,10 +251,24 @@ fn text_images_filters_and_masks_are_named_in_warnings() {
         <g id="blurred" filter="url(#blur)"><rect width="10" height="10"/></g>
         <g id="masked" mask="url(#m)"><rect x="20" width="10" height="10"/></g>"##,
     ));
-    let find = |k: WarningKind| c.warnings.iter().find(|w| w.kind == k).map(|w| w.element.clone());
-    assert_eq!(find(WarningKind::Text).as_deref(), Some(r#"<text id="label">"#));
-    assert_eq!(find(WarningKind::Filter).as_deref(), Some(r#"<g id="blurred">"#));
-    assert_eq!(find(WarningKind::Mask).as_deref(), Some(r#"<g id="masked">"#));
+    let find = |k: WarningKind| {
+        c.warnings
+            .iter()
+            .find(|w| w.kind == k)
+            .map(|w| w.element.clone())
+    };
+    assert_eq!(
+        find(WarningKind::Text).as_deref(),
+        Some(r#"<text id="label">"#)
+    );
+    assert_eq!(
+        find(WarningKind::Filter).as_deref(),
+        Some(r#"<g id="blurred">"#)
+    );
+    assert_eq!(
+        find(WarningKind::Mask).as_deref(),
+        Some(r#"<g id="masked">"#)
+    );
     // Content under a filter or a mask is kept, unfiltered.
     assert_eq!(c.parts.len(), 2);
 }
@@ -239,7 +280,10 @@ fn clip_paths_cut_the_regions() {
         <g clip-path="url(#c)"><rect x="25" y="0" width="50" height="10"/></g>"#,
     ));
     let b = c.parts[0].region.bbox();
-    assert!((b.x0 - 25.0).abs() < 1e-4 && (b.x1 - 50.0).abs() < 1e-4, "{b:?}");
+    assert!(
+        (b.x0 - 25.0).abs() < 1e-4 && (b.x1 - 50.0).abs() < 1e-4,
+        "{b:?}"
+    );
 }
 
 #[test]
@@ -257,14 +301,32 @@ fn bad_input_is_an_error_not_a_panic() {
     let o = ParseOptions::default();
     assert_eq!(Clipart::from_svg(b"", &o), Err(Error::Empty));
     assert_eq!(Clipart::from_svg(b"  \n", &o), Err(Error::Empty));
-    assert!(matches!(Clipart::from_svg(b"hello", &o), Err(Error::NotSvg(_))));
-    assert!(matches!(Clipart::from_svg(&[0xff, 0xfe, 0x00], &o), Err(Error::NotSvg(_))));
+    assert!(matches!(
+        Clipart::from_svg(b"hello", &o),
+        Err(Error::NotSvg(_))
+    ));
+    assert!(matches!(
+        Clipart::from_svg(&[0xff, 0xfe, 0x00], &o),
+        Err(Error::NotSvg(_))
+    ));
     let html = Clipart::from_svg(b"<html><body/></html>", &o).unwrap_err();
     assert!(html.to_string().contains("<html>"), "{html}");
-    assert!(matches!(Clipart::from_svg(b"<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1 1\"><rect", &o), Err(Error::NotSvg(_))));
-    assert_eq!(Clipart::from_svg(svg("").as_bytes(), &o), Err(Error::NoParts));
+    assert!(matches!(
+        Clipart::from_svg(
+            b"<svg xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 1 1\"><rect",
+            &o
+        ),
+        Err(Error::NotSvg(_))
+    ));
     assert_eq!(
-        Clipart::from_svg(svg(r#"<path d="M0 0L10 10" stroke="black"/>"#).as_bytes(), &o),
+        Clipart::from_svg(svg("").as_bytes(), &o),
+        Err(Error::NoParts)
+    );
+    assert_eq!(
+        Clipart::from_svg(
+            svg(r#"<path d="M0 0L10 10" stroke="black"/>"#).as_bytes(),
+            &o
+        ),
         Err(Error::NoParts)
     );
 }

@@ -47,6 +47,13 @@ impl Annotations {
     /// Parses an annotation file. Errors name the key at fault by its path in the
     /// document (`parts.leg_l.copies`, `same_depth[1]`…).
     pub fn from_json(text: &str) -> Result<Annotations, Error> {
+        // serde would read a struct from an array too; an annotation file is an object.
+        if !text.trim_start().starts_with('{') {
+            return Err(Error::Schema {
+                path: "annotations".to_string(),
+                message: "the annotation file must be a JSON object `{ ... }`".to_string(),
+            });
+        }
         let de = &mut serde_json::Deserializer::from_str(text);
         let a: Annotations = serde_path_to_error::deserialize(de).map_err(|e| {
             let path = e.path().to_string();

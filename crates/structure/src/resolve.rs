@@ -1,6 +1,6 @@
 //! Annotations checked against a clipart: the structure the solver and renderer use.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeSet, HashMap};
 
 use clipflip_clipart::{Clipart, PartId};
 use clipflip_geom::{Frame, View};
@@ -178,13 +178,15 @@ impl Structure {
                         copies: c,
                     });
                 }
-                copies[pi] = usize::try_from(c).unwrap_or(usize::MAX).min(MAX_COPIES);
-                if c as u64 > MAX_COPIES as u64 {
-                    return Err(Error::Value {
-                        key: format!("parts.{key}.copies"),
-                        message: format!("at most {MAX_COPIES} copies, got {c}"),
-                    });
-                }
+                copies[pi] = match usize::try_from(c) {
+                    Ok(n) if n <= MAX_COPIES => n,
+                    _ => {
+                        return Err(Error::Value {
+                            key: format!("parts.{key}.copies"),
+                            message: format!("at most {MAX_COPIES} copies, got {c}"),
+                        })
+                    }
+                };
             }
         }
 
@@ -368,6 +370,20 @@ struct Names<'a> {
 }
 
 impl Names<'_> {
+    /// The id of instance `i`, as [`Structure::resolve`] names it.
+    fn instance_id(&self, i: InstanceIdx) -> String {
+        let p = self
+            .parts
+            .iter()
+            .find(|p| p.instances().contains(&i))
+            .expect("instance indices come from the parts");
+        if p.copies == 1 {
+            p.id.to_string()
+        } else {
+            format!("{}@{}", p.id, i - p.first_instance)
+        }
+    }
+
     /// The instances a name stands for: a bare part id is every instance of the part,
     /// `part@k` one. Names of shading or ignored parts resolve to nothing, with a warning.
     fn resolve(
@@ -417,20 +433,11 @@ fn groups(
     for (n, names_in_group) in given.iter().enumerate() {
         let gkey = format!("{key}[{n}]");
         let mut members: Vec<InstanceIdx> = Vec::new();
-        let mut seen: BTreeMap<InstanceIdx, &str> = BTreeMap::new();
+        let mut seen: BTreeSet<InstanceIdx> = BTreeSet::new();
         for name in names_in_group {
             for i in names.resolve(name, &gkey, warnings)? {
-                if seen.insert(i, name).is_some() {
-                    let id = if names.part_index.contains_key(name.as_str())
-                        && names.parts[names.part_index[name.as_str()]].copies > 1
-                    {
-                        format!(
-                            "{name}@{}",
-                            i - names.parts[names.part_index[name.as_str()]].first_instance
-                        )
-                    } else {
-                        name.clone()
-                    };
+                if !seen.insert(i) {
+                    let id = names.instance_id(i);
                     return Err(Error::Duplicate { key: gkey, id });
                 }
                 members.push(i);

@@ -28,7 +28,13 @@ fn err(json: &str) -> String {
 fn pairs(s: &Structure) -> Vec<(String, String, OrderSource)> {
     s.order
         .iter()
-        .map(|p| (s.instances[p.front].id.clone(), s.instances[p.back].id.clone(), p.source.clone()))
+        .map(|p| {
+            (
+                s.instances[p.front].id.clone(),
+                s.instances[p.back].id.clone(),
+                p.source.clone(),
+            )
+        })
         .collect()
 }
 
@@ -40,12 +46,15 @@ fn defaults_order_overlapping_parts_by_paint_order() {
     let ids: Vec<&str> = s.instances.iter().map(|i| i.id.as_str()).collect();
     assert_eq!(ids, ["back", "post", "leg", "seat", "shine"]);
     let p = pairs(&s);
-    let has = |f: &str, b: &str| p.iter().any(|(x, y, src)| x == f && y == b && *src == OrderSource::Default);
+    let has = |f: &str, b: &str| {
+        p.iter()
+            .any(|(x, y, src)| x == f && y == b && *src == OrderSource::Default)
+    };
     assert!(has("post", "back"));
     assert!(has("seat", "post"));
     assert!(has("shine", "back"));
     // Leg and seat share an edge only; leg and post likewise.
-    assert!(!p.iter().any(|(x, y, _)| (x == "leg" || y == "leg")));
+    assert!(!p.iter().any(|(x, y, _)| x == "leg" || y == "leg"));
     assert_eq!(p.len(), 3, "{p:?}");
 }
 
@@ -77,7 +86,10 @@ fn copies_roles_groups_and_locks_resolve() {
     assert_eq!(ids, ["back", "post", "leg@0", "leg@1", "seat"]);
     assert_eq!(s.parts[4].role, Role::Shading);
     assert_eq!(s.parts[4].copies, 0);
-    assert_eq!(s.instances[s.instance("post").unwrap()].thickness, Some(4.0));
+    assert_eq!(
+        s.instances[s.instance("post").unwrap()].thickness,
+        Some(4.0)
+    );
     assert_eq!(s.instances[s.instance("leg@1").unwrap()].depth, Some(-10.0));
     assert_eq!(s.instances[s.instance("leg@0").unwrap()].depth, None);
     assert_eq!(s.same_thickness[0].members.len(), 3);
@@ -92,18 +104,33 @@ fn copies_roles_groups_and_locks_resolve() {
 fn an_explicit_pair_replaces_the_default_one() {
     let s = resolve(r#"{"in_front": [["back", "post"]]}"#).unwrap();
     let p = pairs(&s);
-    assert!(p.contains(&("back".into(), "post".into(), OrderSource::Explicit { key: "in_front[0]".into() })));
+    assert!(p.contains(&(
+        "back".into(),
+        "post".into(),
+        OrderSource::Explicit {
+            key: "in_front[0]".into()
+        }
+    )));
     assert!(!p.iter().any(|(f, b, _)| f == "post" && b == "back"));
     // Other defaults stay.
-    assert!(p.iter().any(|(f, b, src)| f == "seat" && b == "post" && *src == OrderSource::Default));
+    assert!(p
+        .iter()
+        .any(|(f, b, src)| f == "seat" && b == "post" && *src == OrderSource::Default));
 }
 
 #[test]
 fn shading_parts_leave_the_order_and_groups_with_a_warning() {
-    let s = resolve(r#"{"parts": {"shine": {"role": "shading"}}, "same_depth": [["shine", "back", "post"]]}"#).unwrap();
+    let s = resolve(
+        r#"{"parts": {"shine": {"role": "shading"}}, "same_depth": [["shine", "back", "post"]]}"#,
+    )
+    .unwrap();
     assert!(!pairs(&s).iter().any(|(f, _, _)| f == "shine"));
     assert_eq!(s.same_depth[0].members.len(), 2);
-    assert!(s.warnings.iter().any(|w| w.contains("shine")), "{:?}", s.warnings);
+    assert!(
+        s.warnings.iter().any(|w| w.contains("shine")),
+        "{:?}",
+        s.warnings
+    );
 }
 
 #[test]
@@ -115,7 +142,10 @@ fn unknown_keys_are_named_with_their_path() {
     let e = err(r#"{"same_depth": [["leg", 3]]}"#);
     assert!(e.contains("same_depth[0][1]"), "{e}");
     let e = err("{ not json");
-    assert!(e.contains("key must be a string") || e.contains("expected"), "{e}");
+    assert!(
+        e.contains("key must be a string") || e.contains("expected"),
+        "{e}"
+    );
     let e = err(r#"{"version": 2}"#);
     assert!(e.contains("version") && e.contains('2'), "{e}");
 }
@@ -125,7 +155,10 @@ fn unknown_ids_are_named_with_their_key() {
     let e = err(r#"{"parts": {"wheel": {"copies": 2}}}"#);
     assert!(e.contains("parts.wheel") && e.contains("`wheel`"), "{e}");
     let e = err(r#"{"same_thickness": [["leg", "armrest"]]}"#);
-    assert!(e.contains("same_thickness[0]") && e.contains("`armrest`"), "{e}");
+    assert!(
+        e.contains("same_thickness[0]") && e.contains("`armrest`"),
+        "{e}"
+    );
     let e = err(r#"{"in_front": [["seat", "back@1"]]}"#);
     assert!(e.contains("in_front[0]") && e.contains("`back@1`"), "{e}");
     let e = err(r#"{"parts": {"leg": {"copies": 2}}, "same_depth": [["leg@2", "back"]]}"#);
@@ -143,10 +176,16 @@ fn copies_below_one_are_rejected() {
 #[test]
 fn a_group_naming_an_instance_twice_is_rejected() {
     let e = err(r#"{"same_depth": [["back", "seat", "back"]]}"#);
-    assert!(e.contains("same_depth[0]") && e.contains("`back` twice"), "{e}");
+    assert!(
+        e.contains("same_depth[0]") && e.contains("`back` twice"),
+        "{e}"
+    );
     // A bare id and one of its instances name that instance twice.
     let e = err(r#"{"parts": {"leg": {"copies": 2}}, "same_thickness": [["leg", "leg@1"]]}"#);
-    assert!(e.contains("same_thickness[0]") && e.contains("leg@1"), "{e}");
+    assert!(
+        e.contains("same_thickness[0]") && e.contains("leg@1"),
+        "{e}"
+    );
 }
 
 #[test]
@@ -165,8 +204,13 @@ fn an_order_cycle_is_printed() {
 
 #[test]
 fn a_lock_that_contradicts_a_group_is_rejected() {
-    let e = err(r#"{"parts": {"back": {"depth": 1}, "seat": {"depth": 2}}, "same_depth": [["back", "seat"]]}"#);
-    assert!(e.contains("same_depth[0]") && e.contains("`back`") && e.contains("`seat`"), "{e}");
+    let e = err(
+        r#"{"parts": {"back": {"depth": 1}, "seat": {"depth": 2}}, "same_depth": [["back", "seat"]]}"#,
+    );
+    assert!(
+        e.contains("same_depth[0]") && e.contains("`back`") && e.contains("`seat`"),
+        "{e}"
+    );
     // Through two groups that share a member.
     let e = err(
         r#"{"parts": {"back": {"thickness": 1}, "seat": {"thickness": 2}},
@@ -186,16 +230,27 @@ fn an_unknown_view_is_rejected() {
     let e = err(r#"{"role": "shading"}"#);
     assert!(e.contains("role"), "{e}");
     let e = err(r#"{"parts": {"shine": {"role": "shadow"}}}"#);
-    assert!(e.contains("parts.shine.role") && e.contains("shadow"), "{e}");
+    assert!(
+        e.contains("parts.shine.role") && e.contains("shadow"),
+        "{e}"
+    );
 }
 
 #[test]
 fn benchmark_annotations_resolve() {
     let dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../fixtures/benchmark/");
-    for case in ["kitchen_chair_front", "park_bench_front", "jet_top", "van_right"] {
+    for case in [
+        "kitchen_chair_front",
+        "park_bench_front",
+        "jet_top",
+        "van_right",
+    ] {
         let svg = std::fs::read(format!("{dir}{case}/clipart.svg")).unwrap();
         let c = Clipart::from_svg(&svg, &ParseOptions::default()).unwrap();
-        let a = Annotations::from_json(&std::fs::read_to_string(format!("{dir}{case}/annotations.json")).unwrap()).unwrap();
+        let a = Annotations::from_json(
+            &std::fs::read_to_string(format!("{dir}{case}/annotations.json")).unwrap(),
+        )
+        .unwrap();
         let s = Structure::resolve(&a, &c).unwrap_or_else(|e| panic!("{case}: {e}"));
         assert!(s.view.name() == case.rsplit('_').next().unwrap(), "{case}");
     }
