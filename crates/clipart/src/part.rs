@@ -92,9 +92,12 @@ fn polyline_length(points: &[Point], closed: bool) -> f64 {
 ///
 /// The element's `id` if it has one, else `path{N}` with `N` the element's 0-based index
 /// among the clipart's path elements in paint order (every shape element counts, filled
-/// or not). When one element yields several connected regions, `/k` is appended, `k`
-/// from 0, numbering the regions by the position in the path data of the first subpath
-/// that contributes to each.
+/// or not, as usvg's tree holds them: elements that draw nothing at all, such as a
+/// `fill="none"` path without stroke, are not in it and do not count). When one element
+/// yields several connected regions, `/k` is appended, `k` from 0, numbering the regions
+/// by the position in the path data of the first subpath that contributes to each. An id
+/// used by an earlier element (a second `use` of a shape) gets `~N` appended, so ids are
+/// unique.
 #[derive(Clone, Debug, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
 #[serde(transparent)]
 pub struct PartId(String);
