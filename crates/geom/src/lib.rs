@@ -7,17 +7,20 @@
 //! - [`View`] and [`Frame`]: the input viewpoint and the map between the clipart's
 //!   *view frame* `(u, v, w)` and the *world frame* `(X, Y, Z)` of DESIGN.md.
 //! - [`Rgba`]: a straight-alpha colour.
+//! - [`Rng`]: the seeded random generator every stage shares, so runs repeat exactly.
 //!
 //! 2D points are [`kurbo::Point`]; 3D points and vectors are `nalgebra` types ([`P3`], [`V3`]).
 
 mod color;
 mod frame;
 mod region;
+mod rng;
 
 pub use color::{ParseColorError, Rgba};
 pub use frame::{Frame, ParseViewError, View};
 pub use kurbo::{Point, Rect, Vec2};
 pub use region::{bbox_of, segment_distance, Region, Ring};
+pub use rng::Rng;
 
 /// A point in 3D (view frame or world frame, as the context says).
 pub type P3 = nalgebra::Point3<f64>;

@@ -49,7 +49,8 @@ impl Ring {
     }
 
     /// Signed area in the view frame `(u, v) = (x, −y)`: positive when the ring runs
-    /// counter-clockwise there (clockwise as drawn on screen, y down).
+    /// counter-clockwise there, which is also counter-clockwise as seen on screen (the
+    /// screen's y-down and the flip of v cancel out).
     pub fn signed_area(&self) -> f64 {
         // Shoelace in SVG coordinates, negated for the y flip.
         -0.5 * self
@@ -240,10 +241,10 @@ mod tests {
 
     #[test]
     fn region_normalises_orientation_and_measures_holes() {
-        // On screen (y down) this square runs clockwise, i.e. counter-clockwise in (u, v).
+        // Right, down, left on screen: clockwise there and in (u, v).
         let outer = square(0.0, 0.0, 10.0);
-        assert!(outer.signed_area() > 0.0);
-        let region = Region::new(outer.clone().reversed(), vec![square(2.0, 2.0, 2.0)]);
+        assert!(outer.signed_area() < 0.0);
+        let region = Region::new(outer, vec![square(2.0, 2.0, 2.0).reversed()]);
         assert!(region.outer().signed_area() > 0.0);
         assert!(region.holes()[0].signed_area() < 0.0);
         assert!((region.area() - 96.0).abs() < 1e-12);
