@@ -1,1 +1,293 @@
-//! (to be written)
+//! The ClipFlip HTTP server: the web app, embedded in the binary, over a JSON API that
+//! reads and writes one project folder.
+//!
+//! [`Server::bind`] opens a project (an SVG file, or a folder of them) and listens on
+//! 127.0.0.1 by default; [`Server::run`] serves until Ctrl+C. [`router`] is the whole
+//! application as an axum `Router`, for tests that drive it without a socket.
+//!
+//! What it promises (DESIGN.md §7):
+//! - It reads and writes only inside the project folder ([`folder`]); writes are atomic and
+//!   never replace an SVG.
+//! - It answers only requests whose `Host` is its own address and whose `Origin`, if any,
+//!   is its own page ([`guard`]), so another web page cannot drive it.
+//! - Bodies are bounded ([`Limits`], 413 beyond); bad requests get a 4xx with a JSON
+//!   error; a panic in a handler is a 500, not a dead server.
+
+pub mod api;
+pub mod assets;
+mod error;
+pub mod folder;
+pub mod guard;
+pub mod pipeline;
+pub mod reply;
+pub mod session;
+
+use std::net::SocketAddr;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex, MutexGuard};
+
+use axum::extract::DefaultBodyLimit;
+use axum::routing::{get, post};
+use axum::Router;
+
+pub use error::Error;
+pub use folder::ProjectFolder;
+use session::Session;
+
+/// Request body limits, in bytes.
+#[derive(Clone, Copy, Debug)]
+pub struct Limits {
+    /// An uploaded SVG; default 8 MiB.
+    pub svg: usize,
+    /// An annotation file; default 1 MiB.
+    pub annotations: usize,
+    /// A saved drawing; default 16 MiB.
+    pub drawing: usize,
+    /// Any other request; default 64 KiB.
+    pub other: usize,
+}
+
+impl Default for Limits {
+    fn default() -> Limits {
+        Limits {
+            svg: 8 << 20,
+            annotations: 1 << 20,
+            drawing: 16 << 20,
+            other: 64 << 10,
+        }
+    }
+}
+
+/// What `clipflip serve` was given.
+#[derive(Clone, Debug)]
+pub enum Target {
+    /// An SVG file: its folder is the project folder.
+    File(PathBuf),
+    /// A folder: its first SVG (by name) is opened; with none, the example is written there.
+    Folder(PathBuf),
+}
+
+#[derive(Clone, Debug)]
+pub struct ServeOptions {
+    pub target: Target,
+    /// Default `127.0.0.1:0` (port 0: the system picks a free one).
+    pub addr: SocketAddr,
+    pub limits: Limits,
+}
+
+/// The server's state: the folder, who may talk to it, and the open clipart.
+pub struct AppState {
+    pub folder: ProjectFolder,
+    pub allowed_hosts: Vec<String>,
+    pub limits: Limits,
+    session: Mutex<Session>,
+}
+
+impl AppState {
+    /// Opens `file` (a name in `folder`).
+    pub fn new(
+        folder: ProjectFolder,
+        file: &str,
+        allowed_hosts: Vec<String>,
+        limits: Limits,
+    ) -> Result<AppState, Error> {
+        let session = Session::open(&folder, file).map_err(|e| Error::Clipart {
+            file: folder.root().join(file),
+            message: e.message,
+        })?;
+        Ok(AppState {
+            folder,
+            allowed_hosts,
+            limits,
+            session: Mutex::new(session),
+        })
+    }
+
+    /// The open clipart. A handler that panicked while holding it left it whole (sessions
+    /// are replaced, never half-updated), so a poisoned lock is taken over.
+    pub fn session(&self) -> MutexGuard<'_, Session> {
+        self.session.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The clipart or its annotations changed: what was built from them is stale.
+    pub fn pipeline_reset(&self) {}
+}
+
+/// The whole application: `/api/…` and the app's files.
+pub fn router(state: Arc<AppState>) -> Router {
+    let l = state.limits;
+    let api = Router::new()
+        .route("/project", get(api::project))
+        .route("/open", post(api::open))
+        .route(
+            "/upload",
+            post(api::upload).layer(DefaultBodyLimit::max(l.svg)),
+        )
+        .route("/clipart.svg", get(api::clipart_svg))
+        .route("/parts", get(api::parts))
+        .route(
+            "/annotations",
+            get(api::get_annotations)
+                .put(api::put_annotations)
+                .layer(DefaultBodyLimit::max(l.annotations)),
+        )
+        .route(
+            "/drawing",
+            get(api::get_drawing)
+                .put(api::put_drawing)
+                .layer(DefaultBodyLimit::max(l.drawing)),
+        )
+        .route("/build", post(pipeline::build))
+        .route("/render", get(pipeline::render))
+        .fallback(api::not_found)
+        .method_not_allowed_fallback(api::method_not_allowed);
+    Router::new()
+        .nest("/api", api)
+        .fallback(assets::serve)
+        .layer(DefaultBodyLimit::max(l.other))
+        .layer(axum::middleware::from_fn_with_state(
+            state.clone(),
+            guard::check,
+        ))
+        .with_state(state)
+}
+
+/// Where a target's project lives: `(folder, svg file name)`. A folder with no SVG gets
+/// the bundled example written into it (with its attribution).
+pub fn resolve_target(target: &Target) -> Result<(ProjectFolder, String), Error> {
+    match target {
+        Target::File(path) => {
+            let meta = std::fs::metadata(path).map_err(|source| Error::Io {
+                path: path.clone(),
+                source,
+            })?;
+            let name = path.file_name().and_then(|n| n.to_str());
+            match name {
+                Some(name) if meta.is_file() && folder::is_svg_name(name) => {
+                    let parent = match path.parent() {
+                        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+                        _ => PathBuf::from("."),
+                    };
+                    let f = ProjectFolder::new(&parent)?;
+                    folder::check_name(name).map_err(|_| Error::NotProject(path.clone()))?;
+                    Ok((f, name.to_string()))
+                }
+                _ => Err(Error::NotProject(path.clone())),
+            }
+        }
+        Target::Folder(path) => {
+            let f = ProjectFolder::new(path)?;
+            if let Some(first) = f.svg_files().into_iter().next() {
+                return Ok((f, first));
+            }
+            write_example(f.root())?;
+            Ok((f, assets::EXAMPLE_NAME.to_string()))
+        }
+    }
+}
+
+/// Writes the bundled example clipart and its attribution into `dir` (creating it), leaving
+/// any file already there alone.
+pub fn write_example(dir: &Path) -> Result<(), Error> {
+    let io = |path: &Path| {
+        let path = path.to_path_buf();
+        move |source| Error::Io { path, source }
+    };
+    std::fs::create_dir_all(dir).map_err(io(dir))?;
+    for (name, bytes) in [
+        (assets::EXAMPLE_NAME, assets::EXAMPLE_SVG),
+        ("chair.README.md", assets::EXAMPLE_README),
+    ] {
+        let path = dir.join(name);
+        if !path.exists() {
+            std::fs::write(&path, bytes).map_err(io(&path))?;
+        }
+    }
+    Ok(())
+}
+
+/// A bound server, ready to run.
+pub struct Server {
+    listener: std::net::TcpListener,
+    addr: SocketAddr,
+    state: Arc<AppState>,
+}
+
+impl Server {
+    /// Opens the project and binds the address.
+    pub fn bind(opts: &ServeOptions) -> Result<Server, Error> {
+        let (folder, file) = resolve_target(&opts.target)?;
+        let listener = std::net::TcpListener::bind(opts.addr).map_err(|source| Error::Bind {
+            addr: opts.addr,
+            source,
+        })?;
+        let addr = listener.local_addr().map_err(|source| Error::Bind {
+            addr: opts.addr,
+            source,
+        })?;
+        let state = AppState::new(folder, &file, guard::allowed_hosts(addr), opts.limits)?;
+        Ok(Server {
+            listener,
+            addr,
+            state: Arc::new(state),
+        })
+    }
+
+    /// The address it listens on (the real port when 0 was asked for).
+    pub fn addr(&self) -> SocketAddr {
+        self.addr
+    }
+
+    /// The app's address for a browser.
+    pub fn url(&self) -> String {
+        format!("http://{}/", self.state.allowed_hosts[0])
+    }
+
+    pub fn folder(&self) -> &Path {
+        self.state.folder.root()
+    }
+
+    /// The SVG it opened.
+    pub fn file(&self) -> String {
+        self.state.session().file.clone()
+    }
+
+    /// Serves until Ctrl+C (or SIGTERM).
+    pub fn run(self) -> Result<(), Error> {
+        let addr = self.addr;
+        let io = move |source| Error::Bind { addr, source };
+        let rt = tokio::runtime::Builder::new_multi_thread()
+            .enable_all()
+            .build()
+            .map_err(io)?;
+        rt.block_on(async move {
+            self.listener.set_nonblocking(true).map_err(io)?;
+            let listener = tokio::net::TcpListener::from_std(self.listener).map_err(io)?;
+            axum::serve(listener, router(self.state))
+                .with_graceful_shutdown(shutdown())
+                .await
+                .map_err(io)
+        })
+    }
+}
+
+async fn shutdown() {
+    let ctrl_c = async {
+        let _ = tokio::signal::ctrl_c().await;
+    };
+    #[cfg(unix)]
+    let term = async {
+        match tokio::signal::unix::signal(tokio::signal::unix::SignalKind::terminate()) {
+            Ok(mut s) => {
+                s.recv().await;
+            }
+            Err(_) => std::future::pending::<()>().await,
+        }
+    };
+    #[cfg(not(unix))]
+    let term = std::future::pending::<()>();
+    tokio::select! {
+        _ = ctrl_c => {},
+        _ = term => {},
+    }
+}

@@ -1,0 +1,210 @@
+//! The project folder: the only place the server reads or writes.
+//!
+//! Every file is named by a plain file name inside the folder: no separators, no `..`, no
+//! hidden names, and a name whose real path (symlinks followed) leaves the folder is
+//! refused. Writes go to a temp file beside the target and are renamed over it, so a crash
+//! never leaves half a file; the SVG files the project reads are never written over.
+
+use std::fs;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
+
+use crate::reply::ApiError;
+use crate::Error;
+
+/// The longest file name accepted, in bytes (the common file system limit).
+pub const MAX_NAME_BYTES: usize = 255;
+
+#[derive(Debug, Clone)]
+pub struct ProjectFolder {
+    root: PathBuf,
+}
+
+static TEMP_COUNTER: AtomicU64 = AtomicU64::new(0);
+
+impl ProjectFolder {
+    /// The folder at `path`, which must exist.
+    pub fn new(path: &Path) -> Result<ProjectFolder, Error> {
+        let root = fs::canonicalize(path).map_err(|source| Error::Io {
+            path: path.to_path_buf(),
+            source,
+        })?;
+        if !root.is_dir() {
+            return Err(Error::NotProject(path.to_path_buf()));
+        }
+        Ok(ProjectFolder { root })
+    }
+
+    pub fn root(&self) -> &Path {
+        &self.root
+    }
+
+    /// The path of the file `name` in the folder, or a 400 that says why the name is refused.
+    pub fn path(&self, name: &str) -> Result<PathBuf, ApiError> {
+        check_name(name)?;
+        let path = self.root.join(name);
+        // A symlink (or anything else) whose real path is outside the folder is refused.
+        if let Ok(real) = fs::canonicalize(&path) {
+            if !real.starts_with(&self.root) {
+                return Err(ApiError::bad_request(format!(
+                    "`{name}` leads outside the project folder"
+                )));
+            }
+        }
+        Ok(path)
+    }
+
+    /// Reads `name`; a 404 when it does not exist.
+    pub fn read(&self, name: &str) -> Result<Vec<u8>, ApiError> {
+        let path = self.path(name)?;
+        fs::read(&path).map_err(|e| match e.kind() {
+            std::io::ErrorKind::NotFound => {
+                ApiError::not_found(format!("no file `{name}` in the project folder"))
+            }
+            _ => ApiError::internal(format!("cannot read `{name}`: {e}")),
+        })
+    }
+
+    /// Reads `name` if it exists.
+    pub fn read_optional(&self, name: &str) -> Result<Option<Vec<u8>>, ApiError> {
+        match self.read(name) {
+            Ok(b) => Ok(Some(b)),
+            Err(e) if e.status == axum::http::StatusCode::NOT_FOUND => Ok(None),
+            Err(e) => Err(e),
+        }
+    }
+
+    /// Writes `name` atomically (temp file + rename). Refuses SVG files: the server never
+    /// writes over a clipart.
+    pub fn write(&self, name: &str, bytes: &[u8]) -> Result<(), ApiError> {
+        if is_svg_name(name) {
+            return Err(ApiError::bad_request(format!(
+                "refusing to write over the SVG file `{name}`"
+            )));
+        }
+        let path = self.path(name)?;
+        let tmp = self.temp_path(name);
+        let result = write_synced(&tmp, bytes).and_then(|()| fs::rename(&tmp, &path));
+        if let Err(e) = result {
+            let _ = fs::remove_file(&tmp);
+            return Err(ApiError::internal(format!("cannot write `{name}`: {e}")));
+        }
+        Ok(())
+    }
+
+    /// Writes a new file: `name`, or `stem-1.ext`, `stem-2.ext`… when that exists. Never
+    /// replaces a file (the final name is linked, which fails if it exists). Returns the
+    /// name used.
+    pub fn create_new(&self, name: &str, bytes: &[u8]) -> Result<String, ApiError> {
+        check_name(name)?;
+        let (stem, ext) = split_ext(name);
+        let tmp = self.temp_path(name);
+        write_synced(&tmp, bytes)
+            .map_err(|e| ApiError::internal(format!("cannot write `{name}`: {e}")))?;
+        let mut result = Err(ApiError::internal(format!(
+            "no free name for `{name}` in the project folder"
+        )));
+        for k in 0..1000 {
+            let candidate = if k == 0 {
+                name.to_string()
+            } else {
+                format!("{stem}-{k}{ext}")
+            };
+            if check_name(&candidate).is_err() {
+                continue;
+            }
+            match fs::hard_link(&tmp, self.root.join(&candidate)) {
+                Ok(()) => {
+                    result = Ok(candidate);
+                    break;
+                }
+                Err(e) if e.kind() == std::io::ErrorKind::AlreadyExists => continue,
+                Err(e) => {
+                    result = Err(ApiError::internal(format!(
+                        "cannot write `{candidate}`: {e}"
+                    )));
+                    break;
+                }
+            }
+        }
+        let _ = fs::remove_file(&tmp);
+        result
+    }
+
+    /// The SVG files of the folder, sorted by name.
+    pub fn svg_files(&self) -> Vec<String> {
+        let mut names: Vec<String> = fs::read_dir(&self.root)
+            .into_iter()
+            .flatten()
+            .flatten()
+            .filter(|e| e.file_type().map(|t| t.is_file()).unwrap_or(false))
+            .filter_map(|e| e.file_name().into_string().ok())
+            .filter(|n| is_svg_name(n) && check_name(n).is_ok())
+            .collect();
+        names.sort();
+        names
+    }
+
+    fn temp_path(&self, name: &str) -> PathBuf {
+        let n = TEMP_COUNTER.fetch_add(1, Ordering::Relaxed);
+        self.root
+            .join(format!(".{name}.tmp{}-{n}", std::process::id()))
+    }
+}
+
+fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let mut f = fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(path)?;
+    f.write_all(bytes)?;
+    f.sync_all()
+}
+
+/// A plain file name: not empty, not hidden, no separator, no `..`, no control character.
+pub fn check_name(name: &str) -> Result<(), ApiError> {
+    let refuse = |why: &str| {
+        Err(ApiError::bad_request(format!(
+            "file name `{name}` refused: {why}"
+        )))
+    };
+    if name.is_empty() {
+        return refuse("empty");
+    }
+    if name.len() > MAX_NAME_BYTES {
+        return refuse("too long");
+    }
+    if name.contains(['/', '\\']) {
+        return refuse("a file name cannot contain a path separator");
+    }
+    if name.starts_with('.') {
+        return refuse("names starting with `.` (hidden files, `..`) are not project files");
+    }
+    if name.chars().any(|c| c.is_control() || c == ':') {
+        return refuse("control characters and `:` are not allowed");
+    }
+    Ok(())
+}
+
+pub fn is_svg_name(name: &str) -> bool {
+    name.to_ascii_lowercase().ends_with(".svg")
+}
+
+/// `("chair", ".svg")` for `chair.svg`.
+pub fn split_ext(name: &str) -> (&str, &str) {
+    match name.rfind('.') {
+        Some(i) if i > 0 => (&name[..i], &name[i..]),
+        _ => (name, ""),
+    }
+}
+
+/// The annotation file of a clipart: `chair.svg` → `chair.annotations.json`.
+pub fn annotations_name(svg: &str) -> String {
+    format!("{}.annotations.json", split_ext(svg).0)
+}
+
+/// The drawing file of a clipart: `chair.svg` → `chair.drawing.json`.
+pub fn drawing_name(svg: &str) -> String {
+    format!("{}.drawing.json", split_ext(svg).0)
+}

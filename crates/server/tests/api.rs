@@ -1,0 +1,651 @@
+//! The JSON API driven through the router with tower's `oneshot`: every endpoint, every
+//! error path, the Host/Origin guard, path traversal (plain and percent-encoded) and body
+//! limits.
+
+use std::path::{Path, PathBuf};
+use std::sync::Arc;
+
+use axum::body::{to_bytes, Body};
+use axum::http::{header, Method, Request, StatusCode};
+use axum::Router;
+use clipflip_server::{guard, router, AppState, Limits, ProjectFolder};
+use serde_json::{json, Value};
+use tower::ServiceExt;
+
+const HOST: &str = "127.0.0.1:4321";
+
+fn fixture(rel: &str) -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(rel)
+}
+
+/// A fresh project folder holding the chair clipart (and a car), and its app.
+struct Project {
+    dir: PathBuf,
+    app: Router,
+}
+
+fn project(name: &str) -> Project {
+    project_with(name, Limits::default())
+}
+
+fn project_with(name: &str, limits: Limits) -> Project {
+    let dir = std::env::temp_dir().join(format!("clipflip-server-{}-{name}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(fixture("corpus/twemoji/1fa91.svg"), dir.join("chair.svg")).unwrap();
+    std::fs::copy(fixture("corpus/twemoji/1f697.svg"), dir.join("car.svg")).unwrap();
+    let folder = ProjectFolder::new(&dir).unwrap();
+    let addr = HOST.parse().unwrap();
+    let state = AppState::new(folder, "chair.svg", guard::allowed_hosts(addr), limits).unwrap();
+    Project {
+        dir,
+        app: router(Arc::new(state)),
+    }
+}
+
+struct Reply {
+    status: StatusCode,
+    headers: axum::http::HeaderMap,
+    body: Vec<u8>,
+}
+
+impl Reply {
+    fn json(&self) -> Value {
+        serde_json::from_slice(&self.body).unwrap_or_else(|e| {
+            panic!(
+                "not JSON ({e}): {}",
+                String::from_utf8_lossy(&self.body[..self.body.len().min(300)])
+            )
+        })
+    }
+    fn error(&self) -> String {
+        self.json()["error"]
+            .as_str()
+            .expect("an error message")
+            .to_string()
+    }
+    fn text(&self) -> String {
+        String::from_utf8_lossy(&self.body).into_owned()
+    }
+}
+
+async fn send(app: &Router, req: Request<Body>) -> Reply {
+    let resp = app.clone().oneshot(req).await.unwrap();
+    let status = resp.status();
+    let headers = resp.headers().clone();
+    let body = to_bytes(resp.into_body(), usize::MAX)
+        .await
+        .unwrap()
+        .to_vec();
+    Reply {
+        status,
+        headers,
+        body,
+    }
+}
+
+fn req(method: Method, uri: &str, body: impl Into<Body>) -> Request<Body> {
+    Request::builder()
+        .method(method)
+        .uri(uri)
+        .header(header::HOST, HOST)
+        .body(body.into())
+        .unwrap()
+}
+
+async fn get(app: &Router, uri: &str) -> Reply {
+    send(app, req(Method::GET, uri, Body::empty())).await
+}
+
+async fn put(app: &Router, uri: &str, body: impl Into<Body>) -> Reply {
+    send(app, req(Method::PUT, uri, body)).await
+}
+
+async fn post(app: &Router, uri: &str, body: impl Into<Body>) -> Reply {
+    send(app, req(Method::POST, uri, body)).await
+}
+
+fn files(dir: &Path) -> Vec<String> {
+    let mut v: Vec<String> = std::fs::read_dir(dir)
+        .unwrap()
+        .map(|e| e.unwrap().file_name().into_string().unwrap())
+        .collect();
+    v.sort();
+    v
+}
+
+// ----- the app's files ------------------------------------------------------------------
+
+#[tokio::test]
+async fn serves_the_embedded_app_with_a_strict_content_policy() {
+    let p = project("app");
+    let r = get(&p.app, "/").await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert!(r.headers[header::CONTENT_TYPE]
+        .to_str()
+        .unwrap()
+        .starts_with("text/html"));
+    assert!(r.text().contains("<title>ClipFlip</title>"));
+    let csp = r.headers[header::CONTENT_SECURITY_POLICY].to_str().unwrap();
+    assert!(csp.contains("script-src 'self'") && csp.contains("frame-ancestors 'none'"));
+    assert_eq!(r.headers[header::X_CONTENT_TYPE_OPTIONS], "nosniff");
+    let js = get(&p.app, "/src/core/editor.js").await;
+    assert_eq!(js.status, StatusCode::OK);
+    assert!(js.headers[header::CONTENT_TYPE]
+        .to_str()
+        .unwrap()
+        .starts_with("text/javascript"));
+    assert!(js.text().contains("export class Editor"));
+    let css = get(&p.app, "/app.css").await;
+    assert!(css.headers[header::CONTENT_TYPE]
+        .to_str()
+        .unwrap()
+        .starts_with("text/css"));
+    let missing = get(&p.app, "/nothing-here.js").await;
+    assert_eq!(missing.status, StatusCode::NOT_FOUND);
+    assert!(missing.error().contains("nothing-here.js"));
+    let post_app = post(&p.app, "/index.html", "x").await;
+    assert_eq!(post_app.status, StatusCode::METHOD_NOT_ALLOWED);
+}
+
+#[tokio::test]
+async fn path_traversal_is_refused_plain_and_percent_encoded() {
+    let p = project("traversal");
+    for uri in [
+        "/%2e%2e/%2e%2e/Cargo.toml",
+        "/src/%2E%2E/%2E%2E/%2E%2E/Cargo.toml",
+        "/src/..%2f..%2f..%2fCargo.toml",
+        "/..%5c..%5cCargo.toml",
+        "/src/%00.js",
+    ] {
+        let r = get(&p.app, uri).await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{uri}");
+        assert!(r.error().contains("refused"), "{uri}: {}", r.error());
+    }
+    assert_eq!(get(&p.app, "/%zz").await.status, StatusCode::BAD_REQUEST);
+    // File names in the API: decoded by the query parser, then refused.
+    std::fs::write(p.dir.join("../clipflip-outside.svg"), b"<svg/>").unwrap();
+    for q in [
+        "..%2Fclipflip-outside.svg",
+        "../clipflip-outside.svg",
+        "%2Fetc%2Fpasswd.svg",
+        "sub%2Fx.svg",
+        "..%5Cx.svg",
+        ".hidden.svg",
+        "%2E%2E",
+    ] {
+        let r = post(&p.app, &format!("/api/open?file={q}"), Body::empty()).await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{q}: {}", r.text());
+        let r = post(&p.app, &format!("/api/upload?name={q}"), "<svg/>").await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{q}: {}", r.text());
+    }
+    // A symlink in the folder that leads outside it.
+    #[cfg(unix)]
+    {
+        std::os::unix::fs::symlink(
+            p.dir.join("../clipflip-outside.svg"),
+            p.dir.join("link.svg"),
+        )
+        .unwrap();
+        let r = post(&p.app, "/api/open?file=link.svg", Body::empty()).await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{}", r.text());
+        assert!(r.error().contains("outside the project folder"));
+    }
+    let _ = std::fs::remove_file(p.dir.join("../clipflip-outside.svg"));
+    assert!(!p.dir.join("../x.svg").exists());
+}
+
+// ----- Host and Origin --------------------------------------------------------------------
+
+#[tokio::test]
+async fn requests_from_other_hosts_and_origins_are_refused() {
+    let p = project("guard");
+    let with = |headers: &[(&str, &str)]| {
+        let mut b = Request::builder().uri("/api/project");
+        for (k, v) in headers {
+            b = b.header(*k, *v);
+        }
+        b.body(Body::empty()).unwrap()
+    };
+    for (headers, why) in [
+        (vec![("host", "evil.example:4321")], "Host"),
+        (vec![("host", "127.0.0.1:80")], "Host"),
+        (vec![("host", "127.0.0.1")], "Host"),
+        (vec![], "Host"),
+        (
+            vec![("host", HOST), ("origin", "http://evil.example")],
+            "Origin",
+        ),
+        (vec![("host", HOST), ("origin", "null")], "Origin"),
+        (
+            vec![("host", HOST), ("origin", "https://127.0.0.1:4321")],
+            "Origin",
+        ),
+        (
+            vec![("host", HOST), ("sec-fetch-site", "cross-site")],
+            "cross-site",
+        ),
+    ] {
+        let r = send(&p.app, with(&headers)).await;
+        assert_eq!(r.status, StatusCode::FORBIDDEN, "{headers:?}");
+        assert!(r.error().contains(why), "{headers:?}: {}", r.error());
+    }
+    for headers in [
+        vec![("host", HOST)],
+        vec![("host", "localhost:4321")],
+        vec![("host", "[::1]:4321")],
+        vec![("host", HOST), ("origin", "http://127.0.0.1:4321")],
+        vec![
+            ("host", "LOCALHOST:4321"),
+            ("origin", "http://localhost:4321"),
+        ],
+        vec![("host", HOST), ("sec-fetch-site", "same-origin")],
+    ] {
+        let r = send(&p.app, with(&headers)).await;
+        assert_eq!(r.status, StatusCode::OK, "{headers:?}: {}", r.text());
+    }
+    // A refused write changes nothing.
+    let r = send(
+        &p.app,
+        Request::builder()
+            .method(Method::PUT)
+            .uri("/api/annotations")
+            .header("host", HOST)
+            .header("origin", "http://evil.example")
+            .body(Body::from(
+                r#"{"version":1,"parts":{"path1":{"role":"shading"}}}"#,
+            ))
+            .unwrap(),
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::FORBIDDEN);
+    assert!(!p.dir.join("chair.annotations.json").exists());
+}
+
+// ----- project, clipart, parts --------------------------------------------------------------
+
+#[tokio::test]
+async fn project_describes_the_folder_and_the_open_clipart() {
+    let p = project("project");
+    let r = get(&p.app, "/api/project").await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert_eq!(r.headers[header::CACHE_CONTROL], "no-store");
+    let v = r.json();
+    assert_eq!(v["file"], "chair.svg");
+    assert_eq!(v["files"], json!(["car.svg", "chair.svg"]));
+    assert_eq!(v["annotations_file"], "chair.annotations.json");
+    assert_eq!(v["drawing_file"], "chair.drawing.json");
+    assert_eq!(v["annotations"], json!({"version": 1}));
+    let c = &v["clipart"];
+    assert_eq!(c["view_box"], json!([0.0, 0.0, 36.0, 36.0]));
+    let parts = c["parts"].as_array().unwrap();
+    // The chair: 8 path elements, several with more than one region.
+    assert!(parts.len() > 8, "{} parts", parts.len());
+    assert_eq!(parts[0]["id"], "path0/0");
+    assert_eq!(parts[0]["fill"], "#a4523a");
+    assert!(parts[0]["d"].as_str().unwrap().starts_with('M'));
+    assert!(parts[0]["d"].as_str().unwrap().ends_with('Z'));
+    assert_eq!(parts[0]["role"], "geometry");
+    // The palette puts the most used colour first.
+    assert_eq!(c["palette"][0], "#c1694f");
+    assert_eq!(
+        v["structure"]["instances"].as_array().unwrap().len(),
+        parts.len()
+    );
+    let parts_only = get(&p.app, "/api/parts").await.json();
+    assert_eq!(parts_only["parts"], c["parts"]);
+}
+
+#[tokio::test]
+async fn clipart_svg_is_the_file_unchanged_and_sandboxed() {
+    let p = project("clipart");
+    let r = get(&p.app, "/api/clipart.svg").await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert_eq!(r.headers[header::CONTENT_TYPE], "image/svg+xml");
+    assert!(r.headers[header::CONTENT_SECURITY_POLICY]
+        .to_str()
+        .unwrap()
+        .starts_with("sandbox"));
+    assert_eq!(r.body, std::fs::read(p.dir.join("chair.svg")).unwrap());
+}
+
+#[tokio::test]
+async fn open_switches_clipart_and_refuses_what_it_cannot_open() {
+    let p = project("open");
+    let r = post(&p.app, "/api/open?file=car.svg", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    assert_eq!(r.json()["file"], "car.svg");
+    assert_eq!(
+        get(&p.app, "/api/clipart.svg").await.body,
+        std::fs::read(p.dir.join("car.svg")).unwrap()
+    );
+    let r = post(&p.app, "/api/open?file=nope.svg", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::NOT_FOUND);
+    assert!(r.error().contains("nope.svg"));
+    std::fs::write(p.dir.join("notes.txt"), "hi").unwrap();
+    let r = post(&p.app, "/api/open?file=notes.txt", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    std::fs::write(p.dir.join("broken.svg"), "<svg><path d=").unwrap();
+    let r = post(&p.app, "/api/open?file=broken.svg", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert!(r.error().starts_with("broken.svg: "), "{}", r.error());
+    let r = post(&p.app, "/api/open", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    assert!(r.error().contains("`file`"));
+    // The failed opens left the car open.
+    assert_eq!(get(&p.app, "/api/project").await.json()["file"], "car.svg");
+}
+
+#[tokio::test]
+async fn upload_writes_a_new_file_and_never_overwrites() {
+    let p = project("upload");
+    let chair = std::fs::read(p.dir.join("chair.svg")).unwrap();
+    let bulb = std::fs::read(fixture("corpus/twemoji/1f4a1.svg")).unwrap();
+    let r = post(&p.app, "/api/upload?name=bulb.svg", bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::CREATED, "{}", r.text());
+    assert_eq!(r.json()["file"], "bulb.svg");
+    assert_eq!(std::fs::read(p.dir.join("bulb.svg")).unwrap(), bulb);
+    // The same name again, and the name of the input: new names, the inputs untouched.
+    let r = post(&p.app, "/api/upload?name=bulb.svg", bulb.clone()).await;
+    assert_eq!(r.json()["file"], "bulb-1.svg");
+    let r = post(&p.app, "/api/upload?name=chair.svg", bulb.clone()).await;
+    assert_eq!(r.json()["file"], "chair-1.svg");
+    assert_eq!(std::fs::read(p.dir.join("chair.svg")).unwrap(), chair);
+    // Not a clipart, not an SVG name: refused, nothing written.
+    let before = files(&p.dir);
+    let r = post(&p.app, "/api/upload?name=junk.svg", "this is not svg").await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert!(r.error().starts_with("junk.svg: "));
+    let r = post(&p.app, "/api/upload?name=empty.svg", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY);
+    let r = post(&p.app, "/api/upload?name=bulb.png", bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    let r = post(&p.app, "/api/upload", bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    assert_eq!(
+        files(&p.dir),
+        before,
+        "no file (not even a temp file) left behind"
+    );
+}
+
+// ----- annotations --------------------------------------------------------------------------
+
+#[tokio::test]
+async fn annotations_round_trip_and_are_saved_beside_the_svg() {
+    let p = project("annotations");
+    let a = json!({
+        "version": 1,
+        "parts": {"path6/1": {"role": "shading"}, "path0/0": {"copies": 2}, "path1": {"thickness": 3.5}},
+        "same_depth": [["path0/1", "path1"]],
+        "in_front": [["path3/0", "path1"]]
+    });
+    let r = put(&p.app, "/api/annotations", a.to_string()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = r.json();
+    assert_eq!(v["annotations"], a);
+    let ids: Vec<&str> = v["structure"]["instances"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["id"].as_str().unwrap())
+        .collect();
+    assert!(ids.contains(&"path0/0@0") && ids.contains(&"path0/0@1"));
+    assert!(!ids.contains(&"path6/1"), "a shading part has no instance");
+    let saved: Value = serde_json::from_str(
+        &std::fs::read_to_string(p.dir.join("chair.annotations.json")).unwrap(),
+    )
+    .unwrap();
+    assert_eq!(saved, a);
+    assert_eq!(
+        get(&p.app, "/api/annotations").await.json()["annotations"],
+        a
+    );
+    let parts = get(&p.app, "/api/parts").await.json();
+    let role = |id: &str| {
+        parts["parts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|q| q["id"] == id)
+            .unwrap()["role"]
+            .clone()
+    };
+    assert_eq!(role("path6/1"), "shading");
+    assert_eq!(role("path1"), "geometry");
+    // The file is read back when the clipart is opened again.
+    post(&p.app, "/api/open?file=car.svg", Body::empty()).await;
+    let r = post(&p.app, "/api/open?file=chair.svg", Body::empty()).await;
+    assert_eq!(r.json()["annotations"], a);
+}
+
+#[tokio::test]
+async fn annotation_errors_name_the_key_and_the_parts_and_save_nothing() {
+    let p = project("annotation-errors");
+    let good = json!({"version": 1, "parts": {"path1": {"role": "shading"}}});
+    assert_eq!(
+        put(&p.app, "/api/annotations", good.to_string())
+            .await
+            .status,
+        StatusCode::OK
+    );
+    let saved = std::fs::read(p.dir.join("chair.annotations.json")).unwrap();
+    let cases = [
+        (
+            json!({"version": 1, "in_front": [["path1", "path5"], ["path5", "path1"]]}).to_string(),
+            "in_front",
+            vec!["path1", "path5"],
+        ),
+        (
+            json!({"version": 1, "parts": {"path0/0": {"copies": 0}}}).to_string(),
+            "parts.path0/0.copies",
+            vec!["path0/0"],
+        ),
+        (
+            json!({"version": 1, "parts": {"path0/0": {"colour": 1}}}).to_string(),
+            "parts.path0/0",
+            vec!["path0/0"],
+        ),
+        (
+            json!({"version": 1, "same_depth": [["no_such_part", "path1"]]}).to_string(),
+            "same_depth[0]",
+            vec![],
+        ),
+        (
+            json!({"version": 1, "parts": {"path2/0": {"depth": 1}, "path2/1": {"depth": 5}},
+                   "same_depth": [["path2/0", "path2/1"]]})
+            .to_string(),
+            "same_depth[0]",
+            vec!["path2/0", "path2/1"],
+        ),
+        (json!({"version": 2}).to_string(), "version", vec![]),
+        ("{not json".to_string(), "", vec![]),
+    ];
+    for (body, key, parts) in cases {
+        let r = put(&p.app, "/api/annotations", body.clone()).await;
+        assert_eq!(
+            r.status,
+            StatusCode::UNPROCESSABLE_ENTITY,
+            "{body}: {}",
+            r.text()
+        );
+        let v = r.json();
+        if !key.is_empty() {
+            assert!(
+                v["key"].as_str().unwrap().starts_with(key),
+                "{body}: key {}",
+                v["key"]
+            );
+        }
+        let got: Vec<&str> = v["parts"]
+            .as_array()
+            .map(|a| a.iter().map(|x| x.as_str().unwrap()).collect())
+            .unwrap_or_default();
+        for want in &parts {
+            assert!(got.contains(want), "{body}: parts {got:?} lack {want}");
+        }
+        assert!(!v["error"].as_str().unwrap().is_empty());
+    }
+    let r = put(&p.app, "/api/annotations", vec![0xff, 0xfe, 0x00]).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    assert_eq!(
+        std::fs::read(p.dir.join("chair.annotations.json")).unwrap(),
+        saved
+    );
+    assert_eq!(
+        get(&p.app, "/api/annotations").await.json()["annotations"],
+        good
+    );
+}
+
+#[tokio::test]
+async fn an_unusable_annotation_file_is_kept_aside_before_it_is_replaced() {
+    let dir = std::env::temp_dir().join(format!("clipflip-server-{}-unusable", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(fixture("corpus/twemoji/1fa91.svg"), dir.join("chair.svg")).unwrap();
+    std::fs::write(
+        dir.join("chair.annotations.json"),
+        "{\"version\": 1, \"parts\": {\"ghost\": {}}}",
+    )
+    .unwrap();
+    let state = AppState::new(
+        ProjectFolder::new(&dir).unwrap(),
+        "chair.svg",
+        guard::allowed_hosts(HOST.parse().unwrap()),
+        Limits::default(),
+    )
+    .unwrap();
+    let app = router(Arc::new(state));
+    let v = get(&app, "/api/project").await.json();
+    assert!(v["annotations_problem"].as_str().unwrap().contains("ghost"));
+    assert_eq!(v["annotations"], json!({"version": 1}));
+    let r = put(&app, "/api/annotations", r#"{"version":1}"#).await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert!(
+        std::fs::read_to_string(dir.join("chair.annotations.unusable.json"))
+            .unwrap()
+            .contains("ghost")
+    );
+}
+
+// ----- drawing -------------------------------------------------------------------------------
+
+#[tokio::test]
+async fn the_drawing_is_saved_atomically_and_read_back() {
+    let p = project("drawing");
+    let r = get(&p.app, "/api/drawing").await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert_eq!(r.json()["drawing"], Value::Null);
+    let doc = json!({"version": 1, "width": 512, "height": 512, "layers": [{"id": "layer:1", "type": "layer", "index": 1}],
+                     "shapes": [{"id": "shape:a", "type": "shape", "kind": "rect", "x": 1, "y": 2, "w": 3, "h": 4}],
+                     "settings": {"view": "top"}});
+    let r = put(&p.app, "/api/drawing", doc.to_string()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    assert_eq!(r.json()["file"], "chair.drawing.json");
+    assert_eq!(get(&p.app, "/api/drawing").await.json()["drawing"], doc);
+    assert!(
+        !files(&p.dir).iter().any(|f| f.starts_with('.')),
+        "no temp file left: {:?}",
+        files(&p.dir)
+    );
+    for (body, why) in [
+        ("not json", "not JSON"),
+        ("[1, 2]", "JSON object"),
+        (r#"{"version": 2, "layers": [], "shapes": []}"#, "version"),
+        (r#"{"version": 1, "shapes": []}"#, "layers"),
+        (r#"{"version": 1, "layers": [], "shapes": {}}"#, "shapes"),
+    ] {
+        let r = put(&p.app, "/api/drawing", body).await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{body}");
+        assert!(r.error().contains(why), "{body}: {}", r.error());
+    }
+    assert_eq!(
+        get(&p.app, "/api/drawing").await.json()["drawing"],
+        doc,
+        "refused saves changed nothing"
+    );
+    // Each clipart has its own drawing.
+    post(&p.app, "/api/open?file=car.svg", Body::empty()).await;
+    assert_eq!(
+        get(&p.app, "/api/drawing").await.json()["drawing"],
+        Value::Null
+    );
+    // A drawing file that is not JSON is reported, not served as a drawing.
+    std::fs::write(p.dir.join("car.drawing.json"), "{broken").unwrap();
+    let r = get(&p.app, "/api/drawing").await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY);
+    assert!(r.error().contains("car.drawing.json"));
+}
+
+// ----- limits and bad requests ---------------------------------------------------------------
+
+#[tokio::test]
+async fn oversized_bodies_are_refused_with_413() {
+    let limits = Limits {
+        svg: 10_000,
+        annotations: 1_000,
+        drawing: 2_000,
+        other: 100,
+    };
+    let p = project_with("limits", limits);
+    let big = |n: usize| format!("{{\"version\":1,\"pad\":\"{}\"}}", "x".repeat(n));
+    for (path, method, n) in [
+        ("/api/annotations", Method::PUT, 1_500),
+        ("/api/drawing", Method::PUT, 2_500),
+        ("/api/upload?name=big.svg", Method::POST, 20_000),
+    ] {
+        let r = send(&p.app, req(method.clone(), path, big(n))).await;
+        assert_eq!(r.status, StatusCode::PAYLOAD_TOO_LARGE, "{path}");
+        assert!(r.error().contains("too large"));
+    }
+    // Under the limit it goes through.
+    let r = put(
+        &p.app,
+        "/api/drawing",
+        r#"{"version":1,"layers":[],"shapes":[]}"#,
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert!(!p.dir.join("big.svg").exists());
+}
+
+#[tokio::test]
+async fn unknown_endpoints_wrong_methods_and_missing_parameters_get_json_errors() {
+    let p = project("bad-requests");
+    let r = get(&p.app, "/api/nothing").await;
+    assert_eq!(r.status, StatusCode::NOT_FOUND);
+    assert!(r.error().contains("/api/nothing"));
+    let r = send(
+        &p.app,
+        req(Method::DELETE, "/api/annotations", Body::empty()),
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::METHOD_NOT_ALLOWED);
+    assert!(r.error().contains("DELETE"));
+    let r = get(&p.app, "/api/open?file=chair.svg").await;
+    assert_eq!(r.status, StatusCode::METHOD_NOT_ALLOWED);
+    let r = post(&p.app, "/api/open?file=%ZZ", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    // After all that the server still answers.
+    assert_eq!(get(&p.app, "/api/project").await.status, StatusCode::OK);
+}
+
+#[test]
+fn the_folder_never_writes_over_an_svg_nor_outside() {
+    let dir = std::env::temp_dir().join(format!("clipflip-server-{}-folder", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let f = ProjectFolder::new(&dir).unwrap();
+    assert!(f.write("x.svg", b"<svg/>").is_err());
+    assert!(f.write("X.SVG", b"<svg/>").is_err());
+    assert!(f.write("../x.json", b"{}").is_err());
+    f.write("a.json", b"1").unwrap();
+    f.write("a.json", b"2").unwrap();
+    assert_eq!(std::fs::read(dir.join("a.json")).unwrap(), b"2");
+    assert_eq!(f.create_new("a.json", b"3").unwrap(), "a-1.json");
+    assert_eq!(std::fs::read(dir.join("a.json")).unwrap(), b"2");
+    assert_eq!(files(&dir), vec!["a-1.json", "a.json"]);
+}
