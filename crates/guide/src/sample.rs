@@ -18,3 +18,29 @@ pub struct Guide {
     /// Samples the silhouette mask dropped.
     pub dropped: usize,
 }
+
+impl Guide {
+    /// The samples as a binary PLY (with normals where known) in the **world frame** of
+    /// DESIGN.md, like the exported models, so the two overlay in any viewer; reading the
+    /// file back with [`GuideFrame::World`](crate::GuideFrame::World) gives these samples
+    /// again (to `f32` precision). This is what `clipflip build --save-guide` writes.
+    pub fn to_ply(&self, frame: &clipflip_geom::Frame) -> Vec<u8> {
+        crate::format::write_ply_points(&self.world_samples(frame))
+    }
+
+    /// The samples in the world frame.
+    pub fn world_samples(&self, frame: &clipflip_geom::Frame) -> Vec<GuideSample> {
+        self.samples
+            .iter()
+            .map(|s| GuideSample {
+                p: frame.to_world(s.p),
+                n: s.n.map(|n| frame.vector_to_world(n)),
+            })
+            .collect()
+    }
+
+    /// Samples kept by the silhouette mask.
+    pub fn kept(&self) -> usize {
+        self.samples.len()
+    }
+}

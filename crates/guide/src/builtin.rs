@@ -1,0 +1,584 @@
+//! The builtin guide: a training-free guess of the object's 3D shape from the clipart and
+//! its structure alone.
+//!
+//! # Design
+//! A guide only has to say how deep each part is and where, so the builtin guide first
+//! estimates, for every part instance, a depth slab `[z − d/2, z + d/2]`, then emits
+//! samples on that slab's surface (front cap, back cap and side walls, at a uniform
+//! density) for the extrude stage to fit. Pure inflation (Teddy, Igarashi et al. 1999;
+//! Monster Mash, Dvorožňák et al. 2020: depth from the distance transform of each region,
+//! stacked in paint order) gives every part a depth proportional to its width: right for
+//! rods and blobs, wrong for everything whose depth has nothing to do with its drawn
+//! width: a seat seen edge-on, the body of a car between its wheels, the copies of a leg.
+//! So inflation is one cue among several, combined in this order:
+//!
+//! 1. **Object depth** `D`. Unobservable from one view, so it comes from a prior:
+//!    `D = κ · √A`, `A` the silhouette area, with `κ` = [`BuiltinOptions::depth_ratio`]
+//!    (0.75) for the front, back and side views, and
+//!    [`BuiltinOptions::depth_ratio_top`] (0.25) for top and bottom views: things drawn
+//!    from above (planes, boards, rugs) are mostly low. Every part is kept inside
+//!    `[−D/2, D/2]` unless the structure forces it out.
+//! 2. **Own thickness** (the inflation cue): a region of maximal inscribed radius `r`
+//!    gets `d = min(2r, D)`: a stroke-like part becomes a rod as deep as it is wide, a
+//!    broad part a body as deep as its width allows, capped by the object.
+//! 3. **Copies** ("multiple objects", `copies = K`) are spread evenly through the object
+//!    depth, front to back, the first copy touching the front `D/2` and the last the back
+//!    `−D/2`; each is at most `D / (2K)` deep so the copies stay apart.
+//! 4. **Support.** A part that touches or overlaps a copied part along its side (the
+//!    copied part's extent along the part's long axis lies within the part's: legs under
+//!    a seat, wheels against a car body; not a rail between two legs) must reach every
+//!    copy, so it spans the copies' whole depth range.
+//! 5. **Locks and groups.** Locked thicknesses and depths are taken as given.
+//!    `same_thickness` groups take their smallest member's thickness (a copy's limit
+//!    binds the group); `same_depth` groups take the depth of a member fixed by rules
+//!    3–5 (a lock, a copy, a support) when there is one, else their mean. A part whose
+//!    depth is fixed but whose slab would stick out of the object is made thinner (a
+//!    panel in a group with the back legs becomes a thin back panel).
+//! 6. **Paint order.** For every order pair of the structure (overlapping parts: later
+//!    paints in front; explicit `in_front` pairs; copies), the front part's front face is
+//!    moved to at least [`BuiltinOptions::gap`] · D in front of the back part's, in
+//!    topological order, so free parts (details on a body: eyes on a face, a window on a
+//!    van) sit on the surface of what they cover and the input view paints like the
+//!    clipart. Parts fixed by rules 3–5 do not move; the solver reconciles them.
+//!
+//! The layout of every instance is available on its own as [`layout`], with the rule
+//! that fixed it.
+//!
+//! # Limits
+//! One view cannot tell a board seen edge-on from a rod, nor a thin panel seen face-on
+//! from a thick body: both are guessed from the cues above. The prior `D` sets the scale
+//! of every depth that no cue fixes.
+
+use std::collections::HashMap;
+
+use clipflip_clipart::Clipart;
+use clipflip_geom::{Frame, Point, Rect, Region, View, P3, V3};
+use clipflip_structure::{Role, Structure};
+use serde::{Deserialize, Serialize};
+
+use crate::rng::Rng;
+use crate::{Error, GuideSample, Silhouette};
+
+/// Parameters of the builtin guide.
+#[derive(Clone, Debug, PartialEq)]
+pub struct BuiltinOptions {
+    /// `κ` of the object depth prior for front, back, left and right views. Default 0.75.
+    pub depth_ratio: f64,
+    /// `κ` for top and bottom views. Default 0.25.
+    pub depth_ratio_top: f64,
+    /// Front-face gap between a part and one it covers, as a fraction of `D`.
+    /// Default 0.01.
+    pub gap: f64,
+    /// Total number of samples, spread over the instances by surface area. Default
+    /// 20 000.
+    pub samples: usize,
+}
+
+impl Default for BuiltinOptions {
+    fn default() -> Self {
+        BuiltinOptions {
+            depth_ratio: 0.75,
+            depth_ratio_top: 0.25,
+            gap: 0.01,
+            samples: 20_000,
+        }
+    }
+}
+
+/// What fixed an instance's slab.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum DepthRule {
+    /// Its own width (inflation), placed by the paint order.
+    Shape,
+    /// Spread through the object as one of several copies.
+    Copy,
+    /// Spans the copies of a part it supports.
+    Support,
+    /// A lock of the annotations.
+    Locked,
+    /// A `same_depth` group with a fixed member.
+    Group,
+}
+
+/// The builtin guide's slab of one instance, in the view frame.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InstanceDepth {
+    pub id: String,
+    pub z: f64,
+    pub d: f64,
+    pub rule: DepthRule,
+}
+
+/// The object depth prior `D` of a clipart (see the module docs).
+pub fn object_depth(silhouette_area: f64, view: View, opts: &BuiltinOptions) -> f64 {
+    let k = match view {
+        View::Top | View::Bottom => opts.depth_ratio_top,
+        _ => opts.depth_ratio,
+    };
+    k * silhouette_area.max(0.0).sqrt()
+}
+
+/// Every instance's slab, in the order of [`Structure::instances`].
+pub fn layout(clipart: &Clipart, structure: &Structure, opts: &BuiltinOptions) -> Vec<InstanceDepth> {
+    let silhouette = Silhouette::new(clipart, structure);
+    let depth = object_depth(silhouette.area(), structure.view, opts);
+    let half = depth / 2.0;
+    let tol = 0.01 * silhouette.area().sqrt();
+    let n = structure.instances.len();
+    let radius: Vec<f64> = clipart
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            if structure.parts.get(i).is_some_and(|s| s.copies > 0) {
+                max_inscribed_radius(&p.region)
+            } else {
+                0.0
+            }
+        })
+        .collect();
+
+    // 2. Own thickness, centred.
+    let mut z = vec![0.0; n];
+    let mut d: Vec<f64> = structure
+        .instances
+        .iter()
+        .map(|inst| (2.0 * radius[inst.part]).min(depth).max(1e-6 * depth.max(1e-9)))
+        .collect();
+    let mut rule = vec![DepthRule::Shape; n];
+
+    // 3. Copies.
+    for p in &structure.parts {
+        let k = p.copies;
+        if k < 2 {
+            continue;
+        }
+        for (c, i) in p.instances().enumerate() {
+            d[i] = d[i].min(depth / (2.0 * k as f64));
+            let span = depth - d[i];
+            z[i] = half - d[i] / 2.0 - c as f64 * span / (k - 1) as f64;
+            rule[i] = DepthRule::Copy;
+        }
+    }
+
+    // 4. Support: single-copy parts touching a copied part along their side.
+    for (pi, p) in structure.parts.iter().enumerate() {
+        if p.copies != 1 {
+            continue;
+        }
+        let region = &clipart.parts[pi].region;
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for (qi, q) in structure.parts.iter().enumerate() {
+            if q.copies < 2 || qi == pi {
+                continue;
+            }
+            let other = &clipart.parts[qi].region;
+            if supports(region, other, tol) {
+                for i in q.instances() {
+                    lo = lo.min(z[i] - d[i] / 2.0);
+                    hi = hi.max(z[i] + d[i] / 2.0);
+                }
+            }
+        }
+        if lo < hi {
+            let i = p.first_instance;
+            z[i] = 0.5 * (lo + hi);
+            d[i] = hi - lo;
+            rule[i] = DepthRule::Support;
+        }
+    }
+
+    // 5. Locks, then groups.
+    for (i, inst) in structure.instances.iter().enumerate() {
+        if let Some(t) = inst.thickness {
+            d[i] = t;
+            rule[i] = DepthRule::Locked;
+        }
+        if let Some(v) = inst.depth {
+            z[i] = v;
+            rule[i] = DepthRule::Locked;
+        }
+    }
+    for g in &structure.same_thickness {
+        if let Some(t) = g
+            .members
+            .iter()
+            .find_map(|&m| structure.instances[m].thickness)
+            .or_else(|| g.members.iter().map(|&m| d[m]).reduce(f64::min))
+        {
+            for &m in &g.members {
+                d[m] = t;
+            }
+        }
+    }
+    let fixed = |r: DepthRule| r != DepthRule::Shape;
+    for g in &structure.same_depth {
+        if g.members.is_empty() {
+            continue;
+        }
+        let anchor = g
+            .members
+            .iter()
+            .find(|&&m| structure.instances[m].depth.is_some())
+            .or_else(|| g.members.iter().find(|&&m| rule[m] == DepthRule::Copy))
+            .or_else(|| g.members.iter().find(|&&m| fixed(rule[m])));
+        let target = match anchor {
+            Some(&a) => z[a],
+            None => g.members.iter().map(|&m| z[m]).sum::<f64>() / g.members.len() as f64,
+        };
+        for &m in &g.members {
+            z[m] = target;
+            if anchor.is_some() && rule[m] == DepthRule::Shape {
+                rule[m] = DepthRule::Group;
+            }
+        }
+    }
+    // Fixed slabs that stick out of the object get thinner (never below a tenth of
+    // their own thickness, and locks stay).
+    for i in 0..n {
+        if fixed(rule[i]) && structure.instances[i].thickness.is_none() {
+            let room = 2.0 * (half - z[i].abs());
+            if room < d[i] {
+                d[i] = room.max(0.1 * d[i]);
+            }
+        }
+    }
+
+    // 6. Paint order, in topological order of the order pairs.
+    let gap = opts.gap * depth;
+    for (front, back) in topological_pairs(structure) {
+        if fixed(rule[front]) {
+            continue;
+        }
+        let need = z[back] + d[back] / 2.0 + gap;
+        let have = z[front] + d[front] / 2.0;
+        if have < need {
+            z[front] += need - have;
+        }
+    }
+
+    (0..n)
+        .map(|i| InstanceDepth {
+            id: structure.instances[i].id.clone(),
+            z: z[i],
+            d: d[i],
+            rule: rule[i],
+        })
+        .collect()
+}
+
+/// The order pairs `(front, back)` sorted so that a pair comes after every pair that
+/// moves its back instance (Kahn's algorithm on the back → front edges).
+fn topological_pairs(structure: &Structure) -> Vec<(usize, usize)> {
+    let n = structure.instances.len();
+    let mut indegree = vec![0usize; n];
+    let mut out: Vec<Vec<usize>> = vec![Vec::new(); n];
+    for p in &structure.order {
+        out[p.back].push(p.front);
+        indegree[p.front] += 1;
+    }
+    let mut queue: Vec<usize> = (0..n).filter(|&i| indegree[i] == 0).collect();
+    let mut order = Vec::with_capacity(n);
+    let mut head = 0;
+    while head < queue.len() {
+        let b = queue[head];
+        head += 1;
+        order.push(b);
+        for &f in &out[b] {
+            indegree[f] -= 1;
+            if indegree[f] == 0 {
+                queue.push(f);
+            }
+        }
+    }
+    let rank: HashMap<usize, usize> = order.iter().enumerate().map(|(r, &i)| (i, r)).collect();
+    let mut pairs: Vec<(usize, usize)> = structure.order.iter().map(|p| (p.front, p.back)).collect();
+    pairs.sort_by_key(|&(f, b)| (rank.get(&f).copied().unwrap_or(n), rank.get(&b).copied().unwrap_or(n)));
+    pairs
+}
+
+/// Whether `other` touches or overlaps `region` (within `tol`) along `region`'s side: its
+/// extent along `region`'s long axis lies within `region`'s.
+fn supports(region: &Region, other: &Region, tol: f64) -> bool {
+    let (a, b) = (region.bbox(), other.bbox());
+    if a.x0 > b.x1 + tol || b.x0 > a.x1 + tol || a.y0 > b.y1 + tol || b.y0 > a.y1 + tol {
+        return false;
+    }
+    let along_x = a.width() >= a.height();
+    let within = if along_x {
+        b.x0 >= a.x0 - tol && b.x1 <= a.x1 + tol
+    } else {
+        b.y0 >= a.y0 - tol && b.y1 <= a.y1 + tol
+    };
+    within && region_distance(region, other) <= tol
+}
+
+/// Distance between two regions (0 when they overlap).
+fn region_distance(a: &Region, b: &Region) -> f64 {
+    let pts = |r: &Region| -> Vec<Point> { r.rings().flat_map(|g| g.points().iter().copied()).collect() };
+    let (pa, pb) = (pts(a), pts(b));
+    if pa.iter().any(|&p| b.contains(p)) || pb.iter().any(|&p| a.contains(p)) {
+        return 0.0;
+    }
+    let da = pa.iter().map(|&p| b.distance_to_outline(p)).fold(f64::INFINITY, f64::min);
+    let db = pb.iter().map(|&p| a.distance_to_outline(p)).fold(f64::INFINITY, f64::min);
+    da.min(db)
+}
+
+/// The radius of the largest disc inside a region: a raster distance transform (at least
+/// 16 cells across the short side of the bounding box, at most 128 along the long side),
+/// refined by a pattern search on the exact distance to the outline.
+pub fn max_inscribed_radius(region: &Region) -> f64 {
+    let b = region.bbox();
+    let (w, h) = (b.width(), b.height());
+    if !(w > 0.0 && h > 0.0) {
+        return 0.0;
+    }
+    let cell = (w.max(h) / 128.0).max(w.min(h) / 16.0).min(w.max(h) / 16.0);
+    let nx = ((w / cell).ceil() as usize).max(1) + 2;
+    let ny = ((h / cell).ceil() as usize).max(1) + 2;
+    let origin = Point::new(b.x0 - cell, b.y0 - cell);
+    let centre = |i: usize, j: usize| Point::new(origin.x + (i as f64 + 0.5) * cell, origin.y + (j as f64 + 0.5) * cell);
+    // Squared distance (in cells) to the nearest outside cell.
+    const INF: f64 = 1e20;
+    let mut f = vec![0.0; nx * ny];
+    for j in 0..ny {
+        let yc = centre(0, j).y;
+        let mut xs: Vec<f64> = Vec::new();
+        for ring in region.rings() {
+            for (p, q) in ring.edges() {
+                if (p.y > yc) != (q.y > yc) {
+                    xs.push(p.x + (yc - p.y) / (q.y - p.y) * (q.x - p.x));
+                }
+            }
+        }
+        xs.sort_by(f64::total_cmp);
+        for i in 0..nx {
+            let xc = centre(i, 0).x;
+            if xs.partition_point(|&x| x < xc) % 2 == 1 {
+                f[j * nx + i] = INF;
+            }
+        }
+    }
+    // Felzenszwalb–Huttenlocher exact squared EDT, columns then rows.
+    let mut col = vec![0.0; ny];
+    for i in 0..nx {
+        for j in 0..ny {
+            col[j] = f[j * nx + i];
+        }
+        let out = edt_1d(&col);
+        for j in 0..ny {
+            f[j * nx + i] = out[j];
+        }
+    }
+    for j in 0..ny {
+        let out = edt_1d(&f[j * nx..(j + 1) * nx]);
+        f[j * nx..(j + 1) * nx].copy_from_slice(&out);
+    }
+    let (best, _) = f
+        .iter()
+        .enumerate()
+        .fold((0, -1.0), |acc, (k, &v)| if v > acc.1 { (k, v) } else { acc });
+    let (bi, bj) = (best % nx, best / nx);
+    // Pattern search on the exact distance from the best cell's centre.
+    let score = |p: Point| {
+        if region.contains(p) {
+            region.distance_to_outline(p)
+        } else {
+            0.0
+        }
+    };
+    let mut p = centre(bi, bj);
+    let mut r = score(p);
+    let mut step = cell / 2.0;
+    while step > cell / 64.0 {
+        let mut moved = false;
+        for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0), (1.0, 1.0), (-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0)] {
+            let q = Point::new(p.x + dx * step, p.y + dy * step);
+            let s = score(q);
+            if s > r {
+                (p, r, moved) = (q, s, true);
+            }
+        }
+        if !moved {
+            step /= 2.0;
+        }
+    }
+    r
+}
+
+/// 1D squared distance transform of a sampled function (Felzenszwalb and Huttenlocher
+/// 2012).
+fn edt_1d(f: &[f64]) -> Vec<f64> {
+    let n = f.len();
+    let mut d = vec![0.0; n];
+    let mut v = vec![0usize; n];
+    let mut zb = vec![0.0; n + 1];
+    let mut k = 0;
+    zb[0] = f64::NEG_INFINITY;
+    zb[1] = f64::INFINITY;
+    for q in 1..n {
+        loop {
+            let p = v[k];
+            let s = ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64));
+            if s <= zb[k] && k > 0 {
+                k -= 1;
+                continue;
+            }
+            if s <= zb[k] {
+                // k == 0: replace the only parabola.
+                v[0] = q;
+                zb[0] = f64::NEG_INFINITY;
+                zb[1] = f64::INFINITY;
+                break;
+            }
+            k += 1;
+            v[k] = q;
+            zb[k] = s;
+            zb[k + 1] = f64::INFINITY;
+            break;
+        }
+    }
+    k = 0;
+    for (q, dq) in d.iter_mut().enumerate() {
+        while zb[k + 1] < q as f64 {
+            k += 1;
+        }
+        let p = v[k];
+        *dq = (q as f64 - p as f64).powi(2) + f[p];
+    }
+    d
+}
+
+/// The builtin guide's samples: every instance's slab surface (front cap, back cap and
+/// walls) at one density, `opts.samples` in all.
+pub fn samples(
+    clipart: &Clipart,
+    structure: &Structure,
+    opts: &BuiltinOptions,
+    seed: u64,
+) -> Result<Vec<GuideSample>, Error> {
+    if opts.samples == 0 {
+        return Err(Error::InvalidOption {
+            name: "samples",
+            reason: "the builtin guide needs at least one sample".into(),
+        });
+    }
+    if !(opts.depth_ratio > 0.0 && opts.depth_ratio_top > 0.0 && opts.gap >= 0.0) {
+        return Err(Error::InvalidOption {
+            name: "depth_ratio",
+            reason: "depth ratios must be > 0 and the gap ≥ 0".into(),
+        });
+    }
+    let slabs = layout(clipart, structure, opts);
+    let area: Vec<f64> = structure
+        .instances
+        .iter()
+        .zip(&slabs)
+        .map(|(inst, s)| {
+            let r = &clipart.parts[inst.part].region;
+            2.0 * r.area() + r.perimeter() * s.d
+        })
+        .collect();
+    let total: f64 = area.iter().sum();
+    let mut rng = Rng::new(seed);
+    let mut out = Vec::with_capacity(opts.samples);
+    for ((inst, s), a) in structure.instances.iter().zip(&slabs).zip(&area) {
+        if structure.parts[inst.part].role != Role::Geometry || total <= 0.0 {
+            continue;
+        }
+        let count = ((opts.samples as f64) * a / total).round() as usize;
+        let region = &clipart.parts[inst.part].region;
+        slab_samples(region, s.z, s.d, count.max(1), &mut rng, &mut out);
+    }
+    Ok(out)
+}
+
+/// About `count` samples on the surface of `region × [z − d/2, z + d/2]`.
+fn slab_samples(region: &Region, z: f64, d: f64, count: usize, rng: &mut Rng, out: &mut Vec<GuideSample>) {
+    let cap_area = region.area();
+    let wall_area = region.perimeter() * d;
+    let total = 2.0 * cap_area + wall_area;
+    if total <= 0.0 {
+        return;
+    }
+    let caps = ((count as f64) * 2.0 * cap_area / total).round() as usize;
+    let walls = count.saturating_sub(caps);
+    let b: Rect = region.bbox();
+    let mut placed = 0;
+    let mut tries = 0;
+    while placed < caps && tries < 200 * caps.max(1) {
+        tries += 1;
+        let p = Point::new(b.x0 + rng.unit() * b.width(), b.y0 + rng.unit() * b.height());
+        if !region.contains(p) {
+            continue;
+        }
+        let front = placed % 2 == 0;
+        let w = if front { z + d / 2.0 } else { z - d / 2.0 };
+        out.push(GuideSample {
+            p: Frame::svg_to_view(p, w),
+            n: Some(V3::new(0.0, 0.0, if front { 1.0 } else { -1.0 })),
+        });
+        placed += 1;
+    }
+    // Walls: uniform in arc length along every ring, uniform in depth.
+    let edges: Vec<(P3, P3)> = region
+        .rings()
+        .flat_map(|r| r.edges())
+        .map(|(a, b)| (Frame::svg_to_view(a, 0.0), Frame::svg_to_view(b, 0.0)))
+        .collect();
+    let mut cumulative = Vec::with_capacity(edges.len());
+    let mut length = 0.0;
+    for (a, b) in &edges {
+        length += (b - a).norm();
+        cumulative.push(length);
+    }
+    if length <= 0.0 {
+        return;
+    }
+    for _ in 0..walls {
+        let x = rng.unit() * length;
+        let k = cumulative.partition_point(|&c| c <= x).min(edges.len() - 1);
+        let (a, b) = edges[k];
+        let e = b - a;
+        let len = e.norm();
+        if len == 0.0 {
+            continue;
+        }
+        let t = rng.unit();
+        let mut p = a + e * t;
+        p.z = z - d / 2.0 + rng.unit() * d;
+        // Outer rings run counter-clockwise in (u, v), holes clockwise: (e_v, −e_u) is
+        // outward from the solid for both.
+        let n = V3::new(e.y, -e.x, 0.0) / len;
+        out.push(GuideSample { p, n: Some(n) });
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clipflip_geom::Ring;
+
+    #[test]
+    fn inscribed_radius_of_simple_shapes() {
+        let rect = Region::rect(Rect::new(0.0, 0.0, 40.0, 6.0));
+        assert!((max_inscribed_radius(&rect) - 3.0).abs() < 0.05);
+        let pts: Vec<Point> = (0..64)
+            .map(|k| {
+                let a = std::f64::consts::TAU * k as f64 / 64.0;
+                Point::new(10.0 + 5.0 * a.cos(), 10.0 + 5.0 * a.sin())
+            })
+            .collect();
+        let disc = Region::new(Ring::new(pts).unwrap(), vec![]);
+        assert!((max_inscribed_radius(&disc) - 5.0).abs() < 0.1);
+    }
+
+    #[test]
+    fn edt_matches_brute_force() {
+        let f = [1e20, 0.0, 1e20, 1e20, 1e20, 0.0, 1e20];
+        let d = edt_1d(&f);
+        assert_eq!(d, vec![1.0, 0.0, 1.0, 4.0, 1.0, 0.0, 1.0]);
+    }
+}
