@@ -128,6 +128,10 @@ pub struct GuideOptions {
     pub max_samples: usize,
     /// Drop samples outside the silhouette. Default true.
     pub mask: bool,
+    /// Samples this close to the silhouette's outline are kept, as a fraction of the
+    /// silhouette's bounding-box diagonal: the side walls of a perfect guide project
+    /// exactly onto the outline and must not fall either way by rounding. Default 1e-3.
+    pub mask_tolerance: f64,
 }
 
 impl Default for GuideOptions {
@@ -138,6 +142,7 @@ impl Default for GuideOptions {
             min_samples: 2000,
             max_samples: 100_000,
             mask: true,
+            mask_tolerance: 1e-3,
         }
     }
 }
@@ -148,6 +153,12 @@ impl GuideOptions {
             return Err(Error::InvalidOption {
                 name: "density",
                 reason: format!("must be a finite number > 0, got {}", self.density),
+            });
+        }
+        if !(self.mask_tolerance.is_finite() && self.mask_tolerance >= 0.0) {
+            return Err(Error::InvalidOption {
+                name: "mask_tolerance",
+                reason: format!("must be a finite number ≥ 0, got {}", self.mask_tolerance),
             });
         }
         if self.min_samples == 0 || self.min_samples > self.max_samples {
@@ -197,25 +208,28 @@ pub fn guide(
             shape_samples(Shape::Points(cloud), &frame, *gf, &silhouette, opts)
         }
     };
-    mask(samples, &silhouette, opts.mask)
+    mask(samples, &silhouette, opts.mask.then_some(opts.mask_tolerance))
 }
 
-/// Drops the samples outside the silhouette (when `on`); an error when none is left.
+/// Drops the samples outside the silhouette, keeping those within the relative
+/// tolerance of its outline (see [`GuideOptions::mask_tolerance`]); `None` keeps all.
+/// An error when no sample is left.
 pub fn mask(
     samples: Vec<GuideSample>,
     silhouette: &Silhouette,
-    on: bool,
+    tolerance: Option<f64>,
 ) -> Result<Guide, Error> {
-    if !on {
+    let Some(rel) = tolerance else {
         return Ok(Guide {
             samples,
             dropped: 0,
         });
-    }
+    };
+    let tol = silhouette.tolerance(rel);
     let total = samples.len();
     let kept: Vec<GuideSample> = samples
         .into_iter()
-        .filter(|s| silhouette.contains(Frame::view_to_svg(&s.p)))
+        .filter(|s| silhouette.contains_within(Frame::view_to_svg(&s.p), tol))
         .collect();
     let dropped = total - kept.len();
     if kept.is_empty() && total > 0 {

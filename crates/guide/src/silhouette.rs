@@ -129,6 +129,37 @@ impl PartIndex {
         })
     }
 
+    /// Whether `p` lies in a region or within `tol` of one (`tol` at most one cell).
+    pub fn contains_within(&self, p: Point, tol: f64) -> bool {
+        if self.contains(p) {
+            return true;
+        }
+        let b = self.bbox;
+        if tol <= 0.0 || p.x < b.x0 - tol || p.x > b.x1 + tol || p.y < b.y0 - tol || p.y > b.y1 + tol {
+            return false;
+        }
+        let fi = ((p.x - b.x0) / self.cell).floor() as i64;
+        let fj = ((p.y - b.y0) / self.cell).floor() as i64;
+        for j in fj - 1..=fj + 1 {
+            for i in fi - 1..=fi + 1 {
+                if i < 0 || j < 0 || i >= self.nx as i64 || j >= self.ny as i64 {
+                    continue;
+                }
+                for &(r, whole) in &self.cells[j as usize * self.nx + i as usize] {
+                    if !whole && self.regions[r as usize].distance_to_outline(p) <= tol {
+                        return true;
+                    }
+                }
+            }
+        }
+        false
+    }
+
+    /// The size of a grid cell.
+    pub fn cell_size(&self) -> f64 {
+        self.cell
+    }
+
     /// The regions that contain `p`, in index order.
     pub fn containing(&self, p: Point) -> impl Iterator<Item = usize> + '_ {
         self.cell_of(p)
@@ -223,6 +254,19 @@ impl Silhouette {
     /// Whether `p` (SVG user space) lies in the silhouette.
     pub fn contains(&self, p: Point) -> bool {
         self.index.contains(p)
+    }
+
+    /// Whether `p` lies in the silhouette or within `tol` of its outline (`tol` is
+    /// clamped to one grid cell, 1/128 of the silhouette's size).
+    pub fn contains_within(&self, p: Point, tol: f64) -> bool {
+        self.index.contains_within(p, tol.min(self.index.cell_size()))
+    }
+
+    /// The mask tolerance for a relative tolerance `rel`: `rel` times the diagonal of
+    /// the silhouette's bounding box.
+    pub fn tolerance(&self, rel: f64) -> f64 {
+        let b = self.bbox();
+        rel * b.width().hypot(b.height())
     }
 
     /// The clipart parts (indices into `Clipart::parts`) whose region contains `p`.
