@@ -1,0 +1,162 @@
+//! What [`solve`](crate::solve) can be asked to do, with documented defaults.
+
+use serde::{Deserialize, Serialize};
+
+use crate::Error;
+
+/// Which solver minimises the cost.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Solver {
+    /// The global optimum of the convex problem (the default); see [`crate::exact`].
+    #[default]
+    Exact,
+    /// The paper's method: oriented bounding box of each point set, then the constraints
+    /// resolved one by one; see [`crate::greedy`]. Kept for comparison.
+    Greedy,
+}
+
+impl Solver {
+    pub fn name(self) -> &'static str {
+        match self {
+            Solver::Exact => "exact",
+            Solver::Greedy => "greedy",
+        }
+    }
+}
+
+impl std::str::FromStr for Solver {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Solver, String> {
+        match s {
+            "exact" => Ok(Solver::Exact),
+            "greedy" => Ok(Solver::Greedy),
+            _ => Err(format!("unknown solver `{s}` (expected exact or greedy)")),
+        }
+    }
+}
+
+/// Which guide samples count for which part instance.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Attribution {
+    /// Each sample counts once, for the instance that explains it best, alternating with
+    /// the solve until no sample moves (the default); see [`crate::attribute`].
+    #[default]
+    Attributed,
+    /// The paper's point sets: every sample whose projection lies in the part's region
+    /// counts for the part (a sample may count for several parts).
+    Paper,
+}
+
+impl Attribution {
+    pub fn name(self) -> &'static str {
+        match self {
+            Attribution::Attributed => "attributed",
+            Attribution::Paper => "paper",
+        }
+    }
+}
+
+impl std::str::FromStr for Attribution {
+    type Err = String;
+    fn from_str(s: &str) -> Result<Attribution, String> {
+        match s {
+            "attributed" | "default" => Ok(Attribution::Attributed),
+            "paper" => Ok(Attribution::Paper),
+            _ => Err(format!(
+                "unknown attribution `{s}` (expected attributed or paper)"
+            )),
+        }
+    }
+}
+
+/// Options of [`solve`](crate::solve). Lengths are fractions of the drawing size `L`
+/// (the longer side of the bounding box of the geometry parts), so that the same options
+/// mean the same for any clipart size.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct SolveOptions {
+    /// Default [`Solver::Exact`].
+    pub solver: Solver,
+    /// Default [`Attribution::Attributed`].
+    pub attribution: Attribution,
+    /// Weight of the thickness term; `None` (the default) takes the structure's `omega`
+    /// (the annotation file's, else the paper's 100). See [`crate::cost`] for its units.
+    pub omega: Option<f64>,
+    /// ε of the order pairs "front face of a ≥ front face of b + ε", as a fraction of `L`.
+    /// Default `1e-3` (0.1 units on a 100-unit drawing): far above rounding, far below
+    /// anything a viewer can see, so the model seen from the input view paints like the
+    /// clipart.
+    pub order_margin: f64,
+    /// Least thickness `d_min` of an instance that is not locked, as a fraction of `L`.
+    /// Default `2e-3`.
+    pub min_thickness: f64,
+    /// How far a wall sample may lie from a part's outline and still count as that part's
+    /// wall, as a fraction of `L`. Default `1e-2` (one unit on a 100-unit drawing): above
+    /// curve-flattening differences between a guide mesh and the clipart, and above the
+    /// in-plane jitter of a learned reconstruction's walls.
+    pub wall_tolerance: f64,
+    /// A sample is a wall sample when its unit normal's component along the view axis is
+    /// at most this (the normal is within asin(0.5) = 30° of the clipart plane). Default 0.5.
+    pub wall_normal: f64,
+    /// Most attribution / solve rounds of [`Attribution::Attributed`]; the alternation
+    /// stops earlier when no sample changes instance. Default 20.
+    pub max_rounds: usize,
+    /// Seed of the k-means++ of copies. Default 0x5eed.
+    pub seed: u64,
+}
+
+impl Default for SolveOptions {
+    fn default() -> SolveOptions {
+        SolveOptions {
+            solver: Solver::Exact,
+            attribution: Attribution::Attributed,
+            omega: None,
+            order_margin: 1e-3,
+            min_thickness: 2e-3,
+            wall_tolerance: 1e-2,
+            wall_normal: 0.5,
+            max_rounds: 20,
+            seed: 0x5eed,
+        }
+    }
+}
+
+impl SolveOptions {
+    pub(crate) fn check(&self) -> Result<(), Error> {
+        let positive = |key: &'static str, v: f64| {
+            if v.is_finite() && v > 0.0 {
+                Ok(())
+            } else {
+                Err(Error::Option {
+                    key,
+                    message: format!("must be a finite number > 0, got {v}"),
+                })
+            }
+        };
+        positive("order_margin", self.order_margin)?;
+        positive("min_thickness", self.min_thickness)?;
+        positive("wall_tolerance", self.wall_tolerance)?;
+        if let Some(w) = self.omega {
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(Error::Option {
+                    key: "omega",
+                    message: format!("must be a finite number ≥ 0, got {w}"),
+                });
+            }
+        }
+        if !(0.0..=1.0).contains(&self.wall_normal) {
+            return Err(Error::Option {
+                key: "wall_normal",
+                message: format!("must lie in [0, 1], got {}", self.wall_normal),
+            });
+        }
+        if self.max_rounds == 0 {
+            return Err(Error::Option {
+                key: "max_rounds",
+                message: "must be at least 1".into(),
+            });
+        }
+        Ok(())
+    }
+}
