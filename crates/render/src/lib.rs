@@ -1,1 +1,165 @@
-//! (to be written)
+//! Stage 6 of ClipFlip: the visual scaffold, the model rendered in the clipart's style.
+//!
+//! - [`Camera`]: orthographic cameras of DESIGN.md §6 (the canonical views, `upper45`,
+//!   any azimuth/elevation) and the clipart's own camera ([`Camera::input`]), which is
+//!   framed exactly like the clipart so the scaffold overlays it 1:1.
+//! - [`Style`]: what the scaffold takes from the clipart: the outline stroke and the
+//!   shading parts, laid back onto the caps they sit on.
+//! - [`render`]: the [`Scaffold`], as SVG with exact visibility (every face clipped by the
+//!   half-planes where other faces are in front, see the `visibility` module) and as PNG
+//!   from an independent supersampled z-buffer. Both draw caps facing the input viewer in
+//!   the part's fill exactly and faces turned away in the model's darker flat tones.
+//! - [`steps`]: the instances back to front, one drawing step each, and [`render_step`]
+//!   for a step view.
+
+mod camera;
+mod error;
+mod raster;
+mod scene;
+mod style;
+mod svg;
+mod visibility;
+
+pub use camera::Camera;
+pub use error::Error;
+pub use scene::Viewport;
+pub use style::{Decal, RenderOptions, Style, HIGHLIGHT};
+pub use tiny_skia::Pixmap;
+
+use clipflip_model::Model;
+use scene::Scene;
+
+/// One view of the model, as vector and raster.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scaffold {
+    /// The camera's name (`front`, `upper45`, …).
+    pub view: String,
+    pub svg: String,
+    pub png: Vec<u8>,
+}
+
+/// The viewport a render of `model` from `camera` uses (see [`RenderOptions::margin`]).
+pub fn viewport(model: &Model, camera: &Camera, options: &RenderOptions) -> Viewport {
+    Scene::viewport(model, camera, options)
+}
+
+/// The scaffold of one view: SVG and PNG (`options.size` pixels on the longer side).
+pub fn render(
+    model: &Model,
+    style: &Style,
+    camera: &Camera,
+    options: &RenderOptions,
+) -> Result<Scaffold, Error> {
+    let scene = scene_for(model, style, camera, options);
+    let order = order(model, camera);
+    let svg = svg::write_svg(model, style, &scene, options, &title(camera), &order);
+    let png = encode(&pixmap_of(style, &scene, options))?;
+    Ok(Scaffold {
+        view: camera.name.clone(),
+        svg,
+        png,
+    })
+}
+
+/// The SVG scaffold alone.
+pub fn render_svg(
+    model: &Model,
+    style: &Style,
+    camera: &Camera,
+    options: &RenderOptions,
+) -> String {
+    let scene = scene_for(model, style, camera, options);
+    svg::write_svg(
+        model,
+        style,
+        &scene,
+        options,
+        &title(camera),
+        &order(model, camera),
+    )
+}
+
+/// The raster scaffold alone, as a premultiplied pixmap.
+pub fn render_pixmap(
+    model: &Model,
+    style: &Style,
+    camera: &Camera,
+    options: &RenderOptions,
+) -> Pixmap {
+    let scene = scene_for(model, style, camera, options);
+    pixmap_of(style, &scene, options)
+}
+
+/// The raster scaffold alone, as PNG bytes.
+pub fn render_png(
+    model: &Model,
+    style: &Style,
+    camera: &Camera,
+    options: &RenderOptions,
+) -> Result<Vec<u8>, Error> {
+    encode(&render_pixmap(model, style, camera, options))
+}
+
+/// The drawing steps from `camera`: model instance indices back to front (farthest mean
+/// depth first, ties in paint order), one instance per step.
+pub fn steps(model: &Model, camera: &Camera) -> Vec<Vec<usize>> {
+    order(model, camera).into_iter().map(|i| vec![i]).collect()
+}
+
+/// The SVG of step `k` of [`steps`]: the whole scaffold with the step's instances tinted
+/// and outlined in red ([`HIGHLIGHT`]). `None` when there is no step `k`.
+pub fn render_step(
+    model: &Model,
+    style: &Style,
+    camera: &Camera,
+    options: &RenderOptions,
+    k: usize,
+) -> Option<String> {
+    let step = steps(model, camera).into_iter().nth(k)?;
+    let options = RenderOptions {
+        highlight: step,
+        ..options.clone()
+    };
+    Some(render_svg(model, style, camera, &options))
+}
+
+fn title(camera: &Camera) -> String {
+    format!("ClipFlip scaffold, {} view", camera.name)
+}
+
+fn scene_for(model: &Model, style: &Style, camera: &Camera, options: &RenderOptions) -> Scene {
+    let vp = Scene::viewport(model, camera, options);
+    Scene::new(model, style, camera, vp, options)
+}
+
+fn pixmap_of(style: &Style, scene: &Scene, options: &RenderOptions) -> Pixmap {
+    let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
+    raster::render_pixmap(style, scene, options, pw, ph)
+}
+
+fn encode(p: &Pixmap) -> Result<Vec<u8>, Error> {
+    p.encode_png().map_err(|e| Error::Png(e.to_string()))
+}
+
+fn order(model: &Model, camera: &Camera) -> Vec<usize> {
+    let depth: Vec<f64> = model
+        .instances
+        .iter()
+        .map(|m| {
+            let n = m.mesh.positions.len().max(1) as f64;
+            m.mesh
+                .positions
+                .iter()
+                .map(|p| camera.project(p).2)
+                .sum::<f64>()
+                / n
+        })
+        .collect();
+    let mut idx: Vec<usize> = (0..model.instances.len()).collect();
+    idx.sort_by(|&a, &b| {
+        depth[a]
+            .total_cmp(&depth[b])
+            .then(model.instances[a].part.cmp(&model.instances[b].part))
+    });
+    idx
+}

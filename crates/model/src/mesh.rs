@@ -1,0 +1,105 @@
+use clipflip_clipart::PartId;
+use clipflip_geom::{Region, Rgba, P3};
+use serde::{Deserialize, Serialize};
+
+use crate::Tone;
+
+/// What a triangle is part of.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum FaceKind {
+    /// The cap facing the input viewer, at `w = z + d/2`.
+    Front,
+    /// The cap facing away, at `w = z − d/2`.
+    Back,
+    /// A side wall (one planar quad per boundary edge of the cap, two triangles).
+    Wall,
+}
+
+/// The tag of one triangle.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub struct FaceTag {
+    pub kind: FaceKind,
+    /// For walls, the index of the wall quad in [`Mesh::walls`]; 0 for caps.
+    pub wall: u32,
+    pub tone: Tone,
+}
+
+/// An indexed triangle mesh in the world frame.
+///
+/// Closed and consistently oriented: every edge is used by exactly two triangles, once in
+/// each direction, and triangles run counter-clockwise seen from outside.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Mesh {
+    pub positions: Vec<P3>,
+    pub triangles: Vec<[u32; 3]>,
+    /// One tag per triangle.
+    pub tags: Vec<FaceTag>,
+    /// The wall quads, each as `[a_back, b_back, b_front, a_front]` vertex indices, counter-
+    /// clockwise from outside.
+    pub walls: Vec<[u32; 4]>,
+}
+
+impl Mesh {
+    /// The edges used by other than exactly one triangle in each direction (empty for a
+    /// closed, consistently oriented mesh).
+    pub fn open_edges(&self) -> Vec<(u32, u32)> {
+        let mut count: std::collections::HashMap<(u32, u32), i32> = Default::default();
+        for t in &self.triangles {
+            for k in 0..3 {
+                let (a, b) = (t[k], t[(k + 1) % 3]);
+                *count.entry((a, b)).or_default() += 1;
+            }
+        }
+        let mut bad: Vec<(u32, u32)> = count
+            .iter()
+            .filter(|(&(a, b), &n)| n != 1 || count.get(&(b, a)) != Some(&1))
+            .map(|(&e, _)| e)
+            .collect();
+        bad.sort_unstable();
+        bad
+    }
+
+    /// Signed volume (positive for outward-facing triangles).
+    pub fn volume(&self) -> f64 {
+        self.triangles
+            .iter()
+            .map(|t| {
+                let [a, b, c] = t.map(|i| self.positions[i as usize].coords);
+                a.dot(&b.cross(&c)) / 6.0
+            })
+            .sum()
+    }
+
+    /// Bounding box `(min, max)` of the positions; `None` when empty.
+    pub fn bounds(&self) -> Option<(P3, P3)> {
+        let mut it = self.positions.iter();
+        let first = *it.next()?;
+        Some(it.fold((first, first), |(lo, hi), p| {
+            (
+                P3::new(lo.x.min(p.x), lo.y.min(p.y), lo.z.min(p.z)),
+                P3::new(hi.x.max(p.x), hi.y.max(p.y), hi.z.max(p.z)),
+            )
+        }))
+    }
+}
+
+/// One part instance as a solid.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct InstanceMesh {
+    /// The instance id (`part` or `part@k`).
+    pub id: String,
+    /// Index into [`clipflip_structure::Structure::instances`].
+    pub instance: usize,
+    /// Index into the clipart's parts.
+    pub part: usize,
+    pub part_id: PartId,
+    /// The part's fill (white for a line-art part that has none).
+    pub fill: Rgba,
+    /// The part's region in SVG user space (the caps' outline).
+    pub region: Region,
+    /// `w` of the front cap (towards the input viewer) and of the back cap.
+    pub front: f64,
+    pub back: f64,
+    pub mesh: Mesh,
+}

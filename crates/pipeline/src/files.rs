@@ -1,0 +1,101 @@
+//! File I/O for the front ends (the CLI and the server): reading inputs with the file
+//! named in every error, and atomic writes (temp file + rename) that never leave a
+//! half-written output and never touch an input. The pipeline itself never does I/O.
+
+use std::fs;
+use std::io::{self, Write};
+use std::path::{Path, PathBuf};
+
+fn named(path: &Path, what: &str, e: io::Error) -> io::Error {
+    io::Error::new(e.kind(), format!("cannot {what} {}: {e}", path.display()))
+}
+
+/// Reads a whole file; the error names it.
+pub fn read(path: &Path) -> io::Result<Vec<u8>> {
+    fs::read(path).map_err(|e| named(path, "read", e))
+}
+
+/// Reads a UTF-8 text file; the error names it.
+pub fn read_text(path: &Path) -> io::Result<String> {
+    let bytes = read(path)?;
+    String::from_utf8(bytes).map_err(|e| {
+        io::Error::new(
+            io::ErrorKind::InvalidData,
+            format!("{} is not UTF-8 text ({e})", path.display()),
+        )
+    })
+}
+
+/// Whether two paths name the same existing file.
+pub fn same_file(a: &Path, b: &Path) -> bool {
+    match (fs::canonicalize(a), fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
+    }
+}
+
+/// Writes `bytes` to `path` atomically: into a temp file beside it, synced, then renamed
+/// over it. Refuses to write over any of `inputs`.
+pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> io::Result<()> {
+    for input in inputs {
+        if same_file(path, input) {
+            return Err(io::Error::new(
+                io::ErrorKind::AlreadyExists,
+                format!("refusing to overwrite the input file {}", input.display()),
+            ));
+        }
+    }
+    let dir = match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let name = path.file_name().ok_or_else(|| {
+        io::Error::new(
+            io::ErrorKind::InvalidInput,
+            format!("{} is not a file path", path.display()),
+        )
+    })?;
+    let tmp = dir.join(format!(
+        ".{}.tmp{}",
+        name.to_string_lossy(),
+        std::process::id()
+    ));
+    let result = (|| -> io::Result<()> {
+        let mut f = fs::File::create(&tmp)?;
+        f.write_all(bytes)?;
+        f.sync_all()?;
+        fs::rename(&tmp, path)
+    })();
+    if let Err(e) = result {
+        let _ = fs::remove_file(&tmp);
+        return Err(named(path, "write", e));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn writes_atomically_and_never_over_an_input() {
+        let dir = std::env::temp_dir().join(format!("clipflip-files-{}", std::process::id()));
+        fs::create_dir_all(&dir).unwrap();
+        let input = dir.join("in.svg");
+        fs::write(&input, b"<svg/>").unwrap();
+        let err = write_atomic(&input, b"x", &[&input]).unwrap_err();
+        assert!(err.to_string().contains("in.svg"), "{err}");
+        assert_eq!(fs::read(&input).unwrap(), b"<svg/>");
+        let out = dir.join("out.txt");
+        write_atomic(&out, b"hello", &[&input]).unwrap();
+        assert_eq!(fs::read(&out).unwrap(), b"hello");
+        let names: Vec<_> = fs::read_dir(&dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        assert_eq!(names.len(), 2, "no temp file left: {names:?}");
+        let e = read(&dir.join("missing.svg")).unwrap_err();
+        assert!(e.to_string().contains("missing.svg"));
+        fs::remove_dir_all(&dir).unwrap();
+    }
+}

@@ -1,0 +1,429 @@
+//! A model seen from one camera: its front-facing planar faces, triangles and candidate
+//! outline edges in image coordinates, shared by the vector and the raster renderer.
+
+use std::collections::HashMap;
+
+use clipflip_geom::{Frame, Point, Rect, Rgba, P3, V3};
+use clipflip_model::{FaceKind, Model, Tone};
+
+use crate::style::{RenderOptions, Style};
+use crate::Camera;
+
+/// A closed polygon in image coordinates.
+pub(crate) type Contour = Vec<[f64; 2]>;
+
+/// Where the image lies: a rectangle of image coordinates (x right, y down, SVG user
+/// units) shown in a viewport of `width × height` (CSS pixels for SVG).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Viewport {
+    pub view_box: Rect,
+    pub width: f64,
+    pub height: f64,
+}
+
+impl Viewport {
+    /// The affine map image coordinates → pixels of an image `pw × ph`, fitting the
+    /// view box centred with one scale (SVG's `xMidYMid meet`): `(scale, dx, dy)`.
+    pub fn to_pixels(&self, pw: u32, ph: u32) -> (f64, f64, f64) {
+        let vb = self.view_box;
+        let s = (f64::from(pw) / vb.width()).min(f64::from(ph) / vb.height());
+        let dx = 0.5 * (f64::from(pw) - vb.width() * s) - vb.x0 * s;
+        let dy = 0.5 * (f64::from(ph) - vb.height() * s) - vb.y0 * s;
+        (s, dx, dy)
+    }
+
+    /// The raster size for `size` pixels on the longer side.
+    pub fn pixel_size(&self, size: u32) -> (u32, u32) {
+        let k = f64::from(size) / self.width.max(self.height);
+        (
+            ((self.width * k).round() as u32).max(1),
+            ((self.height * k).round() as u32).max(1),
+        )
+    }
+}
+
+/// A surface: one cap or one wall of one instance; the unit of colour.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Surface {
+    /// Index into `Model::instances`.
+    pub instance: usize,
+    pub tone: Tone,
+    pub color: Rgba,
+    /// Tie-break between coplanar surfaces of different instances: the later-painted
+    /// part wins, as in the clipart.
+    pub prio: usize,
+}
+
+/// A front-facing planar face.
+#[derive(Clone, Debug)]
+pub(crate) struct Face {
+    pub surface: u32,
+    /// Outer ring(s) with positive shoelace area in image coordinates, holes negative.
+    pub contours: Vec<Contour>,
+    /// Depth `a x + b y + c` over the image.
+    pub plane: [f64; 3],
+    pub bbox: [f64; 4],
+}
+
+/// A front-facing triangle: image x, y and depth per corner.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Tri {
+    pub p: [[f64; 3]; 3],
+    pub surface: u32,
+}
+
+/// A silhouette or crease edge whose visible parts get outlined.
+#[derive(Clone, Copy, Debug)]
+pub(crate) struct Edge {
+    pub a: [f64; 3],
+    pub b: [f64; 3],
+    /// The two surfaces that meet along it.
+    pub adj: [u32; 2],
+    pub instance: usize,
+}
+
+/// A shading part laid onto its host's front cap.
+#[derive(Clone, Debug)]
+pub(crate) struct DecalFace {
+    /// The host's front cap surface.
+    pub host: u32,
+    pub instance: usize,
+    pub contours: Vec<Contour>,
+    pub color: Rgba,
+}
+
+pub(crate) struct Scene {
+    pub viewport: Viewport,
+    pub surfaces: Vec<Surface>,
+    pub faces: Vec<Face>,
+    pub tris: Vec<Tri>,
+    pub edges: Vec<Edge>,
+    pub decals: Vec<DecalFace>,
+    /// Depth tolerance (user units): faces closer than this are tied.
+    pub eps: f64,
+    /// Highlighted instances (model indices).
+    pub highlight: Vec<bool>,
+}
+
+/// The colour a highlighted face takes: half way to red.
+pub(crate) fn tint(c: Rgba) -> Rgba {
+    let mix = |a: u8, b: u8| ((u16::from(a) + u16::from(b)) / 2) as u8;
+    Rgba::new(mix(c.r, 230), mix(c.g, 30), mix(c.b, 30), c.a.max(200))
+}
+
+fn plane_of(cam: &Camera, normal: V3, p0: &P3) -> Option<[f64; 3]> {
+    let n = normal.normalize();
+    let (ns, nt, nd) = (n.dot(&cam.right), n.dot(&cam.up), n.dot(&cam.toward));
+    if !(nd > 1e-9) {
+        return None;
+    }
+    let (x0, y0, d0) = cam.project(p0);
+    // n_s (s − s0) + n_t (t − t0) + n_d (d − d0) = 0 with x = s, y = −t.
+    let a = -ns / nd;
+    let b = nt / nd;
+    Some([a, b, d0 - a * x0 - b * y0])
+}
+
+fn bbox(contours: &[Contour]) -> [f64; 4] {
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for c in contours {
+        for p in c {
+            b[0] = b[0].min(p[0]);
+            b[1] = b[1].min(p[1]);
+            b[2] = b[2].max(p[0]);
+            b[3] = b[3].max(p[1]);
+        }
+    }
+    b
+}
+
+pub(crate) fn signed_area(c: &[[f64; 2]]) -> f64 {
+    let n = c.len();
+    (0..n)
+        .map(|i| {
+            let (p, q) = (c[i], c[(i + 1) % n]);
+            p[0] * q[1] - q[0] * p[1]
+        })
+        .sum::<f64>()
+        * 0.5
+}
+
+/// Orients contours of one planar face: the first (outer) ring positive, flipping every
+/// ring together (the projection is affine, so it flips all rings alike).
+fn orient(mut contours: Vec<Contour>) -> Vec<Contour> {
+    if contours.first().is_some_and(|c| signed_area(c) < 0.0) {
+        for c in &mut contours {
+            c.reverse();
+        }
+    }
+    contours
+}
+
+impl Scene {
+    pub fn new(
+        model: &Model,
+        style: &Style,
+        camera: &Camera,
+        viewport: Viewport,
+        options: &RenderOptions,
+    ) -> Scene {
+        let frame: &Frame = &model.frame;
+        let towards = frame.towards_viewer();
+        let extent = model
+            .bounds()
+            .map_or(1.0, |(lo, hi)| (hi - lo).amax().max(1e-9));
+        let eps = 1e-6 * extent.max(viewport.view_box.width().max(viewport.view_box.height()));
+        let cos_crease = options.crease_angle_deg.to_radians().cos();
+        let highlight: Vec<bool> = (0..model.instances.len())
+            .map(|i| options.highlight.contains(&i))
+            .collect();
+        let mut s = Scene {
+            viewport,
+            surfaces: Vec::new(),
+            faces: Vec::new(),
+            tris: Vec::new(),
+            edges: Vec::new(),
+            decals: Vec::new(),
+            eps,
+            highlight,
+        };
+        let mut front_surface = vec![0u32; model.instances.len()];
+        let mut front_plane = vec![None; model.instances.len()];
+        for (mi, m) in model.instances.iter().enumerate() {
+            let lit = s.highlight[mi];
+            let color = |tone| {
+                let c = model.color(m, tone);
+                if lit {
+                    tint(c)
+                } else {
+                    c
+                }
+            };
+            let add_surface = |s: &mut Scene, tone| {
+                s.surfaces.push(Surface {
+                    instance: mi,
+                    tone,
+                    color: color(tone),
+                    prio: m.part,
+                });
+                (s.surfaces.len() - 1) as u32
+            };
+            let cap_contours = |w: f64| -> Vec<Contour> {
+                m.region
+                    .rings()
+                    .map(|r| {
+                        r.points()
+                            .iter()
+                            .map(|&p| {
+                                let q = frame.to_world(Frame::svg_to_view(p, w));
+                                let (x, y, _) = camera.project(&q);
+                                [x, y]
+                            })
+                            .collect()
+                    })
+                    .collect()
+            };
+            let p0 = m.region.outer().points()[0];
+            let fs = add_surface(&mut s, Tone::Fill);
+            let bs = add_surface(&mut s, Tone::Dark);
+            front_surface[mi] = fs;
+            let mut facing: HashMap<u32, bool> = HashMap::new();
+            let front_pt = frame.to_world(Frame::svg_to_view(p0, m.front));
+            let back_pt = frame.to_world(Frame::svg_to_view(p0, m.back));
+            for (surf, normal, pt, w) in [
+                (fs, towards, front_pt, m.front),
+                (bs, -towards, back_pt, m.back),
+            ] {
+                let plane = plane_of(camera, normal, &pt);
+                facing.insert(surf, plane.is_some());
+                if let Some(plane) = plane {
+                    if surf == fs {
+                        front_plane[mi] = Some(plane);
+                    }
+                    let contours = orient(cap_contours(w));
+                    let bbox = bbox(&contours);
+                    s.faces.push(Face {
+                        surface: surf,
+                        contours,
+                        plane,
+                        bbox,
+                    });
+                }
+            }
+            let pos = &m.mesh.positions;
+            let wall0 = s.surfaces.len() as u32;
+            let mut wall_normals = Vec::with_capacity(m.mesh.walls.len());
+            for q in &m.mesh.walls {
+                let [a, b, c, d] = q.map(|i| pos[i as usize]);
+                let n = (b - a).cross(&(d - a));
+                let nu = frame.vector_to_view(n);
+                let len = nu.xy().norm();
+                let tone = if len > 0.0 {
+                    Tone::of_wall(nu.x / len, nu.y / len)
+                } else {
+                    Tone::Mid
+                };
+                let surf = add_surface(&mut s, tone);
+                let unit = if n.norm() > 0.0 { n.normalize() } else { n };
+                wall_normals.push(unit);
+                let plane = if n.norm() > 1e-12 * (b - a).norm() * (d - a).norm() {
+                    plane_of(camera, n, &a)
+                } else {
+                    None
+                };
+                facing.insert(surf, plane.is_some());
+                if let Some(plane) = plane {
+                    let contour: Contour = [a, b, c, d]
+                        .iter()
+                        .map(|p| {
+                            let (x, y, _) = camera.project(p);
+                            [x, y]
+                        })
+                        .collect();
+                    let contours = orient(vec![contour]);
+                    let bbox = bbox(&contours);
+                    s.faces.push(Face {
+                        surface: surf,
+                        contours,
+                        plane,
+                        bbox,
+                    });
+                }
+            }
+            // Triangles of the front-facing surfaces.
+            for (t, tag) in m.mesh.triangles.iter().zip(&m.mesh.tags) {
+                let surf = match tag.kind {
+                    FaceKind::Front => fs,
+                    FaceKind::Back => bs,
+                    FaceKind::Wall => wall0 + tag.wall,
+                };
+                if facing[&surf] {
+                    let p = t.map(|i| {
+                        let (x, y, d) = camera.project(&pos[i as usize]);
+                        [x, y, d]
+                    });
+                    s.tris.push(Tri { p, surface: surf });
+                }
+            }
+            // Edges: cap boundaries (always creases) and the vertical edges between walls
+            // that are silhouettes or creases.
+            let next: HashMap<u32, usize> = m
+                .mesh
+                .walls
+                .iter()
+                .enumerate()
+                .map(|(k, q)| (q[3], k))
+                .collect();
+            let proj = |i: u32| {
+                let (x, y, d) = camera.project(&pos[i as usize]);
+                [x, y, d]
+            };
+            for (k, q) in m.mesh.walls.iter().enumerate() {
+                let ws = wall0 + k as u32;
+                let wf = facing[&ws];
+                for (cap, (i, j)) in [(fs, (q[3], q[2])), (bs, (q[0], q[1]))] {
+                    if wf || facing[&cap] {
+                        s.edges.push(Edge {
+                            a: proj(i),
+                            b: proj(j),
+                            adj: [cap, ws],
+                            instance: mi,
+                        });
+                    }
+                }
+                if let Some(&k2) = next.get(&q[2]) {
+                    let ws2 = wall0 + k2 as u32;
+                    let wf2 = facing[&ws2];
+                    let crease = wall_normals[k].dot(&wall_normals[k2]) < cos_crease;
+                    if (wf != wf2) || (wf && wf2 && crease) {
+                        s.edges.push(Edge {
+                            a: proj(q[1]),
+                            b: proj(q[2]),
+                            adj: [ws, ws2],
+                            instance: mi,
+                        });
+                    }
+                }
+            }
+        }
+        if options.shading {
+            for decal in &style.decals {
+                let Some(mi) = model.instances.iter().position(|m| m.id == decal.host) else {
+                    continue;
+                };
+                if front_plane[mi].is_none() {
+                    continue;
+                }
+                let m = &model.instances[mi];
+                for region in &decal.regions {
+                    let contours: Vec<Contour> = region
+                        .rings()
+                        .map(|r| {
+                            r.points()
+                                .iter()
+                                .map(|&p: &Point| {
+                                    let q = frame.to_world(Frame::svg_to_view(p, m.front));
+                                    let (x, y, _) = camera.project(&q);
+                                    [x, y]
+                                })
+                                .collect()
+                        })
+                        .collect();
+                    s.decals.push(DecalFace {
+                        host: front_surface[mi],
+                        instance: mi,
+                        contours: orient(contours),
+                        color: if s.highlight[mi] {
+                            tint(decal.color)
+                        } else {
+                            decal.color
+                        },
+                    });
+                }
+            }
+        }
+        s
+    }
+
+    /// The viewport that frames `model` for `camera`: the clipart's own for the input
+    /// camera, else the projected bounds with `margin` (a fraction of the larger side) on
+    /// every side, `size` pixels on the longer side.
+    pub fn viewport(model: &Model, camera: &Camera, options: &RenderOptions) -> Viewport {
+        if camera.input {
+            return Viewport {
+                view_box: model.view_box,
+                width: model.width,
+                height: model.height,
+            };
+        }
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for m in &model.instances {
+            for p in &m.mesh.positions {
+                let (x, y, _) = camera.project(p);
+                b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+            }
+        }
+        if !b[0].is_finite() {
+            b = [0.0, 0.0, 1.0, 1.0];
+        }
+        let side = (b[2] - b[0]).max(b[3] - b[1]).max(1e-9);
+        let pad = options.margin.max(0.0) * side;
+        let view_box = Rect::new(b[0] - pad, b[1] - pad, b[2] + pad, b[3] + pad);
+        let k = f64::from(options.size.max(1)) / view_box.width().max(view_box.height());
+        Viewport {
+            view_box,
+            width: (view_box.width() * k).round().max(1.0),
+            height: (view_box.height() * k).round().max(1.0),
+        }
+    }
+}

@@ -1,0 +1,135 @@
+use clipflip_clipart::{Clipart, PartId, StrokeStyle};
+use clipflip_geom::{Point, Region, Rgba, Ring};
+use clipflip_model::Model;
+use clipflip_structure::{Role, Structure};
+use i_overlay::core::fill_rule::FillRule;
+use i_overlay::core::overlay_rule::OverlayRule;
+use i_overlay::float::single::SingleFloatOverlay;
+use serde::{Deserialize, Serialize};
+
+/// What a scaffold takes from the clipart besides the model: its outline style and its
+/// shading parts.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Style {
+    /// Stroke of silhouette and crease edges: the clipart's outline style
+    /// ([`Clipart::outline_style`]); `None` draws no outlines.
+    pub outline: Option<StrokeStyle>,
+    /// Shading parts laid back onto the front caps they sit on.
+    pub decals: Vec<Decal>,
+}
+
+/// A shading part (role `shading`), or the piece of it over one host part.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Decal {
+    /// The shading part.
+    pub part: PartId,
+    /// The instance whose front cap it lies on (the front-most copy of the host part).
+    pub host: String,
+    /// The shading region clipped to the host's region, SVG user units.
+    pub regions: Vec<Region>,
+    pub color: Rgba,
+}
+
+impl Style {
+    /// The clipart's outline style and its shading parts, each split over the parts it
+    /// covers: a piece goes to the geometry part painted last before it under that piece
+    /// (the cap it was drawn on), on that part's front-most instance.
+    pub fn from_clipart(clipart: &Clipart, structure: &Structure, model: &Model) -> Style {
+        let mut decals = Vec::new();
+        for (si, sp) in structure.parts.iter().enumerate() {
+            if sp.role != Role::Shading {
+                continue;
+            }
+            let part = &clipart.parts[si];
+            let Some(fill) = part.fill else { continue };
+            let mut rest = vec![contours_of(&part.region)];
+            for hi in (0..si).rev() {
+                if rest.is_empty() {
+                    break;
+                }
+                let hs = &structure.parts[hi];
+                if hs.role != Role::Geometry || hs.copies == 0 {
+                    continue;
+                }
+                let host_id = &structure.instances[hs.first_instance].id;
+                if model.instance(host_id).is_none() {
+                    continue;
+                }
+                let host = contours_of(&clipart.parts[hi].region);
+                let on: Vec<Vec<Vec<[f64; 2]>>> =
+                    rest.overlay(&host, OverlayRule::Intersect, FillRule::NonZero);
+                let regions: Vec<Region> = on.iter().filter_map(|s| region_of(s)).collect();
+                if regions.iter().map(Region::area).sum::<f64>() <= 1e-12 {
+                    continue;
+                }
+                rest = rest.overlay(&host, OverlayRule::Difference, FillRule::NonZero);
+                decals.push(Decal {
+                    part: part.id.clone(),
+                    host: host_id.clone(),
+                    regions,
+                    color: fill.color,
+                });
+            }
+        }
+        Style {
+            outline: clipart.outline_style(),
+            decals,
+        }
+    }
+}
+
+fn contours_of(r: &Region) -> Vec<Vec<[f64; 2]>> {
+    r.rings()
+        .map(|ring| ring.points().iter().map(|p| [p.x, p.y]).collect())
+        .collect()
+}
+
+fn region_of(shape: &[Vec<[f64; 2]>]) -> Option<Region> {
+    let ring = |c: &Vec<[f64; 2]>| Ring::new(c.iter().map(|p| Point::new(p[0], p[1])).collect());
+    let (outer, holes) = shape.split_first()?;
+    Some(Region::new(
+        ring(outer)?,
+        holes.iter().filter_map(ring).collect(),
+    ))
+}
+
+/// Options of a render.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RenderOptions {
+    /// Raster size: pixels on the longer side; default 512. Views other than the input
+    /// view are also this many CSS pixels on the longer side in SVG (the input view's SVG
+    /// keeps the clipart's own size).
+    pub size: u32,
+    /// Space around the model in views other than the input view, as a fraction of the
+    /// model's larger projected side; default 0.06.
+    pub margin: f64,
+    /// Draw outlines (when the style has an outline stroke); default true.
+    pub outlines: bool,
+    /// Lay shading parts onto their caps; default true.
+    pub shading: bool,
+    /// Raster anti-aliasing: `samples × samples` depth samples per pixel; default 4.
+    pub samples: u32,
+    /// Walls meeting at more than this angle (degrees) get an outline between them;
+    /// default 30, so flattened curves stay smooth.
+    pub crease_angle_deg: f64,
+    /// Instances to highlight (indices into `Model::instances`): tinted red and outlined
+    /// in red, for step views. Default none.
+    pub highlight: Vec<usize>,
+}
+
+impl Default for RenderOptions {
+    fn default() -> RenderOptions {
+        RenderOptions {
+            size: 512,
+            margin: 0.06,
+            outlines: true,
+            shading: true,
+            samples: 4,
+            crease_angle_deg: 30.0,
+            highlight: Vec::new(),
+        }
+    }
+}
+
+/// The red of step highlights.
+pub const HIGHLIGHT: Rgba = Rgba::rgb(230, 30, 30);

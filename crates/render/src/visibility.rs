@@ -1,0 +1,253 @@
+//! Exact hidden-surface removal for the vector output.
+//!
+//! Every face is planar, so where another face `G` hides a face `F` is exactly
+//! `proj(G) ∩ proj(F) ∩ {depth_G > depth_F}`, and `{depth_G > depth_F}` is a half-plane of
+//! the image (both depths are affine in image coordinates). The visible part of `F` is
+//! therefore `proj(F)` minus the union, over every other face, of `proj(G)` clipped to that
+//! half-plane: one polygon difference per face (i_overlay), with no depth sort at all, so
+//! it is right for cyclic overlaps and interpenetrating parts too. Edges are clipped the
+//! same way, against the same half-planes, as segments.
+
+use i_overlay::core::fill_rule::FillRule;
+use i_overlay::core::overlay_rule::OverlayRule;
+use i_overlay::float::single::SingleFloatOverlay;
+
+use crate::scene::{Contour, Edge, Face, Scene};
+
+fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+}
+
+/// Sutherland–Hodgman clip of a ring to `h(x, y) = a x + b y + c ≥ 0`. For a ring that
+/// is not convex the result may have zero-width bridges along the line; under the
+/// non-zero rule it covers exactly the ring's part in the half-plane.
+fn clip_half_plane(ring: &[[f64; 2]], h: [f64; 3]) -> Contour {
+    let f = |p: &[f64; 2]| h[0] * p[0] + h[1] * p[1] + h[2];
+    let n = ring.len();
+    let mut out = Vec::with_capacity(n + 2);
+    for i in 0..n {
+        let (p, q) = (ring[i], ring[(i + 1) % n]);
+        let (fp, fq) = (f(&p), f(&q));
+        if fp >= 0.0 {
+            out.push(p);
+        }
+        if (fp >= 0.0) != (fq >= 0.0) {
+            let t = fp / (fp - fq);
+            out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
+        }
+    }
+    out
+}
+
+/// The depth difference `depth_G − depth_F − eps` as an affine function, or `None` when
+/// the planes are parallel.
+fn front_half_plane(g: &[f64; 3], f: &[f64; 3], eps: f64) -> Option<[f64; 3]> {
+    let (da, db) = (g[0] - f[0], g[1] - f[1]);
+    if da.abs() + db.abs() < 1e-12 {
+        None
+    } else {
+        Some([da, db, g[2] - f[2] - eps])
+    }
+}
+
+/// Whether face `g` hides some of face `f`, and the part of `g` that does.
+fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Vec<Contour>) {
+    let prio = |face: &Face| {
+        let s = &scene.surfaces[face.surface as usize];
+        (s.prio, s.instance)
+    };
+    match front_half_plane(&g.plane, &f.plane, scene.eps) {
+        None => {
+            let dc = g.plane[2] - f.plane[2];
+            let g_wins = dc > scene.eps
+                || (dc > -scene.eps
+                    && scene.surfaces[g.surface as usize].instance
+                        != scene.surfaces[f.surface as usize].instance
+                    && prio(g) > prio(f));
+            if g_wins {
+                out.extend(g.contours.iter().cloned());
+            }
+        }
+        Some(h) => {
+            // Evaluate over the common bounding box: all behind → nothing; all in front →
+            // the whole face.
+            let b = [
+                f.bbox[0].max(g.bbox[0]),
+                f.bbox[1].max(g.bbox[1]),
+                f.bbox[2].min(g.bbox[2]),
+                f.bbox[3].min(g.bbox[3]),
+            ];
+            let v = [[b[0], b[1]], [b[2], b[1]], [b[0], b[3]], [b[2], b[3]]]
+                .map(|p| h[0] * p[0] + h[1] * p[1] + h[2]);
+            let (lo, hi) = v
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, u), &x| {
+                    (l.min(x), u.max(x))
+                });
+            if hi <= 0.0 {
+                return;
+            }
+            if lo >= 0.0 {
+                out.extend(g.contours.iter().cloned());
+                return;
+            }
+            for c in &g.contours {
+                let clipped = clip_half_plane(c, h);
+                if clipped.len() >= 3 {
+                    out.push(clipped);
+                }
+            }
+        }
+    }
+}
+
+/// The visible part of every face of the scene, as i_overlay shapes (outer contour
+/// first, then holes), in the order of `scene.faces`.
+pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
+    let faces = &scene.faces;
+    // Sweep by x so that the pair test is not quadratic on wide scenes.
+    let mut order: Vec<usize> = (0..faces.len()).collect();
+    order.sort_by(|&a, &b| faces[a].bbox[0].total_cmp(&faces[b].bbox[0]));
+    let mut result = vec![Vec::new(); faces.len()];
+    let mut clip: Vec<Contour> = Vec::new();
+    for (fi, f) in faces.iter().enumerate() {
+        clip.clear();
+        for &gi in &order {
+            let g = &faces[gi];
+            if g.bbox[0] > f.bbox[2] {
+                break;
+            }
+            if gi == fi || !overlaps(&f.bbox, &g.bbox) {
+                continue;
+            }
+            occluder(scene, g, f, &mut clip);
+        }
+        result[fi] = if clip.is_empty() {
+            vec![f.contours.clone()]
+        } else {
+            f.contours
+                .overlay(&clip, OverlayRule::Difference, FillRule::NonZero)
+        };
+    }
+    result
+}
+
+/// Whether `p` is inside the contours (even–odd over every ring).
+fn inside(contours: &[Contour], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    for c in contours {
+        let n = c.len();
+        for i in 0..n {
+            let (a, b) = (c[i], c[(i + 1) % n]);
+            if (a[1] > p[1]) != (b[1] > p[1]) {
+                let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+                if p[0] < x {
+                    inside = !inside;
+                }
+            }
+        }
+    }
+    inside
+}
+
+/// The visible stretches `[t0, t1]` of every edge, in the order of `scene.edges`.
+pub(crate) fn visible_edges(scene: &Scene) -> Vec<Vec<[f64; 2]>> {
+    scene
+        .edges
+        .iter()
+        .map(|e| visible_stretches(scene, e))
+        .collect()
+}
+
+fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
+    let eb = [
+        e.a[0].min(e.b[0]),
+        e.a[1].min(e.b[1]),
+        e.a[0].max(e.b[0]),
+        e.a[1].max(e.b[1]),
+    ];
+    let (dx, dy) = (e.b[0] - e.a[0], e.b[1] - e.a[1]);
+    let mut hidden: Vec<[f64; 2]> = Vec::new();
+    let my = scene.surfaces[e.adj[0] as usize];
+    for g in &scene.faces {
+        if !overlaps(&eb, &g.bbox) || e.adj.contains(&g.surface) {
+            continue;
+        }
+        // h(t) = depth_G(p(t)) − depth_E(t).
+        let at = |p: &[f64; 3]| g.plane[0] * p[0] + g.plane[1] * p[1] + g.plane[2] - p[2];
+        let (h0, h1) = (at(&e.a), at(&e.b));
+        let gs = scene.surfaces[g.surface as usize];
+        let tie_wins =
+            gs.instance != my.instance && (gs.prio, gs.instance) > (my.prio, my.instance);
+        let (t_lo, t_hi) = if h0.abs() <= scene.eps && h1.abs() <= scene.eps {
+            if !tie_wins {
+                continue;
+            }
+            (0.0, 1.0)
+        } else {
+            // Where h > eps.
+            let (ha, hb) = (h0 - scene.eps, h1 - scene.eps);
+            match (ha > 0.0, hb > 0.0) {
+                (false, false) => continue,
+                (true, true) => (0.0, 1.0),
+                (true, false) => (0.0, ha / (ha - hb)),
+                (false, true) => (ha / (ha - hb), 1.0),
+            }
+        };
+        // Where the segment is inside proj(G): split at every crossing of G's rings.
+        let mut ts = vec![t_lo, t_hi];
+        for c in &g.contours {
+            let n = c.len();
+            for i in 0..n {
+                let (p, q) = (c[i], c[(i + 1) % n]);
+                let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+                let den = dx * ey - dy * ex;
+                if den.abs() < 1e-300 {
+                    continue;
+                }
+                let (wx, wy) = (p[0] - e.a[0], p[1] - e.a[1]);
+                let t = (wx * ey - wy * ex) / den;
+                let u = (wx * dy - wy * dx) / den;
+                if t > t_lo && t < t_hi && (-1e-12..=1.0 + 1e-12).contains(&u) {
+                    ts.push(t);
+                }
+            }
+        }
+        ts.sort_by(f64::total_cmp);
+        for w in ts.windows(2) {
+            if w[1] - w[0] <= 1e-12 {
+                continue;
+            }
+            let m = 0.5 * (w[0] + w[1]);
+            if inside(&g.contours, [e.a[0] + m * dx, e.a[1] + m * dy]) {
+                hidden.push([w[0], w[1]]);
+            }
+        }
+    }
+    hidden.sort_by(|a, b| a[0].total_cmp(&b[0]));
+    let mut visible = Vec::new();
+    let mut t = 0.0;
+    for h in hidden {
+        if h[0] > t + 1e-9 {
+            visible.push([t, h[0]]);
+        }
+        t = t.max(h[1]);
+    }
+    if t < 1.0 - 1e-9 {
+        visible.push([t, 1.0]);
+    }
+    visible
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn half_plane_clip_keeps_the_inside() {
+        let sq = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+        let c = clip_half_plane(&sq, [-1.0, 0.0, 1.0]); // x ≤ 1
+        let area = crate::scene::signed_area(&c);
+        assert!((area - 2.0).abs() < 1e-12, "{c:?}");
+    }
+}

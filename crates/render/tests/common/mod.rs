@@ -1,0 +1,195 @@
+//! Shared by the render tests: benchmark cases with the true layout read from `truth.obj`.
+
+#![allow(dead_code)]
+
+use std::collections::HashMap;
+use std::path::PathBuf;
+
+use clipflip_clipart::{Clipart, ParseOptions};
+use clipflip_extrude::{InstanceLayout, Layout, LayoutSource};
+use clipflip_geom::P3;
+use clipflip_model::{BuildOptions, Model};
+use clipflip_render::Style;
+use clipflip_structure::{Annotations, Structure};
+
+pub fn root() -> PathBuf {
+    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
+}
+
+pub const CASES: [&str; 4] = [
+    "kitchen_chair_front",
+    "park_bench_front",
+    "jet_top",
+    "van_right",
+];
+
+pub struct Case {
+    pub name: String,
+    pub svg: Vec<u8>,
+    pub clipart: Clipart,
+    pub structure: Structure,
+    pub model: Model,
+    pub style: Style,
+}
+
+/// Vertices of every `o` of an OBJ.
+pub fn obj_objects(text: &str) -> HashMap<String, Vec<P3>> {
+    let mut verts: Vec<P3> = Vec::new();
+    let mut objects: HashMap<String, Vec<P3>> = HashMap::new();
+    let mut current = String::new();
+    let mut used: HashMap<String, Vec<usize>> = HashMap::new();
+    for line in text.lines() {
+        let mut it = line.split_whitespace();
+        match it.next() {
+            Some("o") => current = it.collect::<Vec<_>>().join(" "),
+            Some("v") => {
+                let c: Vec<f64> = it.take(3).map(|t| t.parse().unwrap()).collect();
+                verts.push(P3::new(c[0], c[1], c[2]));
+            }
+            Some("f") => {
+                for t in it {
+                    let i: usize = t.split('/').next().unwrap().parse().unwrap();
+                    used.entry(current.clone()).or_default().push(i - 1);
+                }
+            }
+            _ => {}
+        }
+    }
+    for (name, idx) in used {
+        objects.insert(name, idx.into_iter().map(|i| verts[i]).collect());
+    }
+    objects
+}
+
+/// A layout whose every instance spans exactly the truth's depth extent.
+pub fn truth_layout(clipart: &Clipart, structure: &Structure, truth_obj: &str) -> Layout {
+    let objects = obj_objects(truth_obj);
+    let frame = structure.frame();
+    let instances = structure
+        .instances
+        .iter()
+        .map(|inst| {
+            let pts = &objects[&inst.id];
+            let ws: Vec<f64> = pts.iter().map(|p| frame.to_view(*p).z).collect();
+            let lo = ws.iter().cloned().fold(f64::INFINITY, f64::min);
+            let hi = ws.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+            InstanceLayout {
+                id: inst.id.clone(),
+                part: clipart.parts[inst.part].id.to_string(),
+                z: 0.5 * (lo + hi),
+                d: hi - lo,
+                samples: 0,
+                source: LayoutSource::Locked,
+            }
+        })
+        .collect();
+    Layout {
+        solver: "truth".into(),
+        attribution: "truth".into(),
+        omega: 0.0,
+        cost: Default::default(),
+        instances,
+        constraints: Vec::new(),
+        unattributed: 0,
+        rounds: 0,
+    }
+}
+
+pub fn load_case(name: &str) -> Case {
+    let dir = root().join("fixtures/benchmark").join(name);
+    let svg = std::fs::read(dir.join("clipart.svg")).unwrap();
+    let clipart = Clipart::from_svg(&svg, &ParseOptions::default()).unwrap();
+    let ann = std::fs::read_to_string(dir.join("annotations.json")).unwrap();
+    let structure =
+        Structure::resolve(&Annotations::from_json(&ann).unwrap(), &clipart).unwrap();
+    let truth = std::fs::read_to_string(dir.join("truth.obj")).unwrap();
+    let layout = truth_layout(&clipart, &structure, &truth);
+    let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
+    let style = Style::from_clipart(&clipart, &structure, &model);
+    Case {
+        name: name.to_string(),
+        svg,
+        clipart,
+        structure,
+        model,
+        style,
+    }
+}
+
+/// A corpus clipart with default annotations and a layout of slabs: every part 10% of the
+/// drawing thick, later parts in front.
+pub fn load_corpus(rel: &str) -> Case {
+    let svg = std::fs::read(root().join("fixtures/corpus").join(rel)).unwrap();
+    let clipart = Clipart::from_svg(&svg, &ParseOptions::default()).unwrap();
+    let structure = Structure::defaults(&clipart);
+    let size = clipart.view_box.width().max(clipart.view_box.height());
+    let n = structure.instances.len().max(1) as f64;
+    let instances = structure
+        .instances
+        .iter()
+        .enumerate()
+        .map(|(k, inst)| InstanceLayout {
+            id: inst.id.clone(),
+            part: clipart.parts[inst.part].id.to_string(),
+            z: 0.2 * size * (k as f64 / n - 0.5),
+            d: 0.1 * size,
+            samples: 0,
+            source: LayoutSource::Shape,
+        })
+        .collect();
+    let layout = Layout {
+        solver: "slabs".into(),
+        attribution: "none".into(),
+        omega: 0.0,
+        cost: Default::default(),
+        instances,
+        constraints: Vec::new(),
+        unattributed: 0,
+        rounds: 0,
+    };
+    let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
+    let style = Style::from_clipart(&clipart, &structure, &model);
+    Case {
+        name: rel.replace(['/', '.'], "_"),
+        svg,
+        clipart,
+        structure,
+        model,
+        style,
+    }
+}
+
+/// Rasterises SVG text with resvg at `w × h` pixels (the SVG's own viewBox fitted).
+pub fn resvg_render(svg: &[u8], w: u32, h: u32) -> tiny_skia::Pixmap {
+    let tree = usvg::Tree::from_data(svg, &usvg::Options::default()).unwrap();
+    let size = tree.size();
+    let mut pixmap = tiny_skia::Pixmap::new(w, h).unwrap();
+    let s = (w as f32 / size.width()).min(h as f32 / size.height());
+    let dx = 0.5 * (w as f32 - size.width() * s);
+    let dy = 0.5 * (h as f32 - size.height() * s);
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::from_row(s, 0.0, 0.0, s, dx, dy),
+        &mut pixmap.as_mut(),
+    );
+    pixmap
+}
+
+/// Fraction of covered pixels (alpha > 0 in either) whose premultiplied channels differ
+/// by at most `tol` everywhere, and the count of covered pixels.
+pub fn agreement(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap, tol: u8) -> (f64, usize) {
+    assert_eq!((a.width(), a.height()), (b.width(), b.height()));
+    let (da, db) = (a.data(), b.data());
+    let mut covered = 0usize;
+    let mut agree = 0usize;
+    for (p, q) in da.chunks_exact(4).zip(db.chunks_exact(4)) {
+        if p[3] == 0 && q[3] == 0 {
+            continue;
+        }
+        covered += 1;
+        if p.iter().zip(q).all(|(x, y)| x.abs_diff(*y) <= tol) {
+            agree += 1;
+        }
+    }
+    (agree as f64 / covered.max(1) as f64, covered)
+}
