@@ -182,16 +182,26 @@ pub async fn put_annotations(
 pub async fn get_drawing(State(state): State<Arc<AppState>>) -> Result<Response, ApiError> {
     blocking(move || {
         let name = drawing_name(&state.session().file);
-        let drawing = match state.folder.read_optional(&name)? {
-            None => Value::Null,
-            Some(bytes) => serde_json::from_slice(&bytes).map_err(|e| {
-                ApiError::new(
-                    StatusCode::UNPROCESSABLE_ENTITY,
-                    format!("{name}: not a drawing this app wrote: {e}"),
-                )
-            })?,
+        let raw = match state.folder.read_optional(&name)? {
+            None => b"null".to_vec(),
+            Some(bytes) => {
+                // Checked, but sent as stored: re-serialising would round floats.
+                serde_json::from_slice::<serde::de::IgnoredAny>(&bytes).map_err(|e| {
+                    ApiError::new(
+                        StatusCode::UNPROCESSABLE_ENTITY,
+                        format!("{name}: not a drawing this app wrote: {e}"),
+                    )
+                })?;
+                bytes
+            }
         };
-        Ok(json(json!({"file": name, "drawing": drawing})))
+        let mut body = format!("{{\"file\":{},\"drawing\":", Value::from(name.as_str())).into_bytes();
+        body.extend_from_slice(&raw);
+        body.push(b'}');
+        let mut r = ([(header::CONTENT_TYPE, "application/json")], body).into_response();
+        r.headers_mut()
+            .insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+        Ok(r)
     })
     .await
 }

@@ -19,8 +19,8 @@ import { boundsOf, flattenCubic, fmt, pointInPolygon, polylineDistance } from '.
 
 export const KINDS = ['line', 'arc', 'path', 'rect', 'ellipse', 'roundrect'];
 
-/** Kinds that are open curves: never filled. */
-const OPEN = new Set(['line']);
+/** Kinds that are open curves: never filled (a freehand curve is filled only when closed). */
+const OPEN = new Set(['line', 'arc']);
 
 /** Centre of an arc's ellipse. @param {Shape} s @returns {Pt} */
 function arcCentre(s) {
@@ -110,7 +110,8 @@ export function bounds(s) {
 
 /** @param {Shape} s */
 export function isFilled(s) {
-  return !OPEN.has(s.kind) && !!s.style?.fill && s.style.fill !== 'none';
+  if (OPEN.has(s.kind) || (s.kind === 'path' && !s.closed)) return false;
+  return !!s.style?.fill && s.style.fill !== 'none';
 }
 
 /**

@@ -1,0 +1,291 @@
+// The app in Chromium against a real `clipflip serve`: annotate, draw with every tool,
+// undo/redo, export, reload, restart the server; screenshots for the README.
+import { test } from 'node:test';
+import assert from 'node:assert/strict';
+import { readFileSync, existsSync } from 'node:fs';
+import { join } from 'node:path';
+import { projectFolder, startServer, launchBrowser, screenshotPath } from './harness.js';
+
+const dir = projectFolder();
+let server;
+let context;
+let page;
+
+/** Document point → page pixels on the canvas. */
+async function toScreen(x, y) {
+  return page.evaluate(([x, y]) => {
+    const m = document.getElementById('canvas').getScreenCTM();
+    return [m.a * x + m.c * y + m.e, m.b * x + m.d * y + m.f];
+  }, [x, y]);
+}
+
+async function drag(from, to, steps = 8) {
+  const a = await toScreen(...from);
+  const b = await toScreen(...to);
+  await page.mouse.move(a[0], a[1]);
+  await page.mouse.down();
+  for (let i = 1; i <= steps; i++) {
+    await page.mouse.move(a[0] + ((b[0] - a[0]) * i) / steps, a[1] + ((b[1] - a[1]) * i) / steps);
+  }
+  await page.mouse.up();
+}
+
+const shapes = () => page.evaluate(() => window.clipflip.editor.shapes().map((s) => ({ kind: s.kind, id: s.id })));
+const annotationsOnDisk = () => JSON.parse(readFileSync(join(dir, 'chair.annotations.json'), 'utf8'));
+const waitForPut = (path) => page.waitForResponse((r) => r.url().includes(path) && r.request().method() === 'PUT');
+
+async function open(url) {
+  await page.goto(url);
+  await page.waitForSelector('body[data-ready="true"]');
+}
+
+async function waitSaved() {
+  await page.waitForFunction(() => !window.clipflip.dirty && window.clipflip.saveQueue.idle(), null, { timeout: 10_000 });
+}
+
+test('the app end to end', { timeout: 180_000 }, async (t) => {
+  server = await startServer(dir);
+  context = await launchBrowser();
+  page = context.pages()[0] ?? (await context.newPage());
+  const errors = [];
+  page.on('pageerror', (e) => errors.push(String(e)));
+  page.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  await open(server.url);
+  const pipeline = await page.evaluate(() => window.clipflip.project.pipeline);
+
+  await t.test('opens with the clipart and its parts', async () => {
+    const n = await page.locator('#reference path.part').count();
+    assert.ok(n >= 19, `${n} parts`);
+    assert.equal(await page.locator('#file-select').inputValue(), 'chair.svg');
+    // The clipart's palette comes first in the swatches.
+    const first = await page.locator('#fill-swatches button').first().getAttribute('data-color');
+    assert.equal(first, '#c1694f');
+    if (pipeline) await page.waitForFunction(() => window.clipflip.layout !== null);
+    await page.screenshot({ path: screenshotPath('app.png') });
+  });
+
+  await t.test('marks a part as shading', async () => {
+    const part = page.locator('#reference path.part[data-id="path6/1"]');
+    await part.hover();
+    assert.match(await part.getAttribute('class'), /hover/);
+    await part.click();
+    assert.equal(await page.locator('#inspector-title').textContent(), 'path6/1');
+    const put = waitForPut('/api/annotations');
+    await page.locator('#inspector button[data-role="shading"]').click();
+    assert.equal((await put).status(), 200);
+    assert.equal(annotationsOnDisk().parts['path6/1'].role, 'shading');
+    assert.match(await part.getAttribute('class'), /shading/);
+  });
+
+  await t.test('sets copies', async () => {
+    await page.locator('#reference path.part[data-id="path0/0"]').click();
+    const put = waitForPut('/api/annotations');
+    await page.locator('#copies').fill('2');
+    await page.locator('#copies').press('Tab');
+    assert.equal((await put).status(), 200);
+    assert.equal(annotationsOnDisk().parts['path0/0'].copies, 2);
+    const ids = await page.evaluate(() => window.clipflip.project.structure.instances.map((i) => i.id));
+    assert.ok(ids.includes('path0/0@1'), ids.join(' '));
+  });
+
+  await t.test('shows a structure error next to the parts at fault, and undo clears it', async () => {
+    const lock = async (id, value) => {
+      await page.locator(`#reference path.part[data-id="${id}"]`).click();
+      const put = waitForPut('/api/annotations');
+      await page.locator('#inspector input[data-lock="depth"]').fill(String(value));
+      await page.locator('#inspector input[data-lock="depth"]').press('Tab');
+      assert.equal((await put).status(), 200);
+    };
+    await lock('path2/0', 1);
+    await lock('path2/1', 5);
+    await page.locator('#reference path.part[data-id="path2/0"]').click({ modifiers: ['Shift'] });
+    const put = waitForPut('/api/annotations');
+    await page.locator('#same-depth').click();
+    assert.equal((await put).status(), 422);
+    await page.waitForSelector('.fault-label');
+    const labels = await page.locator('.fault-label').evaluateAll((ls) => ls.map((l) => l.dataset.part).sort());
+    assert.deepEqual(labels, ['path2/0', 'path2/1']);
+    assert.match(await page.locator('#errors').textContent(), /locked to 1 but .* locked to 5/);
+    assert.deepEqual(annotationsOnDisk().same_depth, undefined, 'the invalid annotations were not saved');
+    await page.screenshot({ path: screenshotPath('structure-error.png') });
+    const undo = waitForPut('/api/annotations');
+    await page.keyboard.press('Control+z');
+    assert.equal((await undo).status(), 200);
+    await page.waitForFunction(() => !document.querySelector('.fault-label'));
+    assert.equal(await page.locator('#errors').textContent(), '');
+    // Undo the two locks too: back to shading + copies.
+    for (let i = 0; i < 2; i++) {
+      const p = waitForPut('/api/annotations');
+      await page.keyboard.press('Control+z');
+      await p;
+    }
+    assert.equal(annotationsOnDisk().parts['path2/0'], undefined);
+    await page.locator('#reference').click({ position: { x: 3, y: 3 } });
+  });
+
+  await t.test('switching to the top view changes the scaffold', { skip: !pipeline && 'this build has no scaffold renderer' }, async () => {
+    await page.locator('#views button[data-view="front"]').click();
+    await page.waitForFunction(() => document.getElementById('scaffold').complete !== false);
+    const front = await page.locator('#canvas-box').screenshot();
+    await page.locator('#views button[data-view="top"]').click();
+    await page.waitForTimeout(500);
+    const top = await page.locator('#canvas-box').screenshot();
+    assert.notDeepEqual(front, top);
+    const href = await page.locator('#scaffold').getAttribute('href');
+    assert.match(href, /view=top/);
+    await page.screenshot({ path: screenshotPath('top-view.png') });
+  });
+
+  const kinds = ['line', 'arc', 'path', 'rect', 'ellipse', 'roundrect'];
+  await t.test('draws one shape with every tool', async () => {
+    await page.locator('#fill-swatches button[data-color="#d99e82"]').click();
+    let y = 40;
+    for (const kind of kinds) {
+      await page.locator(`#tools button[data-tool="${kind}"]`).click();
+      if (kind === 'path') {
+        const pts = [];
+        for (let i = 0; i <= 30; i++) pts.push([60 + i * 8, y + 20 * Math.sin(i / 4)]);
+        const s0 = await toScreen(...pts[0]);
+        await page.mouse.move(s0[0], s0[1]);
+        await page.mouse.down();
+        for (const p of pts.slice(1)) {
+          const q = await toScreen(...p);
+          await page.mouse.move(q[0], q[1]);
+        }
+        await page.mouse.up();
+      } else {
+        await drag([60, y], [300, y + 50]);
+      }
+      y += 75;
+    }
+    const drawn = await shapes();
+    assert.deepEqual(drawn.map((s) => s.kind), kinds);
+    assert.equal(await page.locator('#drawing [data-id]').count(), kinds.length);
+    // Escape during a drag cancels it.
+    await page.locator('#tools button[data-tool="rect"]').click();
+    const a = await toScreen(350, 40);
+    await page.mouse.move(a[0], a[1]);
+    await page.mouse.down();
+    await page.mouse.move(a[0] + 30, a[1] + 30);
+    await page.mouse.move(a[0] + 60, a[1] + 60);
+    await page.keyboard.press('Escape');
+    await page.mouse.up();
+    assert.equal((await shapes()).length, kinds.length);
+  });
+
+  await t.test('selects, moves, resizes and deletes', async () => {
+    await page.locator('#tools button[data-tool="select"]').click();
+    const before = await page.evaluate(() => window.clipflip.editor.shapes().find((s) => s.kind === 'rect'));
+    // Press on the rectangle's edge, drag it 40 units right.
+    await drag([before.x, before.y + before.h / 2], [before.x + 40, before.y + before.h / 2]);
+    const moved = await page.evaluate((id) => window.clipflip.editor.store.get(id), before.id);
+    assert.ok(Math.abs(moved.x - (before.x + 40)) < 1.5, `moved to ${moved.x}`);
+    // The south-east handle doubles its height.
+    await drag([moved.x + moved.w, moved.y + moved.h], [moved.x + moved.w, moved.y + 2 * moved.h]);
+    const resized = await page.evaluate((id) => window.clipflip.editor.store.get(id), before.id);
+    assert.ok(Math.abs(resized.h - 2 * moved.h) < 1.5, `height ${resized.h}`);
+    await page.keyboard.press('Delete');
+    assert.equal((await shapes()).length, kinds.length - 1);
+    await page.keyboard.press('Control+z');
+    assert.equal((await shapes()).length, kinds.length);
+  });
+
+  await t.test('undo and redo', async () => {
+    const n = (await shapes()).length;
+    await page.keyboard.press('Control+z'); // the resize
+    await page.keyboard.press('Control+z'); // the move
+    await page.keyboard.press('Control+z'); // the rounded rectangle
+    assert.equal((await shapes()).length, n - 1);
+    await page.locator('#undo').click();
+    assert.equal((await shapes()).length, n - 2);
+    await page.keyboard.press('Control+Shift+z');
+    await page.locator('#redo').click();
+    await page.keyboard.press('Control+Shift+Z');
+    await page.keyboard.press('Control+Shift+Z');
+    assert.equal((await shapes()).length, n);
+    const rect = await page.evaluate(() => window.clipflip.editor.shapes().find((s) => s.kind === 'rect'));
+    assert.ok(rect.h > 60, 'the resize came back');
+    // The delete undone in the previous step is still there to redo.
+    assert.equal(await page.locator('#redo').isDisabled(), false);
+    assert.equal(await page.locator('#undo').isDisabled(), false);
+  });
+
+  await t.test('layers: a hidden sketch layer, a new layer, bring forward', async () => {
+    await page.locator('.layers li.sketch .name').click();
+    await page.locator('#tools button[data-tool="line"]').click();
+    await drag([400, 400], [480, 480]);
+    const sketch = (await page.evaluate(() => window.clipflip.editor.shapes().filter((s) => s.layer === 'layer:sketch'))).length;
+    assert.equal(sketch, 1);
+    await page.locator('.layers li.sketch .eye').click();
+    assert.equal(await page.locator('#drawing g[data-layer="layer:sketch"]').getAttribute('display'), 'none');
+    await page.locator('#add-layer').click();
+    assert.equal(await page.locator('.layers li').count(), 3);
+    await page.locator('#tools button[data-tool="select"]').click();
+    const ellipse = await page.evaluate(() => window.clipflip.editor.shapes().find((s) => s.kind === 'ellipse'));
+    await page.evaluate((id) => window.clipflip.editor.select([id]), ellipse.id);
+    await page.locator('#backward').click();
+    const order = await page.evaluate(() => window.clipflip.editor.shapes().filter((s) => s.layer === 'layer:1').map((s) => s.kind));
+    assert.deepEqual(order, ['line', 'arc', 'path', 'ellipse', 'rect', 'roundrect']);
+  });
+
+  let exported;
+  await t.test('exports the drawing as SVG', async () => {
+    const download = page.waitForEvent('download');
+    await page.locator('#export').click();
+    const d = await download;
+    assert.equal(d.suggestedFilename(), 'chair-drawing.svg');
+    exported = readFileSync(await d.path(), 'utf8');
+    assert.match(exported, /^<\?xml/);
+    assert.match(exported, /viewBox="0 0 512 512"/);
+    assert.equal((exported.match(/<line /g) || []).length, 1, 'the sketch line is left out');
+    assert.equal((exported.match(/<ellipse [^>]*fill="#d99e82"/g) || []).length, 1);
+    assert.equal((exported.match(/<rect /g) || []).length, 2);
+    assert.equal((exported.match(/<path /g) || []).length, 2);
+    const ok = await page.evaluate((s) => !new DOMParser().parseFromString(s, 'image/svg+xml').querySelector('parsererror'), exported);
+    assert.ok(ok, 'well-formed SVG');
+  });
+
+  await page.screenshot({ path: screenshotPath('drawing.png') });
+
+  await t.test('a reload finds the drawing, the layers and the annotations intact', async () => {
+    await waitSaved();
+    const before = await page.evaluate(() => window.clipflip.editor.toDocument());
+    assert.ok(existsSync(join(dir, 'chair.drawing.json')));
+    await page.reload();
+    await page.waitForSelector('body[data-ready="true"]');
+    const after = await page.evaluate(() => window.clipflip.editor.toDocument());
+    assert.deepEqual(after, before);
+    assert.equal(await page.locator('#drawing g[data-layer="layer:sketch"]').getAttribute('display'), 'none');
+    assert.match(await page.locator('#reference path.part[data-id="path6/1"]').getAttribute('class'), /shading/);
+  });
+
+  await t.test('changes just before leaving the page are not lost', async () => {
+    await page.locator('#tools button[data-tool="ellipse"]').click();
+    await drag([380, 300], [420, 340]);
+    const n = (await shapes()).length;
+    await page.reload(); // within the autosave delay: the pagehide save carries it
+    await page.waitForSelector('body[data-ready="true"]');
+    assert.equal((await shapes()).length, n);
+  });
+
+  await t.test('a server restart loses nothing', async () => {
+    await waitSaved();
+    const before = await page.evaluate(() => window.clipflip.editor.toDocument());
+    await server.stop();
+    server = await startServer(dir);
+    await open(server.url);
+    const after = await page.evaluate(() => window.clipflip.editor.toDocument());
+    assert.deepEqual(after, before);
+    assert.equal(annotationsOnDisk().parts['path0/0'].copies, 2);
+  });
+
+  await t.test('no errors in the page', () => {
+    // The 422 of the structure error above is expected; nothing else may fail.
+    assert.deepEqual(errors.filter((e) => !/status of 422/.test(e)), []);
+  });
+});
+
+test.after(async () => {
+  await context?.close();
+  await server?.stop();
+});
