@@ -1,0 +1,95 @@
+//! The public benchmark cases: truth recovery with a perfect guide, input-view order, and
+//! the volume IoU of the paper's point sets against the default attribution.
+
+mod common;
+
+use clipflip_extrude::{drawing_size, solve, Attribution, LayoutSource, SolveOptions, Solver};
+use common::{case, check_order, zd, CASES};
+
+#[test]
+fn exact_guide_recovers_every_instance_within_two_percent() {
+    for name in CASES {
+        let c = case(name);
+        let guide = c.guide("guide_exact.obj");
+        let layout = solve(&c.clipart, &c.structure, &guide, &SolveOptions::default()).unwrap();
+        let truth = c.truth_zd();
+        let size = c.clipart.view_box.width().max(c.clipart.view_box.height());
+        for (inst, &(z, d)) in layout.instances.iter().zip(&truth) {
+            assert_eq!(inst.source, LayoutSource::Guide, "{name} {}", inst.id);
+            assert!(
+                (inst.z - z).abs() <= 0.02 * size && (inst.d - d).abs() <= 0.02 * size,
+                "{name} {}: z {:.3} d {:.3}, truth z {z:.3} d {d:.3}",
+                inst.id,
+                inst.z,
+                inst.d
+            );
+        }
+    }
+}
+
+#[test]
+fn layouts_paint_like_the_clipart_seen_from_the_input_view() {
+    for name in CASES {
+        let c = case(name);
+        for file in ["guide_exact.obj", "guide_noisy.ply"] {
+            let guide = c.guide(file);
+            for attribution in [Attribution::Attributed, Attribution::Paper] {
+                for solver in [Solver::Exact, Solver::Greedy] {
+                    let o = SolveOptions {
+                        solver,
+                        attribution,
+                        ..SolveOptions::default()
+                    };
+                    let layout = solve(&c.clipart, &c.structure, &guide, &o).unwrap();
+                    let margin = o.order_margin * drawing_size(&c.clipart, &c.structure);
+                    check_order(
+                        &layout,
+                        &c.structure,
+                        margin,
+                        &format!("{name} {file} {attribution:?} {solver:?}"),
+                    );
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn attribution_beats_the_papers_point_sets_on_volume_iou() {
+    let mut report = String::from("case                 guide   paper  attributed\n");
+    let mut mean = [[0.0; 2]; 2];
+    for name in CASES {
+        let c = case(name);
+        let truth = c.truth_zd();
+        for (g, file) in ["guide_exact.obj", "guide_noisy.ply"].iter().enumerate() {
+            let guide = c.guide(file);
+            let mut iou = [0.0; 2];
+            for (a, attribution) in [Attribution::Paper, Attribution::Attributed]
+                .into_iter()
+                .enumerate()
+            {
+                let o = SolveOptions {
+                    attribution,
+                    ..SolveOptions::default()
+                };
+                let layout = solve(&c.clipart, &c.structure, &guide, &o).unwrap();
+                iou[a] = c.volume_iou(&zd(&layout), &truth);
+                mean[g][a] += iou[a] / CASES.len() as f64;
+            }
+            report += &format!(
+                "{name:20} {:6} {:.3}  {:.3}\n",
+                if g == 0 { "exact" } else { "noisy" },
+                iou[0],
+                iou[1]
+            );
+        }
+    }
+    report += &format!(
+        "mean                 exact  {:.3}  {:.3}\nmean                 noisy  {:.3}  {:.3}\n",
+        mean[0][0], mean[0][1], mean[1][0], mean[1][1]
+    );
+    println!("{report}");
+    assert!(mean[0][1] > mean[0][0], "{report}");
+    assert!(mean[0][1] >= 0.95, "{report}");
+    assert!(mean[1][1] >= mean[1][0], "{report}");
+}
