@@ -137,8 +137,28 @@ fn pixmap_of(style: &Style, scene: &Scene, options: &RenderOptions) -> Pixmap {
     raster::render_pixmap(style, scene, options, pw, ph)
 }
 
+/// PNG with straight alpha, fast deflate: flat-colour scaffolds compress well even so,
+/// and the default level costs more than the render itself.
 fn encode(p: &Pixmap) -> Result<Vec<u8>, Error> {
-    p.encode_png().map_err(|e| Error::Png(e.to_string()))
+    let mut data = p.data().to_vec();
+    for px in data.chunks_exact_mut(4) {
+        let a = u16::from(px[3]);
+        if a != 0 && a != 255 {
+            for c in &mut px[..3] {
+                *c = ((u16::from(*c) * 255 + a / 2) / a).min(255) as u8;
+            }
+        }
+    }
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::Fast);
+    let err = |e: png::EncodingError| Error::Png(e.to_string());
+    let mut w = enc.write_header().map_err(err)?;
+    w.write_image_data(&data).map_err(err)?;
+    w.finish().map_err(err)?;
+    Ok(out)
 }
 
 fn order(model: &Model, camera: &Camera) -> Vec<usize> {

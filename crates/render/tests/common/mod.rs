@@ -100,8 +100,7 @@ pub fn load_case(name: &str) -> Case {
     let svg = std::fs::read(dir.join("clipart.svg")).unwrap();
     let clipart = Clipart::from_svg(&svg, &ParseOptions::default()).unwrap();
     let ann = std::fs::read_to_string(dir.join("annotations.json")).unwrap();
-    let structure =
-        Structure::resolve(&Annotations::from_json(&ann).unwrap(), &clipart).unwrap();
+    let structure = Structure::resolve(&Annotations::from_json(&ann).unwrap(), &clipart).unwrap();
     let truth = std::fs::read_to_string(dir.join("truth.obj")).unwrap();
     let layout = truth_layout(&clipart, &structure, &truth);
     let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
@@ -192,4 +191,32 @@ pub fn agreement(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap, tol: u8) -> (f64,
         }
     }
     (agree as f64 / covered.max(1) as f64, covered)
+}
+
+/// A picture of where two rasters disagree (red) over a faded copy of `a`.
+pub fn diff_image(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap, tol: u8) -> tiny_skia::Pixmap {
+    let mut out = tiny_skia::Pixmap::new(a.width(), a.height()).unwrap();
+    let d = out.data_mut();
+    for (k, (p, q)) in a
+        .data()
+        .chunks_exact(4)
+        .zip(b.data().chunks_exact(4))
+        .enumerate()
+    {
+        let bad = p.iter().zip(q).any(|(x, y)| x.abs_diff(*y) > tol);
+        let px = if bad {
+            [255, 0, 0, 255]
+        } else {
+            [p[0] / 4 + 191, p[1] / 4 + 191, p[2] / 4 + 191, 255]
+        };
+        d[4 * k..4 * k + 4].copy_from_slice(&px);
+    }
+    out
+}
+
+/// Where test artefacts (diffs, actual images) go.
+pub fn artefacts() -> PathBuf {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("render");
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
 }

@@ -1,0 +1,54 @@
+//! The vector and the raster scaffold agree: the SVG rasterised by resvg and the z-buffer
+//! PNG match on nearly every covered pixel, for every public benchmark case and view.
+
+mod common;
+
+use clipflip_render::{render, Camera, RenderOptions};
+
+/// Per-channel tolerance (premultiplied, 0–255): anti-aliasing of a 4×4-sample z-buffer
+/// against resvg's exact coverage differs by up to about 1/8 of full contrast at an edge.
+pub const TOLERANCE: u8 = 40;
+/// Fraction of covered pixels that must agree.
+pub const MIN_AGREEMENT: f64 = 0.99;
+
+#[test]
+fn svg_and_png_agree_on_every_benchmark_case_and_view() {
+    let views = [
+        "input",
+        "front",
+        "back",
+        "left",
+        "right",
+        "top",
+        "bottom",
+        "upper45",
+        "az-30,el20",
+    ];
+    let mut failures = Vec::new();
+    for name in common::CASES {
+        let case = common::load_case(name);
+        for v in views {
+            let cam = if v == "input" {
+                Camera::input(&case.model.frame)
+            } else {
+                Camera::named(v).unwrap()
+            };
+            let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
+            let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+            let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
+            let (agree, covered) = common::agreement(&png, &svg, TOLERANCE);
+            assert!(covered > 1000, "{name} {v}: only {covered} covered pixels");
+            println!("{name} {v}: {agree:.4} of {covered} covered pixels agree");
+            if agree < MIN_AGREEMENT {
+                let dir = common::artefacts();
+                let stem = format!("agreement-{name}-{}", cam.name);
+                common::diff_image(&png, &svg, TOLERANCE)
+                    .save_png(dir.join(format!("{stem}-diff.png")))
+                    .unwrap();
+                std::fs::write(dir.join(format!("{stem}.svg")), &s.svg).unwrap();
+                failures.push(format!("{name} {v}: {agree:.4} (see {})", dir.display()));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}

@@ -1,0 +1,54 @@
+//! Input-view fidelity: the scaffold from the clipart's own view, framed like the clipart,
+//! paints like the clipart itself (resvg's rendering at the same size).
+
+mod common;
+
+use clipflip_render::{render, Camera, RenderOptions};
+
+#[test]
+fn the_input_view_overlays_the_clipart_pixel_for_pixel() {
+    for name in common::CASES {
+        let case = common::load_case(name);
+        let cam = Camera::input(&case.model.frame);
+        let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
+        let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+        let longer = png.width().max(png.height());
+        assert_eq!(longer, 512, "{name}");
+        let clip = common::resvg_render(&case.svg, png.width(), png.height());
+        let (agree, covered) = common::agreement(&png, &clip, 40);
+        println!("{name}: {agree:.4} of {covered} covered pixels agree with the clipart");
+        if agree < 0.99 {
+            let dir = common::artefacts();
+            common::diff_image(&png, &clip, 40)
+                .save_png(dir.join(format!("fidelity-{name}-diff.png")))
+                .unwrap();
+        }
+        assert!(agree >= 0.99, "{name}: {agree:.4}");
+        // The vector scaffold of the input view keeps the clipart's frame exactly.
+        let vb = case.clipart.view_box;
+        let want = format!(
+            "viewBox=\"{} {} {} {}\"",
+            vb.x0,
+            vb.y0,
+            vb.width(),
+            vb.height()
+        );
+        assert!(s.svg.contains(&want), "{name}: {}", &s.svg[..200]);
+    }
+}
+
+#[test]
+fn every_front_cap_keeps_its_fill_exactly() {
+    let case = common::load_case("kitchen_chair_front");
+    let cam = Camera::input(&case.model.frame);
+    let svg =
+        clipflip_render::render_svg(&case.model, &case.style, &cam, &RenderOptions::default());
+    for m in &case.model.instances {
+        let hex = m.fill.hex();
+        assert!(
+            svg.contains(&format!("fill=\"{hex}\" data-tone=\"fill\"")),
+            "{}: {hex} missing",
+            m.id
+        );
+    }
+}
