@@ -2,4 +2,7 @@
 
 mod util;
 
+mod build;
+mod guide;
 mod parts;
+mod sketch;
