@@ -6,7 +6,10 @@ use clipflip_geom::Rgba;
 use clipflip_model::{Model, Tone};
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
+use i_overlay::float::simplify::SimplifyShape;
 use i_overlay::float::single::SingleFloatOverlay;
+use i_overlay::mesh::float::outline::offset::OutlineOffset;
+use i_overlay::mesh::float::style::OutlineStyle;
 
 use crate::scene::{signed_area, Contour, Scene};
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
@@ -95,6 +98,9 @@ pub(crate) fn write_svg(
     let vb = scene.viewport.view_box;
     let num = Num::new(vb.width().max(vb.height()));
     let visible = visible_faces(scene);
+    // Image units per CSS pixel of the SVG's own size.
+    let px = (vb.width() / scene.viewport.width).max(vb.height() / scene.viewport.height);
+    let inset = 0.6 * px;
     let mut out = String::new();
     out.push_str("<svg xmlns=\"http://www.w3.org/2000/svg\"");
     let _ = write!(out, " width=\"");
@@ -126,6 +132,32 @@ pub(crate) fn write_svg(
         }
         groups[s.instance][slot].extend(shapes);
     }
+    // The same underpaint under the whole model, against seams between instances.
+    {
+        let all: Vec<Contour> = groups
+            .iter()
+            .flatten()
+            .flatten()
+            .flatten()
+            .cloned()
+            .collect();
+        let opaque = model.instances.iter().all(|m| m.fill.a == 255);
+        let largest = model
+            .instances
+            .iter()
+            .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
+        if let (true, false, Some(m)) = (opaque, all.is_empty(), largest) {
+            let union = all.simplify_shape(FillRule::NonZero);
+            let base: Vec<Vec<Contour>> = union.outline(&OutlineStyle::new(-inset));
+            if !base.is_empty() {
+                out.push_str("<path id=\"clipflip-underpaint\"");
+                color_attrs(&mut out, "fill", model.color(m, Tone::Mid));
+                out.push_str(" d=\"");
+                path_data(&mut out, &num, &base);
+                out.push_str("\"/>\n");
+            }
+        }
+    }
     for &mi in order {
         let m = &model.instances[mi];
         let has_any = groups[mi].iter().any(|g| !g.is_empty());
@@ -138,6 +170,29 @@ pub(crate) fn write_svg(
             xml_escape(&m.id),
             xml_escape(m.part_id.as_str())
         );
+        // Underpaint: the instance's visible region, inset by a little over half a pixel,
+        // in its middle tone. Renderers anti-alias each path on its own, so where two
+        // tones meet, both half-covered edge pixels would let the background show through
+        // (a seam); over the underpaint they blend with it instead. The inset keeps it off
+        // the silhouette, whose edge pixels it would otherwise darken. Opaque parts only:
+        // under a translucent fill it would show.
+        let tones_present = groups[mi].iter().filter(|g| !g.is_empty()).count();
+        if tones_present > 1 && m.fill.a == 255 {
+            let all: Vec<Contour> = groups[mi].iter().flatten().flatten().cloned().collect();
+            let union = all.simplify_shape(FillRule::NonZero);
+            let base: Vec<Vec<Contour>> = union.outline(&OutlineStyle::new(-inset));
+            if !base.is_empty() {
+                let mut c = model.color(m, Tone::Mid);
+                if scene.highlight[mi] {
+                    c = crate::scene::tint(c);
+                }
+                out.push_str("\n<path");
+                color_attrs(&mut out, "fill", c);
+                out.push_str(" data-tone=\"base\" d=\"");
+                path_data(&mut out, &num, &base);
+                out.push_str("\"/>");
+            }
+        }
         // Darker tones first: they never overlap the others, this only settles which
         // side of a shared edge anti-aliasing favours.
         for tone in [Tone::Dark, Tone::Mid, Tone::Light, Tone::Fill] {
