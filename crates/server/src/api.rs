@@ -171,7 +171,6 @@ pub async fn put_annotations(
         let text = utf8(&body, "annotation file")?;
         let mut s = state.session();
         s.set_annotations(&state.folder, &text)?;
-        state.pipeline_reset();
         Ok(json(
             json!({"annotations": s.annotations, "structure": s.structure_json()}),
         ))

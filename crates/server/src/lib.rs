@@ -81,6 +81,7 @@ pub struct AppState {
     pub allowed_hosts: Vec<String>,
     pub limits: Limits,
     session: Mutex<Session>,
+    pipeline: Mutex<Option<pipeline::Built>>,
 }
 
 impl AppState {
@@ -100,6 +101,7 @@ impl AppState {
             allowed_hosts,
             limits,
             session: Mutex::new(session),
+            pipeline: Mutex::new(None),
         })
     }
 
@@ -109,8 +111,16 @@ impl AppState {
         self.session.lock().unwrap_or_else(|e| e.into_inner())
     }
 
-    /// The clipart or its annotations changed: what was built from them is stale.
-    pub fn pipeline_reset(&self) {}
+    /// Another clipart was opened: what was built is dropped. (An annotation change
+    /// needs nothing here: the next build re-solves the kept project.)
+    pub fn pipeline_reset(&self) {
+        *self.pipeline() = None;
+    }
+
+    /// The built project, if any; a poisoned lock is taken over like the session's.
+    pub fn pipeline(&self) -> MutexGuard<'_, Option<pipeline::Built>> {
+        self.pipeline.lock().unwrap_or_else(|e| e.into_inner())
+    }
 }
 
 /// The whole application: `/api/…` and the app's files.
@@ -139,6 +149,7 @@ pub fn router(state: Arc<AppState>) -> Router {
         )
         .route("/build", post(pipeline::build))
         .route("/render", get(pipeline::render))
+        .route("/steps", get(pipeline::steps))
         .fallback(api::not_found)
         .method_not_allowed_fallback(api::method_not_allowed);
     Router::new()

@@ -1,28 +1,239 @@
-//! Building and rendering through `clipflip-pipeline` (wired when that crate lands).
+//! Building and rendering: the open clipart through `clipflip-pipeline`, kept in memory
+//! so that an annotation change re-solves without re-parsing and a new view is one render.
+//!
+//! | method and path | answer |
+//! |---|---|
+//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings |
+//! | `GET /api/render?view=NAME` or `?az=A&el=E`, `&format=svg|png`, `&size=N`, `&step=K` | the scaffold |
+//! | `GET /api/steps?view=NAME` or `?az=A&el=E` | the drawing steps, back to front, as instance ids |
+//!
+//! The guide is the builtin one, unless the folder holds `NAME.guide.EXT` beside
+//! `NAME.svg` (EXT one of obj, ply, stl, off, glb, gltf), which is fitted to the clipart.
 
+use std::collections::HashMap;
 use std::sync::Arc;
+use std::time::Instant;
 
-use axum::extract::State;
-use axum::http::StatusCode;
-use axum::response::Response;
+use axum::extract::rejection::QueryRejection;
+use axum::extract::{Query, State};
+use axum::http::{header, HeaderValue, StatusCode};
+use axum::response::{IntoResponse, Response};
+use clipflip_pipeline::{BuildOptions, Camera, GuideFrame, GuideInput, Project, RenderOptions};
+use serde_json::json;
 
-use crate::reply::ApiError;
+use crate::api::blocking;
+use crate::reply::{json, ApiError};
 use crate::AppState;
 
 /// Whether this binary can build and render scaffolds.
-pub const AVAILABLE: bool = false;
+pub const AVAILABLE: bool = true;
 
-fn unavailable() -> ApiError {
-    ApiError::new(
-        StatusCode::SERVICE_UNAVAILABLE,
-        "building and rendering scaffolds is not in this build of ClipFlip yet",
-    )
+/// Guide file extensions looked for beside the SVG, in this order.
+pub const GUIDE_EXTENSIONS: [&str; 6] = ["obj", "ply", "stl", "off", "glb", "gltf"];
+
+/// Raster sizes accepted by `/api/render`, pixels on the longer side.
+pub const SIZES: std::ops::RangeInclusive<u32> = 16..=4096;
+
+/// The built project and what it was built from.
+pub struct Built {
+    file: String,
+    annotations: String,
+    pub project: Project,
+    pub guide: String,
 }
 
-pub async fn build(State(_state): State<Arc<AppState>>) -> Result<Response, ApiError> {
-    Err(unavailable())
+fn pipeline_error(e: clipflip_pipeline::Error) -> ApiError {
+    ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, e.to_string())
 }
 
-pub async fn render(State(_state): State<Arc<AppState>>) -> Result<Response, ApiError> {
-    Err(unavailable())
+/// The project for the open clipart and its current annotations, built or re-solved as
+/// needed. Runs on a blocking thread.
+fn ensure(state: &AppState) -> Result<std::sync::MutexGuard<'_, Option<Built>>, ApiError> {
+    let (file, svg, annotations) = {
+        let s = state.session();
+        (s.file.clone(), s.svg.clone(), s.annotations.to_json())
+    };
+    let mut slot = state.pipeline();
+    match slot.as_mut() {
+        Some(b) if b.file == file && b.annotations == annotations => {}
+        Some(b) if b.file == file => {
+            b.project
+                .annotate(Some(&annotations))
+                .map_err(pipeline_error)?;
+            b.annotations = annotations;
+        }
+        _ => {
+            let (guide, name) = guide_input(state, &file)?;
+            let project = Project::open(&svg, Some(&annotations), guide, &BuildOptions::default())
+                .map_err(|e| match e.input() {
+                    clipflip_pipeline::Input::Guide => ApiError::new(
+                        StatusCode::UNPROCESSABLE_ENTITY,
+                        format!("{name}: {e}"),
+                    ),
+                    _ => pipeline_error(e),
+                })?;
+            *slot = Some(Built {
+                file,
+                annotations,
+                project,
+                guide: name,
+            });
+        }
+    }
+    Ok(slot)
+}
+
+/// `NAME.guide.EXT` beside the SVG, fitted to the clipart; else the builtin guide.
+fn guide_input(state: &AppState, svg: &str) -> Result<(GuideInput, String), ApiError> {
+    let stem = crate::folder::split_ext(svg).0;
+    for ext in GUIDE_EXTENSIONS {
+        let name = format!("{stem}.guide.{ext}");
+        if let Some(bytes) = state.folder.read_optional(&name)? {
+            return Ok((
+                GuideInput::File {
+                    name: name.clone(),
+                    bytes,
+                    frame: GuideFrame::Fit,
+                },
+                name,
+            ));
+        }
+    }
+    Ok((GuideInput::Builtin, "builtin".to_string()))
+}
+
+pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiError> {
+    blocking(move || {
+        let t = Instant::now();
+        let slot = ensure(&state)?;
+        let built = slot.as_ref().expect("ensure builds the project");
+        let p = &built.project;
+        let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
+        let tm = p.timings();
+        let layout = serde_json::to_value(p.layout())
+            .map_err(|e| ApiError::internal(format!("cannot write the layout: {e}")))?;
+        Ok(json(json!({
+            "layout": layout,
+            "instances": layout["instances"],
+            "guide": built.guide,
+            "samples": p.guide().samples.len(),
+            "warnings": p.model().warnings,
+            "ms": {
+                "total": ms(t.elapsed()),
+                "structure": ms(tm.structure),
+                "guide": ms(tm.guide),
+                "solve": ms(tm.solve),
+                "model": ms(tm.model),
+            },
+        })))
+    })
+    .await
+}
+
+type Params = Result<Query<HashMap<String, String>>, QueryRejection>;
+
+/// The camera a query asks for: `view=NAME`, or `az=` and `el=` in degrees.
+fn camera(project: &Project, q: &HashMap<String, String>) -> Result<Camera, ApiError> {
+    let num = |k: &str| -> Result<Option<f64>, ApiError> {
+        match q.get(k) {
+            None => Ok(None),
+            Some(v) => match v.parse::<f64>() {
+                Ok(x) if x.is_finite() => Ok(Some(x)),
+                _ => Err(ApiError::bad_request(format!("`{k}` must be a number of degrees, got `{v}`"))),
+            },
+        }
+    };
+    match (q.get("view"), num("az")?, num("el")?) {
+        (Some(view), None, None) => project
+            .camera(view)
+            .map_err(|e| ApiError::bad_request(format!("view: {e}"))),
+        (None, Some(az), Some(el)) => {
+            if !(-90.0..=90.0).contains(&el) {
+                return Err(ApiError::bad_request(format!(
+                    "`el` must be within -90..90 degrees, got {el}"
+                )));
+            }
+            Ok(Camera::orbit(az, el))
+        }
+        _ => Err(ApiError::bad_request(
+            "give either `view` (front, right, top, upper45, …) or both `az` and `el`",
+        )),
+    }
+}
+
+pub async fn render(State(state): State<Arc<AppState>>, params: Params) -> Result<Response, ApiError> {
+    let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
+    blocking(move || {
+        let format = q.get("format").map(String::as_str).unwrap_or("svg").to_string();
+        if format != "svg" && format != "png" {
+            return Err(ApiError::bad_request(format!("format must be svg or png, got `{format}`")));
+        }
+        let size = match q.get("size") {
+            None => None,
+            Some(v) => match v.parse::<u32>() {
+                Ok(n) if SIZES.contains(&n) => Some(n),
+                _ => {
+                    return Err(ApiError::bad_request(format!(
+                        "size must be a whole number of pixels in {}..={}, got `{v}`",
+                        SIZES.start(),
+                        SIZES.end()
+                    )))
+                }
+            },
+        };
+        let step = match q.get("step") {
+            None => None,
+            Some(v) => Some(v.parse::<usize>().map_err(|_| {
+                ApiError::bad_request(format!("step must be a step number from 0, got `{v}`"))
+            })?),
+        };
+        let slot = ensure(&state)?;
+        let p = &slot.as_ref().expect("ensure builds the project").project;
+        let cam = camera(p, &q)?;
+        let mut opts: RenderOptions = p.options().render.clone();
+        if let Some(n) = size {
+            opts.size = n;
+        }
+        let (bytes, ctype) = match (format.as_str(), step) {
+            ("svg", None) => (
+                clipflip_render::render_svg(p.model(), p.style(), &cam, &opts).into_bytes(),
+                "image/svg+xml",
+            ),
+            ("svg", Some(k)) => {
+                let n = clipflip_render::steps(p.model(), &cam).len();
+                let svg = clipflip_render::render_step(p.model(), p.style(), &cam, &opts, k)
+                    .ok_or_else(|| {
+                        ApiError::not_found(format!("no step {k}: this view has {n} steps (0..{n})"))
+                    })?;
+                (svg.into_bytes(), "image/svg+xml")
+            }
+            ("png", None) => (
+                clipflip_render::render_png(p.model(), p.style(), &cam, &opts)
+                    .map_err(|e| ApiError::internal(format!("cannot encode the PNG: {e}")))?,
+                "image/png",
+            ),
+            _ => return Err(ApiError::bad_request("steps are rendered as SVG only")),
+        };
+        let mut r = ([(header::CONTENT_TYPE, ctype)], bytes).into_response();
+        r.headers_mut()
+            .insert(header::CACHE_CONTROL, HeaderValue::from_static("no-store"));
+        Ok(r)
+    })
+    .await
+}
+
+pub async fn steps(State(state): State<Arc<AppState>>, params: Params) -> Result<Response, ApiError> {
+    let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
+    blocking(move || {
+        let slot = ensure(&state)?;
+        let p = &slot.as_ref().expect("ensure builds the project").project;
+        let cam = camera(p, &q)?;
+        let model = p.model();
+        let steps: Vec<Vec<String>> = clipflip_render::steps(model, &cam)
+            .into_iter()
+            .map(|s| s.into_iter().map(|i| model.instances[i].id.clone()).collect())
+            .collect();
+        Ok(json(json!({"view": cam.name, "steps": steps})))
+    })
+    .await
 }

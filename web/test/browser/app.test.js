@@ -136,6 +136,54 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     await page.screenshot({ path: screenshotPath('top-view.png') });
   });
 
+  await t.test('step-by-step mode walks the steps of the view', { skip: !pipeline && 'this build has no scaffold renderer' }, async () => {
+    await page.locator('#steps').check();
+    await page.waitForFunction(() => /^1 \/ \d+$/.test(document.getElementById('step-label').textContent));
+    const label = await page.locator('#step-label').textContent();
+    const n = Number(label.split('/')[1]);
+    assert.ok(n >= 10, `${n} steps`);
+    assert.match(await page.locator('#scaffold').getAttribute('href'), /step=0/);
+    await page.locator('#step-next').click();
+    assert.equal(await page.locator('#step-label').textContent(), `2 / ${n}`);
+    assert.match(await page.locator('#scaffold').getAttribute('href'), /step=1/);
+    // The step's scaffold has the red highlight.
+    const svg = await page.evaluate(async () => (await fetch(document.getElementById('scaffold').getAttribute('href'))).text());
+    assert.match(svg, /#e61e1e/i, 'the step is highlighted in red');
+    await page.screenshot({ path: screenshotPath('steps.png') });
+    await page.locator('#steps').uncheck();
+  });
+
+  await t.test('dragging a band in the side view locks its depth and re-solves', { skip: !pipeline && 'this build has no scaffold renderer' }, async () => {
+    const band = page.locator('#sideview g[data-instance="path1"] rect.inst');
+    const before = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path1').z);
+    // A point of the band that no band in front of it covers.
+    const [x, y] = await band.evaluate((el) => {
+      const r = el.getBoundingClientRect();
+      for (let j = 1; j < 20; j++) for (let i = 1; i < 20; i++) {
+        const x = r.left + (r.width * i) / 20, y = r.top + (r.height * j) / 20;
+        if (document.elementFromPoint(x, y) === el) return [x, y];
+      }
+      return [null, null];
+    });
+    assert.ok(x !== null, 'the band can be grabbed');
+    const solved = page.waitForResponse((r) => r.url().includes('/api/build'));
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    for (let i = 1; i <= 5; i++) await page.mouse.move(x - 4 * i, y);
+    await page.mouse.up();
+    await solved;
+    await page.waitForFunction(() => window.clipflip.annotationQueue.idle() && window.clipflip.buildQueue.idle());
+    const locked = annotationsOnDisk().parts.path1.depth;
+    assert.ok(locked > before, `dragged to the front (left): ${before} → ${locked}`);
+    const after = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path1').z);
+    assert.ok(Math.abs(after - locked) < 1e-6, `the solve honours the lock: ${after} vs ${locked}`);
+    // One undo step for the whole drag.
+    const put = waitForPut('/api/annotations');
+    await page.keyboard.press('Control+z');
+    await put;
+    assert.equal(annotationsOnDisk().parts.path1, undefined);
+  });
+
   const kinds = ['line', 'arc', 'path', 'rect', 'ellipse', 'roundrect'];
   await t.test('draws one shape with every tool', async () => {
     await page.locator('#fill-swatches button[data-color="#d99e82"]').click();

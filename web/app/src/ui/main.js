@@ -40,6 +40,9 @@ export class App {
     this.error = null;
     /** @type {string | null} */
     this.hovered = null;
+    /** @type {string[][]} the steps of the current view */
+    this.steps = [];
+    this.stepsKey = '';
     this.revision = 0;
     this.dirty = false;
     /** @type {ReturnType<typeof setTimeout> | undefined} */
@@ -159,6 +162,28 @@ export class App {
   showScaffold() {
     this.canvas.setScaffold(this.scaffoldUrl(), this.settings.opacity);
     this.drawViewBar();
+    if (this.settings.steps) this.loadSteps();
+  }
+
+  /** The camera part of a render query. */
+  cameraQuery() {
+    const st = this.settings;
+    return st.view === 'orbit' ? `az=${st.az}&el=${st.el}` : `view=${encodeURIComponent(st.view)}`;
+  }
+
+  /** The drawing steps of the current view (instance ids, back to front). */
+  async loadSteps() {
+    const key = `${this.cameraQuery()}#${this.revision}`;
+    if (!this.project.pipeline || !this.layout || this.stepsKey === key) return;
+    this.stepsKey = key;
+    try {
+      const r = await call(`/api/steps?${this.cameraQuery()}`);
+      if (this.stepsKey !== key) return;
+      this.steps = r.steps;
+      this.drawViewBar();
+    } catch (e) {
+      this.status(`Steps not available: ${/** @type {Error} */ (e).message}`, true);
+    }
   }
 
   scheduleSave() {
@@ -228,7 +253,7 @@ export class App {
       this.settings.step = 0;
       this.showScaffold();
     });
-    const n = () => this.layout?.steps?.length ?? 0;
+    const n = () => this.steps.length;
     document.getElementById('step-prev')?.addEventListener('click', () => {
       this.settings.step = Math.max(0, this.settings.step - 1);
       this.showScaffold();
@@ -245,14 +270,13 @@ export class App {
       b.setAttribute('aria-checked', String(/** @type {HTMLElement} */ (b).dataset.view === st.view));
     }
     /** @type {HTMLElement} */ (document.getElementById('orbit')).hidden = st.view !== 'orbit';
-    const n = this.layout?.steps?.length ?? 0;
+    const n = this.settings.steps ? this.steps.length : 0;
     /** @type {HTMLButtonElement} */ (document.getElementById('step-prev')).disabled = !st.steps || st.step <= 0;
     /** @type {HTMLButtonElement} */ (document.getElementById('step-next')).disabled = !st.steps || st.step >= n - 1;
     const label = /** @type {HTMLElement} */ (document.getElementById('step-label'));
     if (st.steps && n) {
-      const step = this.layout.steps[st.step];
       label.textContent = `${st.step + 1} / ${n}`;
-      label.title = (step?.instances ?? []).join(', ');
+      label.title = (this.steps[st.step] ?? []).join(', ');
     } else {
       label.textContent = '–';
       label.title = '';
@@ -317,8 +341,12 @@ export class App {
 
   wireKeys() {
     window.addEventListener('keydown', (e) => {
+      // Keys typed into a text or number field are the field's; a checkbox or slider
+      // with the focus does not take undo or the tool keys away.
       const t = /** @type {HTMLElement} */ (e.target);
-      if (t && (t.tagName === 'INPUT' || t.tagName === 'SELECT' || t.tagName === 'TEXTAREA')) return;
+      const typing = t && (t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' ||
+        (t.tagName === 'INPUT' && !['checkbox', 'radio', 'range', 'button', 'color', 'file'].includes(/** @type {HTMLInputElement} */ (t).type)));
+      if (typing) return;
       const mods = { shift: e.shiftKey, alt: e.altKey, ctrl: e.ctrlKey || e.metaKey };
       if (this.editor.keyDown(e.key, mods)) e.preventDefault();
     });
