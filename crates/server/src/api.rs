@@ -194,7 +194,8 @@ pub async fn get_drawing(State(state): State<Arc<AppState>>) -> Result<Response,
                 bytes
             }
         };
-        let mut body = format!("{{\"file\":{},\"drawing\":", Value::from(name.as_str())).into_bytes();
+        let mut body =
+            format!("{{\"file\":{},\"drawing\":", Value::from(name.as_str())).into_bytes();
         body.extend_from_slice(&raw);
         body.push(b'}');
         let mut r = ([(header::CONTENT_TYPE, "application/json")], body).into_response();

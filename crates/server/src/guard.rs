@@ -65,7 +65,7 @@ fn admit(allowed: &[String], req: &Request) -> Result<(), ApiError> {
             None => return forbidden("the request has no Host header".into()),
         },
     };
-    if !allowed.iter().any(|a| *a == host) {
+    if !allowed.contains(&host) {
         return forbidden(format!(
             "Host `{host}` refused: this server answers only to {}",
             allowed.join(", ")

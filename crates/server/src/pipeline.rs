@@ -66,10 +66,9 @@ fn ensure(state: &AppState) -> Result<std::sync::MutexGuard<'_, Option<Built>>, 
             let (guide, name) = guide_input(state, &file)?;
             let project = Project::open(&svg, Some(&annotations), guide, &BuildOptions::default())
                 .map_err(|e| match e.input() {
-                    clipflip_pipeline::Input::Guide => ApiError::new(
-                        StatusCode::UNPROCESSABLE_ENTITY,
-                        format!("{name}: {e}"),
-                    ),
+                    clipflip_pipeline::Input::Guide => {
+                        ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, format!("{name}: {e}"))
+                    }
                     _ => pipeline_error(e),
                 })?;
             *slot = Some(Built {
@@ -139,7 +138,9 @@ fn camera(project: &Project, q: &HashMap<String, String>) -> Result<Camera, ApiE
             None => Ok(None),
             Some(v) => match v.parse::<f64>() {
                 Ok(x) if x.is_finite() => Ok(Some(x)),
-                _ => Err(ApiError::bad_request(format!("`{k}` must be a number of degrees, got `{v}`"))),
+                _ => Err(ApiError::bad_request(format!(
+                    "`{k}` must be a number of degrees, got `{v}`"
+                ))),
             },
         }
     };
@@ -161,12 +162,21 @@ fn camera(project: &Project, q: &HashMap<String, String>) -> Result<Camera, ApiE
     }
 }
 
-pub async fn render(State(state): State<Arc<AppState>>, params: Params) -> Result<Response, ApiError> {
+pub async fn render(
+    State(state): State<Arc<AppState>>,
+    params: Params,
+) -> Result<Response, ApiError> {
     let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
     blocking(move || {
-        let format = q.get("format").map(String::as_str).unwrap_or("svg").to_string();
+        let format = q
+            .get("format")
+            .map(String::as_str)
+            .unwrap_or("svg")
+            .to_string();
         if format != "svg" && format != "png" {
-            return Err(ApiError::bad_request(format!("format must be svg or png, got `{format}`")));
+            return Err(ApiError::bad_request(format!(
+                "format must be svg or png, got `{format}`"
+            )));
         }
         let size = match q.get("size") {
             None => None,
@@ -203,7 +213,9 @@ pub async fn render(State(state): State<Arc<AppState>>, params: Params) -> Resul
                 let n = clipflip_render::steps(p.model(), &cam).len();
                 let svg = clipflip_render::render_step(p.model(), p.style(), &cam, &opts, k)
                     .ok_or_else(|| {
-                        ApiError::not_found(format!("no step {k}: this view has {n} steps (0..{n})"))
+                        ApiError::not_found(format!(
+                            "no step {k}: this view has {n} steps (0..{n})"
+                        ))
                     })?;
                 (svg.into_bytes(), "image/svg+xml")
             }
@@ -222,7 +234,10 @@ pub async fn render(State(state): State<Arc<AppState>>, params: Params) -> Resul
     .await
 }
 
-pub async fn steps(State(state): State<Arc<AppState>>, params: Params) -> Result<Response, ApiError> {
+pub async fn steps(
+    State(state): State<Arc<AppState>>,
+    params: Params,
+) -> Result<Response, ApiError> {
     let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
     blocking(move || {
         let slot = ensure(&state)?;
@@ -231,7 +246,11 @@ pub async fn steps(State(state): State<Arc<AppState>>, params: Params) -> Result
         let model = p.model();
         let steps: Vec<Vec<String>> = clipflip_render::steps(model, &cam)
             .into_iter()
-            .map(|s| s.into_iter().map(|i| model.instances[i].id.clone()).collect())
+            .map(|s| {
+                s.into_iter()
+                    .map(|i| model.instances[i].id.clone())
+                    .collect()
+            })
             .collect();
         Ok(json(json!({"view": cam.name, "steps": steps})))
     })

@@ -649,3 +649,111 @@ fn the_folder_never_writes_over_an_svg_nor_outside() {
     assert_eq!(std::fs::read(dir.join("a.json")).unwrap(), b"2");
     assert_eq!(files(&dir), vec!["a-1.json", "a.json"]);
 }
+
+// ----- build and render ------------------------------------------------------------------
+
+#[tokio::test]
+async fn build_solves_and_re_solves_after_an_annotation_change() {
+    let p = project("build");
+    let r = post(&p.app, "/api/build", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = r.json();
+    assert_eq!(v["guide"], "builtin");
+    let inst = v["instances"].as_array().unwrap();
+    assert_eq!(inst.len(), 19, "one instance per part of the chair");
+    assert!(inst.iter().all(|i| i["d"].as_f64().unwrap() > 0.0));
+    // A depth lock is honoured by the next build.
+    let a = json!({"version": 1, "parts": {"path1": {"depth": -3.5}, "path0/0": {"copies": 2}}});
+    assert_eq!(
+        put(&p.app, "/api/annotations", a.to_string()).await.status,
+        StatusCode::OK
+    );
+    let v = post(&p.app, "/api/build", Body::empty()).await.json();
+    let find = |id: &str| {
+        v["instances"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|i| i["id"] == id)
+            .cloned()
+            .unwrap_or_else(|| panic!("no instance {id}"))
+    };
+    assert_eq!(find("path1")["z"], -3.5);
+    find("path0/0@1");
+    assert!(v["ms"]["total"].as_f64().unwrap() >= 0.0);
+}
+
+#[tokio::test]
+async fn render_gives_svg_and_png_for_named_views_orbits_and_steps() {
+    let p = project("render");
+    let front = get(&p.app, "/api/render?view=front").await;
+    assert_eq!(front.status, StatusCode::OK, "{}", front.text());
+    assert_eq!(front.headers[header::CONTENT_TYPE], "image/svg+xml");
+    // The input view is framed like the clipart.
+    assert!(
+        front.text().contains("viewBox=\"0 0 36 36\""),
+        "{}",
+        &front.text()[..200]
+    );
+    let top = get(&p.app, "/api/render?view=top&format=svg").await;
+    assert_eq!(top.status, StatusCode::OK);
+    assert_ne!(top.body, front.body, "another view, another picture");
+    let png = get(&p.app, "/api/render?view=upper45&format=png&size=64").await;
+    assert_eq!(png.status, StatusCode::OK);
+    assert_eq!(png.headers[header::CONTENT_TYPE], "image/png");
+    assert_eq!(&png.body[..8], b"\x89PNG\r\n\x1a\n");
+    // 64 px on the longer side: the IHDR width and height.
+    let w = u32::from_be_bytes(png.body[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(png.body[20..24].try_into().unwrap());
+    assert_eq!(w.max(h), 64);
+    let orbit = get(&p.app, "/api/render?az=30&el=20").await;
+    assert_eq!(orbit.status, StatusCode::OK);
+    assert!(orbit.text().contains("<svg"));
+    let steps = get(&p.app, "/api/steps?view=right").await.json();
+    let n = steps["steps"].as_array().unwrap().len();
+    assert_eq!(n, 19);
+    let step = get(&p.app, "/api/render?view=right&step=0").await;
+    assert_eq!(step.status, StatusCode::OK);
+    assert!(
+        step.text().to_ascii_lowercase().contains("#e61e1e"),
+        "the step is red"
+    );
+    let r = get(&p.app, &format!("/api/render?view=right&step={n}")).await;
+    assert_eq!(r.status, StatusCode::NOT_FOUND);
+    assert!(r.error().contains("19 steps"));
+    for (q, why) in [
+        ("view=sideways", "view"),
+        ("az=30", "both"),
+        ("view=top&az=3&el=4", "either"),
+        ("az=x&el=1", "az"),
+        ("az=0&el=95", "el"),
+        ("view=top&format=gif", "format"),
+        ("view=top&size=5", "size"),
+        ("view=top&size=99999", "size"),
+        ("view=top&step=-1", "step"),
+        ("view=top&step=0&format=png", "SVG only"),
+    ] {
+        let r = get(&p.app, &format!("/api/render?{q}")).await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{q}: {}", r.text());
+        assert!(r.error().contains(why), "{q}: {}", r.error());
+    }
+}
+
+#[tokio::test]
+async fn a_guide_file_beside_the_svg_is_used_and_a_bad_one_is_named() {
+    let p = project("guide");
+    std::fs::write(
+        p.dir.join("chair.guide.obj"),
+        "this is not an obj file\nv 1 2\n",
+    )
+    .unwrap();
+    let r = post(&p.app, "/api/build", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY, "{}", r.text());
+    assert!(r.error().starts_with("chair.guide.obj: "), "{}", r.error());
+    // The server is fine after that; without the file the builtin guide is back.
+    std::fs::remove_file(p.dir.join("chair.guide.obj")).unwrap();
+    post(&p.app, "/api/open?file=chair.svg", Body::empty()).await;
+    let r = post(&p.app, "/api/build", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK);
+    assert_eq!(r.json()["guide"], "builtin");
+}
