@@ -149,6 +149,10 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     // The step's scaffold has the red highlight.
     const svg = await page.evaluate(async () => (await fetch(document.getElementById('scaffold').getAttribute('href'))).text());
     assert.match(svg, /#e61e1e/i, 'the step is highlighted in red');
+    await page.locator('#step-next').click();
+    await page.locator('#step-next').click();
+    await page.waitForFunction(() => document.getElementById('scaffold').getAttribute('href').includes('step=3'));
+    await page.waitForTimeout(600);
     await page.screenshot({ path: screenshotPath('steps.png') });
     await page.locator('#steps').uncheck();
   });
