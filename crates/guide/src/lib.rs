@@ -129,8 +129,11 @@ pub struct GuideOptions {
     /// Drop samples outside the silhouette. Default true.
     pub mask: bool,
     /// Samples this close to the silhouette's outline are kept, as a fraction of the
-    /// silhouette's bounding-box diagonal: the side walls of a perfect guide project
-    /// exactly onto the outline and must not fall either way by rounding. Default 1e-3.
+    /// longer side of the silhouette's bounding box. The side walls of a perfect guide
+    /// project exactly onto the outline and must not fall either way by rounding, and a
+    /// learned guide's walls jitter across it; the extrude stage takes wall samples
+    /// within 1 % of that length of a part's outline, so the mask keeps them too.
+    /// Default 0.01 (one unit on a 100-unit drawing, 2.5 pixels of a 256² sketch).
     pub mask_tolerance: f64,
 }
 
@@ -142,7 +145,7 @@ impl Default for GuideOptions {
             min_samples: 2000,
             max_samples: 100_000,
             mask: true,
-            mask_tolerance: 1e-3,
+            mask_tolerance: 0.01,
         }
     }
 }

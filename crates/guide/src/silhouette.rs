@@ -129,7 +129,7 @@ impl PartIndex {
         })
     }
 
-    /// Whether `p` lies in a region or within `tol` of one (`tol` at most one cell).
+    /// Whether `p` lies in a region or within `tol` of one.
     pub fn contains_within(&self, p: Point, tol: f64) -> bool {
         if self.contains(p) {
             return true;
@@ -140,8 +140,9 @@ impl PartIndex {
         }
         let fi = ((p.x - b.x0) / self.cell).floor() as i64;
         let fj = ((p.y - b.y0) / self.cell).floor() as i64;
-        for j in fj - 1..=fj + 1 {
-            for i in fi - 1..=fi + 1 {
+        let k = (tol / self.cell).ceil() as i64;
+        for j in fj - k..=fj + k {
+            for i in fi - k..=fi + k {
                 if i < 0 || j < 0 || i >= self.nx as i64 || j >= self.ny as i64 {
                     continue;
                 }
@@ -153,11 +154,6 @@ impl PartIndex {
             }
         }
         false
-    }
-
-    /// The size of a grid cell.
-    pub fn cell_size(&self) -> f64 {
-        self.cell
     }
 
     /// The regions that contain `p`, in index order.
@@ -256,17 +252,16 @@ impl Silhouette {
         self.index.contains(p)
     }
 
-    /// Whether `p` lies in the silhouette or within `tol` of its outline (`tol` is
-    /// clamped to one grid cell, 1/128 of the silhouette's size).
+    /// Whether `p` lies in the silhouette or within `tol` of its outline.
     pub fn contains_within(&self, p: Point, tol: f64) -> bool {
-        self.index.contains_within(p, tol.min(self.index.cell_size()))
+        self.index.contains_within(p, tol)
     }
 
-    /// The mask tolerance for a relative tolerance `rel`: `rel` times the diagonal of
+    /// The mask tolerance for a relative tolerance `rel`: `rel` times the longer side of
     /// the silhouette's bounding box.
     pub fn tolerance(&self, rel: f64) -> f64 {
         let b = self.bbox();
-        rel * b.width().hypot(b.height())
+        rel * b.width().max(b.height())
     }
 
     /// The clipart parts (indices into `Clipart::parts`) whose region contains `p`.

@@ -4,5 +4,7 @@ mod util;
 
 mod build;
 mod guide;
+mod guide;
 mod parts;
+mod sketch;
 mod sketch;
