@@ -2,9 +2,9 @@
 
 mod util;
 
+mod batch;
 mod build;
-mod guide;
+mod eval;
 mod guide;
 mod parts;
-mod sketch;
 mod sketch;
