@@ -35,7 +35,7 @@ impl Session {
         let svg = folder.read(file)?;
         let clipart = parse_clipart(file, &svg)?;
         let mut unusable = None;
-        let mut annotations = default_annotations();
+        let mut annotations = Annotations::default();
         let mut structure = Structure::defaults(&clipart);
         let aname = annotations_name(file);
         if let Some(bytes) = folder.read_optional(&aname)? {
@@ -202,15 +202,6 @@ impl Session {
             })).collect::<Vec<_>>(),
             "warnings": s.warnings,
         })
-    }
-}
-
-/// No annotations: version 1, everything else left out. (`Annotations::default()` has
-/// version 0, which would not read back.)
-pub fn default_annotations() -> Annotations {
-    Annotations {
-        version: 1,
-        ..Annotations::default()
     }
 }
 

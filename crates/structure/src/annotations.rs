@@ -12,7 +12,7 @@ pub const DEFAULT_OMEGA: f64 = 100.0;
 
 /// An annotation file, schema version 1 (DESIGN.md §2). Every field is optional; a
 /// missing file is `Annotations::default()`.
-#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Annotations {
     /// Schema version; only 1 exists.
@@ -41,6 +41,22 @@ pub struct Annotations {
     /// Weight of the thickness term; default [`DEFAULT_OMEGA`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub omega: Option<f64>,
+}
+
+impl Default for Annotations {
+    /// No annotations at all: version 1 with every default.
+    fn default() -> Annotations {
+        Annotations {
+            version: 1,
+            view: None,
+            roll: 0.0,
+            parts: BTreeMap::new(),
+            same_thickness: Vec::new(),
+            same_depth: Vec::new(),
+            in_front: Vec::new(),
+            omega: None,
+        }
+    }
 }
 
 impl Annotations {

@@ -66,8 +66,11 @@ fn the_design_md_example_parses() {
     assert_eq!(a.parts["highlight"].role, Some(Role::Shading));
     assert_eq!(a.same_depth[1], ["leg_l@1", "leg_r@1", "backrest"]);
     assert_eq!(a.omega, Some(100.0));
-    // It round-trips.
+    // It round-trips, and so do the defaults.
     assert_eq!(Annotations::from_json(&a.to_json()).unwrap(), a);
+    let d = Annotations::default();
+    assert_eq!(Annotations::from_json(&d.to_json()).unwrap(), d);
+    assert_eq!(Annotations::from_json("{}").unwrap(), d);
 }
 
 #[test]

@@ -2,7 +2,7 @@
 import { spawn } from 'node:child_process';
 import { mkdtempSync, copyFileSync, mkdirSync } from 'node:fs';
 import { tmpdir } from 'node:os';
-import { join, dirname } from 'node:path';
+import { join, dirname, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { chromium } from 'playwright-core';
 
@@ -68,8 +68,11 @@ export async function launchBrowser() {
   return context;
 }
 
+// Screenshots go to web/test-results/ so a test run never edits tracked files; the
+// README's pictures are refreshed with
+//   CLIPFLIP_SCREENSHOT_DIR=docs/screenshots bash web/run-browser-tests.sh
 export function screenshotPath(name) {
-  const dir = join(ROOT, 'docs', 'screenshots');
+  const dir = resolve(ROOT, process.env.CLIPFLIP_SCREENSHOT_DIR || 'web/test-results/screenshots');
   mkdirSync(dir, { recursive: true });
   return join(dir, name);
 }
