@@ -72,6 +72,30 @@ fn every_case_parses_resolves_and_paints_back_to_front() {
     }
 }
 
+/// A person layering the drawing by depth never faces a tie between two overlapping
+/// parts (the order between them would be arbitrary and the paint order would contradict
+/// equal-depth annotations).
+#[test]
+fn overlapping_parts_have_distinct_front_faces() {
+    use clipflip_structure::{overlap_area, overlap_tolerance};
+    for spec in catalog() {
+        for (i, a) in spec.parts.iter().enumerate() {
+            for b in &spec.parts[i + 1..] {
+                let (ra, rb) = (a.shape.region(), b.shape.region());
+                if overlap_area(&ra, &rb) > overlap_tolerance(&ra, &rb) {
+                    assert!(
+                        (a.front() - b.front()).abs() > 1e-9,
+                        "{}: {} and {} overlap with one front face",
+                        spec.name,
+                        a.id,
+                        b.id
+                    );
+                }
+            }
+        }
+    }
+}
+
 #[test]
 fn noisy_guides_look_like_the_public_ones() {
     for spec in catalog().iter().take(4) {

@@ -631,8 +631,8 @@ fn bicycle() -> CaseSpec {
                 "seat_post",
                 "#607D8B",
                 S::rect(66.0, 40.0, 3.0, 6.0),
-                -1.0,
-                1.0,
+                -1.25,
+                1.25,
             ),
             P::new(
                 "handlebar",
@@ -878,12 +878,13 @@ fn barn() -> CaseSpec {
                 -10.0,
                 2.0,
             ),
+            // The dome's cap sits just proud of the silo's, so that it paints over it.
             P::new(
                 "silo_top",
                 "#78909C",
                 S::ellipse(90.0, 30.0, 6.0, 4.0),
-                -10.0,
-                2.0,
+                -9.5,
+                2.5,
             ),
             P::new(
                 "walls",
@@ -925,7 +926,6 @@ fn barn() -> CaseSpec {
         ],
     );
     c.same_thickness = vec![vec!["silo", "silo_top"]];
-    c.same_depth = vec![vec!["silo", "silo_top"]];
     c
 }
 

@@ -236,7 +236,7 @@ impl PartSpec {
     }
 
     /// The front face of the front-most copy: what the paint order sorts by.
-    fn front(&self) -> f64 {
+    pub fn front(&self) -> f64 {
         self.copies
             .iter()
             .map(|c| c[1])
