@@ -66,17 +66,33 @@ fn scan(p: [[f64; 3]; 3], w: usize, h: usize, mut hit: impl FnMut(usize, f64)) {
         ea[2] * a[2] + eb[2] * b[2] + ec[2] * c[2],
     ];
     const TOL: f64 = -1e-9;
+    let (x0f, x1f) = (x0 as f64, x1 as f64);
     for y in y0..=y1 {
         let sy = y as f64 + 0.5;
-        let row = y as usize * w;
-        for x in x0..=x1 {
-            let sx = x as f64 + 0.5;
-            let l0 = ea[0] * sx + ea[1] * sy + ea[2];
-            let l1 = eb[0] * sx + eb[1] * sy + eb[2];
-            let l2 = ec[0] * sx + ec[1] * sy + ec[2];
-            if l0 >= TOL && l1 >= TOL && l2 >= TOL {
-                hit(row + x as usize, dz[0] * sx + dz[1] * sy + dz[2]);
+        // The span of sample centres x + 0.5 where all three weights are ≥ TOL: each
+        // weight is affine in x, so each bounds x from one side. Scanning only the span
+        // keeps long thin triangles (walls seen at a grazing angle) from costing their
+        // whole bounding box.
+        let (mut lo, mut hi) = (x0f + 0.5, x1f + 0.5);
+        for e in [&ea, &eb, &ec] {
+            let c = e[1] * sy + e[2] - TOL;
+            if e[0] > 0.0 {
+                lo = lo.max(-c / e[0]);
+            } else if e[0] < 0.0 {
+                hi = hi.min(-c / e[0]);
+            } else if c < 0.0 {
+                lo = f64::INFINITY;
             }
+        }
+        if !(lo <= hi) {
+            continue;
+        }
+        let xa = ((lo - 0.5).ceil() as i64).max(x0);
+        let xb = ((hi - 0.5).floor() as i64).min(x1);
+        let row = y as usize * w;
+        for x in xa..=xb {
+            let sx = x as f64 + 0.5;
+            hit(row + x as usize, dz[0] * sx + dz[1] * sy + dz[2]);
         }
     }
 }
@@ -134,7 +150,8 @@ pub(crate) fn render_pixmap(
 
     // Colours: surfaces, then decals.
     let mut colors: Vec<[f32; 4]> = scene.surfaces.iter().map(|s| premul(s.color)).collect();
-    let mut paint = buf.id.clone();
+    // Decals repaint samples of their host cap; without decals the ids are the paint.
+    let mut decal_paint: Option<Vec<u32>> = None;
     for d in &scene.decals {
         let k = colors.len() as u32;
         colors.push(premul(d.color));
@@ -155,6 +172,7 @@ pub(crate) fn render_pixmap(
         for t in idx.chunks_exact(3) {
             let p = [t[0], t[1], t[2]].map(|i| [flat[2 * i], flat[2 * i + 1], 0.0]);
             let id = &buf.id;
+            let paint = decal_paint.get_or_insert_with(|| id.clone());
             scan(p, w, h, |i, _| {
                 if id[i] == d.host {
                     paint[i] = k;
@@ -163,27 +181,37 @@ pub(crate) fn render_pixmap(
         }
     }
 
+    let paint: &[u32] = decal_paint.as_deref().unwrap_or(&buf.id);
+    // Premultiplied colours in 8-bit fixed point, summed over a pixel's samples in u32.
+    let fixed: Vec<[u32; 4]> = colors
+        .iter()
+        .map(|c| c.map(|v| (v * 255.0 + 0.5) as u32))
+        .collect();
     let mut pixmap = Pixmap::new(pw, ph).expect("a non-empty raster");
     let data = pixmap.data_mut();
-    let inv = 1.0 / (n * n) as f32;
+    let nn = (n * n) as u32;
     for py in 0..ph as usize {
         for px in 0..pw as usize {
-            let mut acc = [0f32; 4];
+            let mut acc = [0u32; 4];
+            let mut any = false;
             for sy in 0..n {
                 let row = (py * n + sy) * w + px * n;
-                for sx in 0..n {
-                    let k = paint[row + sx];
+                for &k in &paint[row..row + n] {
                     if k != EMPTY {
-                        let c = colors[k as usize];
-                        for j in 0..4 {
-                            acc[j] += c[j];
-                        }
+                        any = true;
+                        let c = &fixed[k as usize];
+                        acc[0] += c[0];
+                        acc[1] += c[1];
+                        acc[2] += c[2];
+                        acc[3] += c[3];
                     }
                 }
             }
-            let o = (py * pw as usize + px) * 4;
-            for j in 0..4 {
-                data[o + j] = (acc[j] * inv * 255.0 + 0.5).clamp(0.0, 255.0) as u8;
+            if any {
+                let o = (py * pw as usize + px) * 4;
+                for j in 0..4 {
+                    data[o + j] = ((acc[j] + nn / 2) / nn).min(255) as u8;
+                }
             }
         }
     }

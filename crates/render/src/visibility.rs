@@ -65,38 +65,62 @@ fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Vec<Contour>) {
                         != scene.surfaces[f.surface as usize].instance
                     && prio(g) > prio(f));
             if g_wins {
-                out.extend(g.contours.iter().cloned());
+                push_windowed(out, g, f, None);
             }
         }
         Some(h) => {
-            // Evaluate over the common bounding box: all behind → nothing; all in front →
-            // the whole face.
-            let b = [
-                f.bbox[0].max(g.bbox[0]),
-                f.bbox[1].max(g.bbox[1]),
-                f.bbox[2].min(g.bbox[2]),
-                f.bbox[3].min(g.bbox[3]),
-            ];
-            let v = [[b[0], b[1]], [b[2], b[1]], [b[0], b[3]], [b[2], b[3]]]
-                .map(|p| h[0] * p[0] + h[1] * p[1] + h[2]);
-            let (lo, hi) = v
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, u), &x| {
-                    (l.min(x), u.max(x))
-                });
-            if hi <= 0.0 {
+            // h is affine, so over proj(F) ∩ proj(G) it lies between its extremes over
+            // either polygon's vertices: nowhere positive on one of them → G hides
+            // nothing of F; positive on all of G → all of G is in front.
+            let range = |face: &Face| {
+                face.contours
+                    .iter()
+                    .flatten()
+                    .map(|p| h[0] * p[0] + h[1] * p[1] + h[2])
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, u), x| {
+                        (l.min(x), u.max(x))
+                    })
+            };
+            let (_, f_hi) = range(f);
+            if f_hi <= 0.0 {
                 return;
             }
-            if lo >= 0.0 {
-                out.extend(g.contours.iter().cloned());
+            let (g_lo, g_hi) = range(g);
+            if g_hi <= 0.0 {
                 return;
             }
-            for c in &g.contours {
-                let clipped = clip_half_plane(c, h);
-                if clipped.len() >= 3 {
-                    out.push(clipped);
+            push_windowed(out, g, f, (g_lo < 0.0).then_some(h));
+        }
+    }
+}
+
+/// Pushes G's contours, clipped to the half-plane `h ≥ 0` when given, and to F's bounding
+/// box (only that part of G can hide anything of F, and smaller clips are cheaper).
+fn push_windowed(out: &mut Vec<Contour>, g: &Face, f: &Face, h: Option<[f64; 3]>) {
+    let b = f.bbox;
+    let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
+    let window = [
+        [1.0, 0.0, -(b[0] - pad)],
+        [-1.0, 0.0, b[2] + pad],
+        [0.0, 1.0, -(b[1] - pad)],
+        [0.0, -1.0, b[3] + pad],
+    ];
+    let inside = g.bbox[0] >= b[0] && g.bbox[2] <= b[2] && g.bbox[1] >= b[1] && g.bbox[3] <= b[3];
+    for c in &g.contours {
+        let mut clipped = match h {
+            Some(h) => clip_half_plane(c, h),
+            None => c.clone(),
+        };
+        if !inside {
+            for w in &window {
+                if clipped.len() < 3 {
+                    break;
                 }
+                clipped = clip_half_plane(&clipped, *w);
             }
+        }
+        if clipped.len() >= 3 {
+            out.push(clipped);
         }
     }
 }

@@ -216,7 +216,8 @@ pub fn diff_image(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap, tol: u8) -> tiny
 
 /// Where test artefacts (diffs, actual images) go.
 pub fn artefacts() -> PathBuf {
-    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("render");
+    let base = option_env!("CARGO_TARGET_TMPDIR").map_or_else(std::env::temp_dir, PathBuf::from);
+    let dir = base.join("render");
     std::fs::create_dir_all(&dir).unwrap();
     dir
 }
