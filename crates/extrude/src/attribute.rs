@@ -10,7 +10,9 @@
 //!   30° of the clipart plane) belongs to a part on whose outline it lies (within
 //!   [`SolveOptions::wall_tolerance`]) and whose outside its normal faces (the in-plane
 //!   normal within 60° of the outline's outward normal; for estimated, unsigned normals
-//!   either way). A wall sample on no outline is treated as a cap sample.
+//!   either way). Of several such outlines only those nearly as near as the nearest count
+//!   (within a quarter of the tolerance), so a neighbour's edge running close by does not
+//!   claim the wall. A wall sample on no outline is treated as a cap sample.
 //! - A *cap* sample belongs to a part whose region contains its projection.
 //! - Among its candidate instances, a sample goes to the one whose current volume is
 //!   nearest (the distance along the view axis to `[z − d/2, z + d/2]`); ties (a sample
@@ -67,6 +69,7 @@ pub(crate) fn facts(
     normals: &[Option<V3>],
     oriented: bool,
     options: &SolveOptions,
+    length: f64,
 ) -> SampleFacts {
     let n = points.len();
     let mut f = SampleFacts {
@@ -106,17 +109,27 @@ pub(crate) fn facts(
                 let len = mx.hypot(my);
                 if len > 1e-9 {
                     index.outlines(q, &mut hits);
-                    for (part, hit) in &hits {
+                    hits.retain(|(_, hit)| {
                         let dot = (mx * hit.outward.0 + my * hit.outward.1) / len;
-                        let ok = if oriented {
+                        if oriented {
                             dot >= 0.5
                         } else {
                             dot.abs() >= 0.5
-                        };
-                        if ok {
-                            wall_parts.push(*part);
                         }
-                    }
+                    });
+                    // The outlines nearest the sample: a wall lies on its own part's
+                    // outline, and a neighbour's edge that merely runs close by is not it
+                    // (coincident outlines, copies' or touching parts', all stay).
+                    let nearest = hits
+                        .iter()
+                        .map(|h| h.1.distance)
+                        .fold(f64::INFINITY, f64::min);
+                    let slack = 0.25 * options.wall_tolerance * length;
+                    wall_parts.extend(
+                        hits.iter()
+                            .filter(|h| h.1.distance <= nearest + slack)
+                            .map(|h| h.0),
+                    );
                 }
             }
         }

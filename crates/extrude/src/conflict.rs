@@ -52,6 +52,9 @@ pub(crate) fn explain(p: &Problem, members: &[usize]) -> Error {
                 ));
             }
         }
+        if p.dc[s.dc].lock.is_some() {
+            continue; // a locked thickness is its own bound
+        }
         qp.le(vec![(dv[i], -1.0)], -p.d_min);
         le_labels.push(format!(
             "least thickness of {} ({})",

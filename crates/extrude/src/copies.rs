@@ -36,7 +36,20 @@ impl Rng {
 
 /// Splits `points` into `k` clusters, front to back; `None` when the split is not to be
 /// trusted (too few points, or coinciding centres).
+///
+/// First k-means in 3D, as the paper does. Copies share one region, so a 3D split whose
+/// centres coincide in depth has cut the region, not the copies (a wide part with copies
+/// close in depth); then the depths alone are clustered, and only if that fails too are
+/// the copies spread. A split is also refused when the clusters leave no empty depth of
+/// at least `coincide` between them (one object cut in two, not two objects).
 pub(crate) fn split(points: &[P3], k: usize, seed: u64, coincide: f64) -> Option<Vec<Vec<usize>>> {
+    kmeans(points, k, seed, coincide).or_else(|| {
+        let depths: Vec<P3> = points.iter().map(|p| P3::new(0.0, 0.0, p.z)).collect();
+        kmeans(&depths, k, seed, coincide)
+    })
+}
+
+fn kmeans(points: &[P3], k: usize, seed: u64, coincide: f64) -> Option<Vec<Vec<usize>>> {
     if k <= 1 {
         return Some(vec![(0..points.len()).collect()]);
     }
@@ -112,6 +125,19 @@ pub(crate) fn split(points: &[P3], k: usize, seed: u64, coincide: f64) -> Option
         }
     }
     clusters.sort_by(|a, b| b.0.total_cmp(&a.0));
+    // Separate objects leave empty depth between them; one object cut in two does not
+    // (its walls fill the depth between its caps). Quantiles keep a few outliers from
+    // closing the gap.
+    let quantile = |m: &[usize], t: f64| {
+        let mut w: Vec<f64> = m.iter().map(|&i| points[i].z).collect();
+        w.sort_by(f64::total_cmp);
+        w[((w.len() - 1) as f64 * t).round() as usize]
+    };
+    for pair in clusters.windows(2) {
+        if quantile(&pair[0].1, 0.02) - quantile(&pair[1].1, 0.98) < coincide {
+            return None;
+        }
+    }
     Some(clusters.into_iter().map(|(_, m)| m).collect())
 }
 

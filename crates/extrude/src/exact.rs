@@ -30,7 +30,7 @@
 
 use crate::problem::Problem;
 use crate::qp::{Qp, QpResult};
-use crate::single::{best_d_given_z, best_free, best_z_given_d};
+use crate::single::{best_d_given_front, best_d_given_z, best_free, best_z_given_d, golden};
 use crate::Error;
 
 /// What a class's value is during the solve.
@@ -214,6 +214,8 @@ fn relaxation(
             let i = members[0];
             lone(p, i, zval(p.inst[i].zc), dval(p.inst[i].dc), &mut x);
             true
+        } else if nested(p, members, pairs, &zval, &dval, &mut x) {
+            true
         } else {
             component(p, members, pairs, &zval, &dval, start, &mut x)?
         };
@@ -260,6 +262,163 @@ fn lone(p: &Problem, i: usize, z: Value, d: Value, x: &mut [f64]) {
         }
         (Value::Fixed(_), Value::Fixed(_)) => {}
     }
+}
+
+/// One instance's share of the cost at `(z, d)`.
+fn inst_cost(p: &Problem, i: usize, z: f64, d: f64) -> f64 {
+    let s = &p.inst[i];
+    let mut e = p.w.cover * (s.depths.front_cost(z + 0.5 * d) + s.depths.back_cost(z - 0.5 * d))
+        + p.w.alpha * d * d;
+    if p.prior_on(i) {
+        e += crate::cost::PRIOR_WEIGHT * (z - s.target).powi(2);
+    }
+    e
+}
+
+/// The range of the samples of some instances (normalised), grown by one drawing size.
+fn bracket(p: &Problem, members: &[usize]) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+    for &i in members {
+        let s = &p.inst[i];
+        if let (Some(a), Some(b)) = (s.depths.values().first(), s.depths.values().last()) {
+            lo = lo.min(*a);
+            hi = hi.max(*b);
+        }
+        lo = lo.min(s.target);
+        hi = hi.max(s.target);
+    }
+    (lo - 1.0, hi + 1.0)
+}
+
+/// Components coupled through one scalar, solved by nesting: with that scalar fixed, each
+/// member's remaining variable has a closed form ([`crate::single`]), and the cost as a
+/// function of the scalar is convex (a partial minimum of a convex function), so a
+/// golden-section search finds its minimum to 1e-11 of the drawing size. The cases:
+/// a depth class whose members have their own thicknesses; a thickness class whose
+/// members have their own depths; two lone instances and one order pair. `false` for
+/// any other component (Clarabel takes it).
+fn nested(
+    p: &Problem,
+    members: &[usize],
+    pairs: &[usize],
+    zval: &dyn Fn(usize) -> Value,
+    dval: &dyn Fn(usize) -> Value,
+    x: &mut [f64],
+) -> bool {
+    let (c, a, dmin) = (p.w.cover, p.w.alpha, p.d_min);
+    let zs: Vec<Value> = members.iter().map(|&i| zval(p.inst[i].zc)).collect();
+    let ds: Vec<Value> = members.iter().map(|&i| dval(p.inst[i].dc)).collect();
+    let own_z = |k: usize| {
+        matches!(zs[k], Value::Fixed(_)) || p.zc[p.inst[members[k]].zc].members.len() == 1
+    };
+    let own_d = |k: usize| {
+        matches!(ds[k], Value::Fixed(_)) || p.dc[p.inst[members[k]].dc].members.len() == 1
+    };
+    let n = members.len();
+    if pairs.is_empty() {
+        if let Value::Free(zn) = zs[0] {
+            if zs.iter().all(|v| *v == zs[0]) && (0..n).all(own_d) {
+                // One depth class; each member's thickness given z.
+                let d_of = |k: usize, z: f64| match ds[k] {
+                    Value::Fixed(d) => d,
+                    Value::Free(_) if p.inst[members[k]].depths.is_empty() => dmin,
+                    Value::Free(_) => best_d_given_z(&p.inst[members[k]].depths, z, c, a, dmin),
+                };
+                let h = |z: f64| -> f64 {
+                    (0..n)
+                        .map(|k| inst_cost(p, members[k], z, d_of(k, z)))
+                        .sum()
+                };
+                let (lo, hi) = bracket(p, members);
+                let z = golden(lo, hi, h);
+                x[zn] = z;
+                for (k, v) in ds.iter().enumerate() {
+                    if let Value::Free(dn) = *v {
+                        x[dn] = d_of(k, z);
+                    }
+                }
+                return true;
+            }
+        }
+        if let Value::Free(dn) = ds[0] {
+            if ds.iter().all(|v| *v == ds[0]) && (0..n).all(own_z) {
+                // One thickness class; each member's depth given d.
+                let z_of = |k: usize, d: f64| match zs[k] {
+                    Value::Fixed(z) => z,
+                    Value::Free(_) if p.inst[members[k]].depths.is_empty() => {
+                        p.inst[members[k]].target
+                    }
+                    Value::Free(_) => best_z_given_d(&p.inst[members[k]].depths, d),
+                };
+                let h = |d: f64| -> f64 {
+                    (0..n)
+                        .map(|k| inst_cost(p, members[k], z_of(k, d), d))
+                        .sum()
+                };
+                let (lo, hi) = bracket(p, members);
+                let d = golden(dmin, dmin + (hi - lo), h);
+                x[dn] = d;
+                for (k, v) in zs.iter().enumerate() {
+                    if let Value::Free(zn) = *v {
+                        x[zn] = z_of(k, d);
+                    }
+                }
+                return true;
+            }
+        }
+        return false;
+    }
+    if n != 2 || pairs.len() != 1 || !(0..2).all(|k| own_z(k) && own_d(k)) {
+        return false;
+    }
+    let o = &p.order[pairs[0]];
+    let (kf, kb) = if members[0] == o.front {
+        (0, 1)
+    } else {
+        (1, 0)
+    };
+    let (Value::Free(zf), Value::Free(zb)) = (zs[kf], zs[kb]) else {
+        return false;
+    };
+    if members.iter().any(|&i| p.inst[i].depths.is_empty()) {
+        return false;
+    }
+    // Thickness of member k given its front face.
+    let d_of = |k: usize, f: f64| match ds[k] {
+        Value::Fixed(d) => d,
+        Value::Free(_) => best_d_given_front(&p.inst[members[k]].depths, f, c, a, dmin),
+    };
+    // Each alone first: if the pair holds, that is the optimum.
+    let alone = |k: usize| -> (f64, f64) {
+        let dep = &p.inst[members[k]].depths;
+        match ds[k] {
+            Value::Fixed(d) => (best_z_given_d(dep, d), d),
+            Value::Free(_) => best_free(dep, c, a, dmin),
+        }
+    };
+    let (af, ab) = (alone(kf), alone(kb));
+    let (front, back) = if af.0 + 0.5 * af.1 >= ab.0 + 0.5 * ab.1 + p.eps {
+        (af, ab)
+    } else {
+        // The pair binds: front(front) = front(back) + ε = t + ε.
+        let cost_at = |k: usize, f: f64| {
+            let d = d_of(k, f);
+            inst_cost(p, members[k], f - 0.5 * d, d)
+        };
+        let (lo, hi) = bracket(p, members);
+        let t = golden(lo, hi, |t| cost_at(kf, t + p.eps) + cost_at(kb, t));
+        let (df, db) = (d_of(kf, t + p.eps), d_of(kb, t));
+        ((t + p.eps - 0.5 * df, df), (t - 0.5 * db, db))
+    };
+    x[zf] = front.0;
+    x[zb] = back.0;
+    if let Value::Free(n) = ds[kf] {
+        x[n] = front.1;
+    }
+    if let Value::Free(n) = ds[kb] {
+        x[n] = back.1;
+    }
+    true
 }
 
 /// Rank offsets of the lines put in the model around a face's expected position.

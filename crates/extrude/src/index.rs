@@ -22,6 +22,7 @@ struct Shape {
 /// The nearest outline edge of a part to a point.
 #[derive(Clone, Copy, Debug)]
 pub(crate) struct OutlineHit {
+    pub distance: f64,
     /// Unit outward normal of the region at the edge, SVG coordinates.
     pub outward: (f64, f64),
 }
@@ -122,8 +123,8 @@ impl Shape {
         let slab = |y: f64| (((y - slab_y0) / slab_h).floor().max(0.0) as usize).min(n - 1);
         for (k, (a, b)) in edges.iter().enumerate() {
             let (lo, hi) = (a.y.min(b.y) - tol, a.y.max(b.y) + tol);
-            for s in slab(lo)..=slab(hi) {
-                slabs[s].push(k as u32);
+            for list in &mut slabs[slab(lo)..=slab(hi)] {
+                list.push(k as u32);
             }
         }
         Shape {
@@ -173,13 +174,14 @@ impl Shape {
                 best = Some((dist, k as usize));
             }
         }
-        let (_, k) = best?;
+        let (distance, k) = best?;
         let (a, b) = self.edges[k];
         // Rings run counter-clockwise in the view frame (clockwise for holes), so the
         // outward normal of an edge a→b is (−dy, dx) in SVG coordinates.
         let (dx, dy) = (b.x - a.x, b.y - a.y);
         let len = dx.hypot(dy).max(1e-300);
         Some(OutlineHit {
+            distance,
             outward: (-dy / len, dx / len),
         })
     }

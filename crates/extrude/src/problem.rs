@@ -211,13 +211,13 @@ impl Problem {
             let mut id = vec![usize::MAX; n];
             let mut next = 0;
             let mut of = vec![0; n];
-            for i in 0..n {
+            for (i, o) in of.iter_mut().enumerate() {
                 let r = root(&mut parent, i);
                 if id[r] == usize::MAX {
                     id[r] = next;
                     next += 1;
                 }
-                of[i] = id[r];
+                *o = id[r];
             }
             let mut keys = vec![Vec::new(); next];
             for g in groups {

@@ -50,95 +50,152 @@ pub(crate) fn best_free(depths: &Depths, c: f64, alpha: f64, d_min: f64) -> (f64
     }
 }
 
+/// The first `k` in `0..n` where `pred(k)` holds (`pred` monotone), else `n`.
+fn first(n: usize, pred: impl Fn(usize) -> bool) -> usize {
+    let (mut lo, mut hi) = (0usize, n);
+    while lo < hi {
+        let mid = (lo + hi) / 2;
+        if pred(mid) {
+            hi = mid;
+        } else {
+            lo = mid + 1;
+        }
+    }
+    lo
+}
+
 /// The optimal `z` for a fixed thickness `d` (the middle of the optimal range).
+///
+/// The breakpoints of `z ↦ F(z + d/2) + B(z − d/2)` are where a face meets a sample. The
+/// right derivative is evaluated at each with the sample's own value for the face that
+/// meets it (never a recomputed `w_k ± d/2 ∓ d/2`), so no sample is miscounted by
+/// rounding.
 pub(crate) fn best_z_given_d(depths: &Depths, d: f64) -> f64 {
     let n = depths.len();
     debug_assert!(n > 0);
-    let h = 0.5 * d;
-    // Breakpoints of z ↦ F(z + h) + B(z − h), merged: every w_k − h and w_k + h.
     let w = depths.values();
-    let mut t = Vec::with_capacity(2 * n);
-    let (mut i, mut j) = (0, 0);
-    while i < n || j < n {
-        let a = if i < n { w[i] - h } else { f64::INFINITY };
-        let b = if j < n { w[j] + h } else { f64::INFINITY };
-        if a <= b {
-            t.push(a);
-            i += 1;
-        } else {
-            t.push(b);
-            j += 1;
-        }
+    let ni = n as i64;
+    let le = |x: f64| depths.count_le(x) as i64;
+    // Right derivative with the front face on w_k, and with the back face on w_k.
+    let front_on = |k: usize| le(w[k] - d) - (ni - le(w[k]));
+    let back_on = |k: usize| le(w[k]) - (ni - le(w[k] + d));
+    let at = |k: usize, off: f64| if k < n { w[k] + off } else { f64::INFINITY };
+    let h = 0.5 * d;
+    let z_lo = at(first(n, |k| front_on(k) >= 0), -h).min(at(first(n, |k| back_on(k) >= 0), h));
+    let z_hi = at(first(n, |k| front_on(k) > 0), -h).min(at(first(n, |k| back_on(k) > 0), h));
+    if z_hi.is_finite() {
+        0.5 * (z_lo + z_hi)
+    } else {
+        z_lo
     }
-    // Its slope on region r (r = 0: before t_0; r = 2n: after the last), evaluated
-    // inside the region so that no breakpoint is recomputed in floating point.
-    let slope = |r: usize| -> f64 {
-        if r == 0 {
-            return -(n as f64);
-        }
-        if r == t.len() {
-            return n as f64;
-        }
-        let z = 0.5 * (t[r - 1] + t[r]);
-        depths.count_le(z - h) as f64 - (n - depths.count_le(z + h)) as f64
-    };
-    let first = |pred: &dyn Fn(f64) -> bool| -> usize {
-        let (mut lo, mut hi) = (0usize, t.len());
-        while lo < hi {
-            let mid = (lo + hi) / 2;
-            if pred(slope(mid)) {
-                hi = mid;
-            } else {
-                lo = mid + 1;
-            }
-        }
-        lo
-    };
-    let a = first(&|s| s >= 0.0);
-    let b = first(&|s| s > 0.0);
-    // Regions a..b have slope 0 (a flat optimum); else the optimum is the breakpoint
-    // between regions a − 1 and a.
-    0.5 * (t[a - 1] + t[b - 1])
 }
 
 /// The optimal `d ≥ d_min` for a fixed depth centre `z`.
 pub(crate) fn best_d_given_z(depths: &Depths, z: f64, c: f64, alpha: f64, d_min: f64) -> f64 {
     let w = depths.values();
-    // r_k = 2 |w_k − z|, ascending, by merging the two sides of z.
-    let split = w.partition_point(|&v| v < z);
-    let (below, above) = w.split_at(split);
-    let mut r = Vec::with_capacity(w.len());
-    let (mut i, mut j) = (below.len(), 0);
-    while i > 0 || j < above.len() {
-        let rb = if i > 0 {
-            2.0 * (z - below[i - 1])
-        } else {
-            f64::INFINITY
-        };
-        let ra = if j < above.len() {
-            2.0 * (above[j] - z)
-        } else {
-            f64::INFINITY
-        };
-        if rb <= ra {
-            r.push(rb);
-            i -= 1;
-        } else {
-            r.push(ra);
-            j += 1;
+    let n = w.len();
+    let split = depths.count_lt(z);
+    let (le, lt) = (|x: f64| depths.count_le(x), |x: f64| depths.count_lt(x));
+    // Breakpoints: the front face on an upper sample (d = 2(w_k − z), k ≥ split), or the
+    // back face on a lower one (d = 2(z − w_k), k < split, ascending as k falls).
+    // g(d) = 2αd − (c/2)·#outside is the right derivative of the cost in d.
+    let g = |d: f64, out: usize| 2.0 * alpha * d - 0.5 * c * out as f64;
+    let up = |j: usize| {
+        let k = split + j;
+        let d = 2.0 * (w[k] - z);
+        let out_right = (n - le(w[k])) + lt(2.0 * z - w[k]);
+        let out_left = (n - lt(w[k])) + le(2.0 * z - w[k]);
+        (d, out_right, out_left)
+    };
+    let down = |j: usize| {
+        let k = split - 1 - j;
+        let d = 2.0 * (z - w[k]);
+        let out_right = lt(w[k]) + (n - le(2.0 * z - w[k]));
+        let out_left = le(w[k]) + (n - lt(2.0 * z - w[k]));
+        (d, out_right, out_left)
+    };
+    let mut best: Option<(f64, usize)> = None;
+    let ju = first(n - split, |j| {
+        let (d, o, _) = up(j);
+        g(d, o) >= 0.0
+    });
+    if ju < n - split {
+        let (d, _, ol) = up(ju);
+        best = Some((d, ol));
+    }
+    let jd = first(split, |j| {
+        let (d, o, _) = down(j);
+        g(d, o) >= 0.0
+    });
+    if jd < split {
+        let (d, _, ol) = down(jd);
+        if best.is_none_or(|(b, _)| d < b) {
+            best = Some((d, ol));
         }
     }
-    // g(d) = 2αd − (c/2) #{r > d}: the right derivative of the cost in d.
-    let n = r.len();
-    let g = |d: f64| 2.0 * alpha * d - 0.5 * c * (n - r.partition_point(|&x| x <= d)) as f64;
-    let k = r.partition_point(|&x| g(x) < 0.0);
-    let d = if k < n {
-        let m = n - r.partition_point(|&x| x < r[k]);
-        (c * m as f64 / (4.0 * alpha)).min(r[k])
+    let d = match best {
+        Some((r, out_left)) => (c * out_left as f64 / (4.0 * alpha)).min(r),
+        None => 0.0,
+    };
+    d.max(d_min)
+}
+
+/// The optimal thickness `d ≥ d_min` for a fixed front face `f`: the back face's share
+/// `c B(f − d) + α d²` of the cost.
+pub(crate) fn best_d_given_front(depths: &Depths, f: f64, c: f64, alpha: f64, d_min: f64) -> f64 {
+    let w = depths.values();
+    let split = depths.count_lt(f);
+    // Breakpoints d = f − w_k for k < split, ascending as k falls; the right derivative
+    // there is 2αd − c·#{w < w_k}.
+    let at = |j: usize| {
+        let k = split - 1 - j;
+        (f - w[k], depths.count_lt(w[k]), depths.count_le(w[k]))
+    };
+    let j = first(split, |j| {
+        let (d, right, _) = at(j);
+        2.0 * alpha * d - c * right as f64 >= 0.0
+    });
+    let d = if j < split {
+        let (r, _, left) = at(j);
+        (c * left as f64 / (2.0 * alpha)).min(r)
     } else {
         0.0
     };
     d.max(d_min)
+}
+
+/// The minimiser of a convex function on `[lo, hi]`, by golden-section search down to
+/// `1e-11` of the bracket's scale (normalised units: 1e-9 of a unit on a 100-unit
+/// drawing), far below anything the cost or a viewer can tell.
+pub(crate) fn golden(mut lo: f64, mut hi: f64, f: impl Fn(f64) -> f64) -> f64 {
+    const R: f64 = 0.618_033_988_749_894_8;
+    let tol = 1e-11 * (1.0 + lo.abs().max(hi.abs()));
+    let mut x1 = hi - R * (hi - lo);
+    let mut x2 = lo + R * (hi - lo);
+    let (mut f1, mut f2) = (f(x1), f(x2));
+    for _ in 0..200 {
+        if hi - lo <= tol {
+            break;
+        }
+        if f1 <= f2 {
+            hi = x2;
+            x2 = x1;
+            f2 = f1;
+            x1 = hi - R * (hi - lo);
+            f1 = f(x1);
+        } else {
+            lo = x1;
+            x1 = x2;
+            f1 = f2;
+            x2 = lo + R * (hi - lo);
+            f2 = f(x2);
+        }
+    }
+    let mid = 0.5 * (lo + hi);
+    [mid, x1, x2]
+        .into_iter()
+        .min_by(|a, b| f(*a).total_cmp(&f(*b)))
+        .expect("three candidates")
 }
 
 #[cfg(test)]
@@ -191,6 +248,19 @@ mod tests {
                 .map(|j| cost(&w, zl, dmin + j as f64 * 0.001, c, a))
                 .fold(f64::INFINITY, f64::min);
             assert!(best <= grid + 1e-9, "seed {seed} d|z: {best} > {grid}");
+
+            let fl = 1.1;
+            let t = best_d_given_front(&d, fl, c, a, dmin);
+            let back =
+                |t: f64| c * w.iter().map(|&v| (fl - t - v).max(0.0)).sum::<f64>() + a * t * t;
+            let grid = (0..=3000)
+                .map(|j| back(dmin + j as f64 * 0.001))
+                .fold(f64::INFINITY, f64::min);
+            assert!(
+                back(t) <= grid + 1e-9,
+                "seed {seed} d|f: {} > {grid}",
+                back(t)
+            );
 
             let dl = 0.4;
             let z = best_z_given_d(&d, dl);

@@ -64,7 +64,7 @@ pub fn solve(
         (normals::estimate(&points), false)
     };
     let origin = median(points.iter().map(|p| p.z).collect());
-    let facts = attribute::facts(&index, points, &normals, oriented, options);
+    let facts = attribute::facts(&index, points, &normals, oriented, options, length);
     let mut run = Run {
         clipart,
         structure,
@@ -75,6 +75,7 @@ pub fn solve(
         n_guide: guide.samples.len(),
         spread: vec![false; structure.parts.len()],
         targets: vec![None; structure.instances.len()],
+        part_sets: Vec::new(),
     };
     let nparts = structure.parts.len();
     let (lists, sol, rounds) = match options.attribution {
@@ -147,12 +148,15 @@ struct Run<'a> {
     /// Parts whose copies could not be split and are spread instead.
     spread: Vec<bool>,
     targets: Vec<Option<f64>>,
+    /// The per-part point sets the copies were split from.
+    part_sets: Vec<Vec<usize>>,
 }
 
 impl Run<'_> {
     /// Per-instance sample lists from per-part sets, copies split by k-means. Marks parts
     /// whose split fails as spread (their instances get no samples).
     fn split_copies(&mut self, sets: &[Vec<usize>]) -> Vec<Vec<usize>> {
+        self.part_sets = sets.to_vec();
         let mut lists = vec![Vec::new(); self.structure.instances.len()];
         for (p, part) in self.structure.parts.iter().enumerate() {
             if part.copies == 0 {
@@ -204,7 +208,8 @@ impl Run<'_> {
     }
 
     /// Slots for spread copies: evenly over the depth range of the instances of the parts
-    /// they overlap (else of every instance with samples), front to back.
+    /// they overlap (else of the part's own samples, else of every instance with samples),
+    /// front to back.
     fn place_spread(&mut self, sol: &Solution) {
         let s = self.structure;
         for (p, part) in s.parts.iter().enumerate() {
@@ -228,15 +233,28 @@ impl Run<'_> {
                     others.extend(s.parts[other].instances());
                 }
             }
-            if others.is_empty() {
-                others = (0..s.instances.len())
-                    .filter(|&i| !self.spread[s.instances[i].part])
-                    .collect();
-            }
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
             for &i in &others {
                 lo = lo.min(sol.z[i] - 0.5 * sol.d[i]);
                 hi = hi.max(sol.z[i] + 0.5 * sol.d[i]);
+            }
+            if !(lo.is_finite() && hi > lo) {
+                // Nothing it overlaps: the depth range of its own samples (1%–99%).
+                let mut w: Vec<f64> = self.part_sets[p]
+                    .iter()
+                    .map(|&s| self.facts.points[s].z)
+                    .collect();
+                w.sort_by(f64::total_cmp);
+                if w.len() >= 2 {
+                    let q = |t: f64| w[((w.len() - 1) as f64 * t).round() as usize];
+                    (lo, hi) = (q(0.01), q(0.99));
+                }
+            }
+            if !(lo.is_finite() && hi > lo) {
+                for i in (0..s.instances.len()).filter(|&i| !self.spread[s.instances[i].part]) {
+                    lo = lo.min(sol.z[i] - 0.5 * sol.d[i]);
+                    hi = hi.max(sol.z[i] + 0.5 * sol.d[i]);
+                }
             }
             if !(lo.is_finite() && hi > lo) {
                 lo = self.origin - 0.1 * self.length;

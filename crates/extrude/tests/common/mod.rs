@@ -67,7 +67,7 @@ impl Case {
         let mut lo = f64::INFINITY;
         let mut hi = f64::NEG_INFINITY;
         let mut name: Option<String> = None;
-        let mut flush = |name: &Option<String>, lo: f64, hi: f64, out: &mut Vec<_>| {
+        let flush = |name: &Option<String>, lo: f64, hi: f64, out: &mut Vec<_>| {
             if let Some(n) = name {
                 out.push((n.clone(), 0.5 * (lo + hi), hi - lo));
             }

@@ -28,6 +28,9 @@ impl Rng {
 /// `(x, y, w, h)` rectangles in SVG units.
 pub type Rects = Vec<(f64, f64, f64, f64)>;
 
+/// A rectangle extruded over `[z − d/2, z + d/2]`: `(rect, z, d)`.
+pub type Box3 = ((f64, f64, f64, f64), f64, f64);
+
 pub fn svg(rects: &Rects, scale: f64) -> Clipart {
     let mut s = format!(
         r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 {0} {0}">"#,
@@ -53,12 +56,7 @@ pub fn structure(clipart: &Clipart, annotations: &str) -> Option<Structure> {
 
 /// Samples of instance boxes `(rect, z, d)` (SVG units), `per_unit_area` samples per unit
 /// of surface area, caps and walls with outward normals, scaled by `scale`.
-pub fn guide(
-    boxes: &[((f64, f64, f64, f64), f64, f64)],
-    per_area: f64,
-    seed: u64,
-    scale: f64,
-) -> Guide {
+pub fn guide(boxes: &[Box3], per_area: f64, seed: u64, scale: f64) -> Guide {
     let mut rng = Rng(seed);
     let mut samples = Vec::new();
     for &((x, y, w, h), z, d) in boxes {
