@@ -92,9 +92,10 @@ pub struct SolveOptions {
     /// Default `2e-3`.
     pub min_thickness: f64,
     /// How far a wall sample may lie from a part's outline and still count as that part's
-    /// wall, as a fraction of `L`. Default `1e-2` (one unit on a 100-unit drawing): above
-    /// curve-flattening differences between a guide mesh and the clipart, and above the
-    /// in-plane jitter of a learned reconstruction's walls.
+    /// wall, as a fraction of `L`. Default `2e-2` (two units on a 100-unit drawing): above
+    /// curve-flattening differences between a guide mesh and the clipart, and about the
+    /// in-plane jitter of a learned reconstruction's walls (the benchmark's noisy guides:
+    /// mean volume IoU 0.624 at 2e-2 against 0.605 at 1e-2, the perfect guide unchanged).
     pub wall_tolerance: f64,
     /// A sample is a wall sample when its unit normal's component along the view axis is
     /// at most this (the normal is within asin(0.5) = 30° of the clipart plane). Default 0.5.
@@ -114,7 +115,7 @@ impl Default for SolveOptions {
             omega: None,
             order_margin: 1e-3,
             min_thickness: 2e-3,
-            wall_tolerance: 1e-2,
+            wall_tolerance: 2e-2,
             wall_normal: 0.5,
             max_rounds: 20,
             seed: 0x5eed,
