@@ -260,10 +260,10 @@ pub fn to_glb(model: &Model) -> Vec<u8> {
         doc["buffers"] = json!([{ "byteLength": bin.len() }]);
     }
     let mut json_bytes = serde_json::to_vec(&doc).expect("glTF JSON serialises");
-    while json_bytes.len() % 4 != 0 {
+    while json_bytes.len() & 3 != 0 {
         json_bytes.push(b' ');
     }
-    while bin.len() % 4 != 0 {
+    while bin.len() & 3 != 0 {
         bin.push(0);
     }
     let has_bin = !bin.is_empty();

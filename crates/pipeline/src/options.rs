@@ -31,7 +31,7 @@ pub enum GuideInput {
 }
 
 /// Everything `clipflip build` can be asked, with documented defaults.
-#[derive(Clone, Debug, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct BuildOptions {
     /// Solver, attribution and their tolerances; default [`SolveOptions::default`].
     pub solve: SolveOptions,
@@ -50,18 +50,4 @@ pub struct BuildOptions {
     /// Also write `scaffold-<view>-step<k>.svg` for every view, k = 1, 2, … back to
     /// front. Default false.
     pub steps: bool,
-}
-
-impl Default for BuildOptions {
-    fn default() -> BuildOptions {
-        BuildOptions {
-            solve: SolveOptions::default(),
-            guide: GuideOptions::default(),
-            builtin: BuiltinOptions::default(),
-            model: clipflip_model::BuildOptions::default(),
-            render: RenderOptions::default(),
-            views: None,
-            steps: false,
-        }
-    }
 }

@@ -3,7 +3,6 @@
 //! exact guide in the world frame gets close to it.
 
 #[path = "../../render/tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use clipflip_pipeline::{BuildOptions, GuideFrame, GuideInput, Project};

@@ -5,7 +5,6 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use clipflip_render::{render_pixmap, render_png, render_svg, Camera, RenderOptions};

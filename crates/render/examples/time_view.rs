@@ -2,7 +2,6 @@
 //! --example time_view -- FILE.svg VIEW [SIZE]`.
 
 #[path = "../tests/common/mod.rs"]
-#[allow(dead_code)]
 mod common;
 
 use clipflip_render::{render_pixmap, render_svg, Camera, RenderOptions};

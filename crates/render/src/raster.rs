@@ -84,7 +84,7 @@ fn scan(p: [[f64; 3]; 3], w: usize, h: usize, mut hit: impl FnMut(usize, f64)) {
                 lo = f64::INFINITY;
             }
         }
-        if !(lo <= hi) {
+        if lo.is_nan() || hi.is_nan() || lo > hi {
             continue;
         }
         let xa = ((lo - 0.5).ceil() as i64).max(x0);

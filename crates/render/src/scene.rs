@@ -114,7 +114,7 @@ pub(crate) fn tint(c: Rgba) -> Rgba {
 fn plane_of(cam: &Camera, normal: V3, p0: &P3) -> Option<[f64; 3]> {
     let n = normal.normalize();
     let (ns, nt, nd) = (n.dot(&cam.right), n.dot(&cam.up), n.dot(&cam.toward));
-    if !(nd > 1e-9) {
+    if nd.is_nan() || nd <= 1e-9 {
         return None;
     }
     let (x0, y0, d0) = cam.project(p0);

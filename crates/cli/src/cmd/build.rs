@@ -89,8 +89,11 @@ fn file_name(p: &Path) -> String {
         .unwrap_or_else(|| p.display().to_string())
 }
 
-/// The `*.png` maps of a folder (name order) and its `view.off`.
-fn read_maps(dir: &Path) -> Result<(Vec<(String, Vec<u8>)>, Vec<u8>, Vec<PathBuf>)> {
+/// Map files as (file name, PNG bytes).
+type Maps = Vec<(String, Vec<u8>)>;
+
+/// The `*.png` maps of a folder (name order), its `view.off`, and every path read.
+fn read_maps(dir: &Path) -> Result<(Maps, Vec<u8>, Vec<PathBuf>)> {
     let entries = std::fs::read_dir(dir)
         .with_context(|| format!("cannot read the guide folder {}", dir.display()))?;
     let mut names: Vec<String> = entries
