@@ -13,13 +13,20 @@ use clipflip_structure::{Annotations, Structure};
 use criterion::{criterion_group, criterion_main, Criterion};
 
 fn fixture(rel: &str) -> Vec<u8> {
-    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../fixtures").join(rel);
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(rel);
     std::fs::read(&p).unwrap_or_else(|e| panic!("{}: {e}", p.display()))
 }
 
 fn chair() -> (Clipart, Structure) {
-    let c = Clipart::from_svg(&fixture("benchmark/kitchen_chair_front/clipart.svg"), &ParseOptions::default()).unwrap();
-    let text = String::from_utf8(fixture("benchmark/kitchen_chair_front/annotations.json")).unwrap();
+    let c = Clipart::from_svg(
+        &fixture("benchmark/kitchen_chair_front/clipart.svg"),
+        &ParseOptions::default(),
+    )
+    .unwrap();
+    let text =
+        String::from_utf8(fixture("benchmark/kitchen_chair_front/annotations.json")).unwrap();
     let s = Structure::resolve(&Annotations::from_json(&text).unwrap(), &c).unwrap();
     (c, s)
 }
@@ -38,7 +45,9 @@ fn masking(c: &mut Criterion) {
     let silhouette = Silhouette::new(&clipart, &structure);
     let mut rng = 1u64;
     let mut next = || {
-        rng = rng.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+        rng = rng
+            .wrapping_mul(6364136223846793005)
+            .wrapping_add(1442695040888963407);
         (rng >> 11) as f64 / (1u64 << 53) as f64
     };
     let samples: Vec<GuideSample> = (0..100_000)
@@ -67,7 +76,15 @@ fn builtin(c: &mut Criterion) {
     let (clipart, structure) = chair();
     c.bench_function("builtin guide (kitchen chair)", |b| {
         b.iter(|| {
-            black_box(guide(&GuideSource::default(), &clipart, &structure, &GuideOptions::default()).unwrap())
+            black_box(
+                guide(
+                    &GuideSource::default(),
+                    &clipart,
+                    &structure,
+                    &GuideOptions::default(),
+                )
+                .unwrap(),
+            )
         })
     });
 }

@@ -12,42 +12,57 @@
 //! width: a seat seen edge-on, the body of a car between its wheels, the copies of a leg.
 //! So inflation is one cue among several, combined in this order:
 //!
-//! 1. **Object depth** `D`. Unobservable from one view, so it comes from a prior:
-//!    `D = κ · √A`, `A` the silhouette area, with `κ` = [`BuiltinOptions::depth_ratio`]
-//!    (0.75) for the front, back and side views, and
-//!    [`BuiltinOptions::depth_ratio_top`] (0.25) for top and bottom views: things drawn
-//!    from above (planes, boards, rugs) are mostly low. Every part is kept inside
-//!    `[−D/2, D/2]` unless the structure forces it out.
-//! 2. **Own thickness** (the inflation cue): a region of maximal inscribed radius `r`
-//!    gets `d = min(2r, D)`: a stroke-like part becomes a rod as deep as it is wide, a
-//!    broad part a body as deep as its width allows, capped by the object.
+//! 1. **Object depth** `D`. Unobservable from one view, so it comes from a prior: an
+//!    object is about as deep as its smaller visible extent. `D = κ · √(√A · s)`, the
+//!    geometric mean of two measures of that extent, `√A` (`A` the silhouette area, the
+//!    union of the geometry parts) and `s` the shorter side of the silhouette's bounding
+//!    box, with `κ` = [`BuiltinOptions::depth_ratio`] (0.75) for the front, back and side
+//!    views and [`BuiltinOptions::depth_ratio_top`] (0.3) for top and bottom views:
+//!    things drawn from above (planes, boats, desks) are mostly low. Every part is kept
+//!    inside `[−D/2, D/2]` unless the structure forces it out.
+//! 2. **Own thickness.** Let `r` be the region's maximal inscribed radius and `w = 2r`
+//!    its width. A *band* (long, `area ≥ 3 w²`, and straight: its length `area / w` at
+//!    most 1.5 times its bounding box's diagonal, so rings are not bands) that is
+//!    horizontal, or that stands on the ground (reaches the bottom of the silhouette), in
+//!    a front, back or side view is a *board seen edge-on* (a shelf, a seat, a table
+//!    top, a side panel) and spans the object depth `D`. Every other part is inflated:
+//!    as deep as it is wide, `d = min(w, D)` (a stroke becomes a rod, a broad part a
+//!    body), centred on the clipart plane.
 //! 3. **Copies** ("multiple objects", `copies = K`) are spread evenly through the object
 //!    depth, front to back, the first copy touching the front `D/2` and the last the back
 //!    `−D/2`; each is at most `D / (2K)` deep so the copies stay apart.
-//! 4. **Support.** A part that touches or overlaps a copied part along its side (the
-//!    copied part's extent along the part's long axis lies within the part's: legs under
-//!    a seat, wheels against a car body; not a rail between two legs) must reach every
-//!    copy, so it spans the copies' whole depth range.
+//! 4. **Support.** A part that touches or overlaps a copied part must reach every copy,
+//!    so it spans the copies' whole depth range (legs under a seat, wheels against a car
+//!    body, feet under a fridge). An elongated part only supports what touches it along
+//!    its side (the copied part's extent along its long axis lies within its own), not
+//!    at its ends: a rung between two legs stays a rod.
 //! 5. **Locks and groups.** Locked thicknesses and depths are taken as given.
 //!    `same_thickness` groups take their smallest member's thickness (a copy's limit
 //!    binds the group); `same_depth` groups take the depth of a member fixed by rules
-//!    3–5 (a lock, a copy, a support) when there is one, else their mean. A part whose
-//!    depth is fixed but whose slab would stick out of the object is made thinner (a
-//!    panel in a group with the back legs becomes a thin back panel).
+//!    2–5 (a lock, a copy, a support, a board) when there is one, else their mean. A part
+//!    whose depth is fixed but whose slab would stick out of the object is made thinner
+//!    (a panel in a group with the back legs becomes a thin back panel).
 //! 6. **Paint order.** For every order pair of the structure (overlapping parts: later
 //!    paints in front; explicit `in_front` pairs; copies), the front part's front face is
 //!    moved to at least [`BuiltinOptions::gap`] · D in front of the back part's, in
 //!    topological order, so free parts (details on a body: eyes on a face, a window on a
-//!    van) sit on the surface of what they cover and the input view paints like the
-//!    clipart. Parts fixed by rules 3–5 do not move; the solver reconciles them.
+//!    van, a handle on a door) sit on the surface of what they cover and the input view
+//!    paints like the clipart. Parts fixed by rules 2–5 do not move; the solver
+//!    reconciles them.
+//!
+//! The constants were chosen on the 4 public benchmark cases and the 16 generated cases
+//! of `fixtures/cases` together (novel-view IoU, mean over all 20); see the crate's
+//! report for the figures.
 //!
 //! The layout of every instance is available on its own as [`layout`], with the rule
 //! that fixed it.
 //!
 //! # Limits
-//! One view cannot tell a board seen edge-on from a rod, nor a thin panel seen face-on
-//! from a thick body: both are guessed from the cues above. The prior `D` sets the scale
-//! of every depth that no cue fixes.
+//! One view cannot tell a board seen edge-on from a rod (a chair's rail becomes a board),
+//! nor a thin panel seen face-on from a thick body (a television's bezel becomes a
+//! block): both are guessed from the cues above. The prior `D` sets the scale of every
+//! depth that no cue fixes, and real objects range from a fifth to about one and a half
+//! times their smaller visible extent deep.
 
 use std::collections::HashMap;
 
@@ -64,11 +79,17 @@ use crate::{Error, GuideSample, Silhouette};
 pub struct BuiltinOptions {
     /// `κ` of the object depth prior for front, back, left and right views. Default 0.75.
     pub depth_ratio: f64,
-    /// `κ` for top and bottom views. Default 0.25.
+    /// `κ` for top and bottom views. Default 0.3.
     pub depth_ratio_top: f64,
     /// Front-face gap between a part and one it covers, as a fraction of `D`.
     /// Default 0.01.
     pub gap: f64,
+    /// A part is a band (a board seen edge-on, or a rod) when its area is at least this
+    /// many times its squared width `(2r)²`. Default 3.
+    pub band: f64,
+    /// Thickness of a broad part (not a band), as a fraction of its inflation thickness
+    /// `min(2r, D)`. Default 1.
+    pub broad: f64,
     /// Total number of samples, spread over the instances by surface area. Default
     /// 20 000.
     pub samples: usize,
@@ -78,8 +99,10 @@ impl Default for BuiltinOptions {
     fn default() -> Self {
         BuiltinOptions {
             depth_ratio: 0.75,
-            depth_ratio_top: 0.25,
+            depth_ratio_top: 0.3,
             gap: 0.01,
+            band: 3.0,
+            broad: 1.0,
             samples: 20_000,
         }
     }
@@ -95,6 +118,8 @@ pub enum DepthRule {
     Copy,
     /// Spans the copies of a part it supports.
     Support,
+    /// A board seen edge-on: spans the object depth.
+    Board,
     /// A lock of the annotations.
     Locked,
     /// A `same_depth` group with a fixed member.
@@ -110,19 +135,25 @@ pub struct InstanceDepth {
     pub rule: DepthRule,
 }
 
-/// The object depth prior `D` of a clipart (see the module docs).
-pub fn object_depth(silhouette_area: f64, view: View, opts: &BuiltinOptions) -> f64 {
+/// The object depth prior `D` of a clipart whose silhouette has area `area` and
+/// bounding box `bbox` (see the module docs).
+pub fn object_depth(area: f64, bbox: Rect, view: View, opts: &BuiltinOptions) -> f64 {
     let k = match view {
         View::Top | View::Bottom => opts.depth_ratio_top,
         _ => opts.depth_ratio,
     };
-    k * silhouette_area.max(0.0).sqrt()
+    let side = bbox.width().min(bbox.height()).max(0.0);
+    k * (area.max(0.0).sqrt() * side).sqrt()
 }
 
 /// Every instance's slab, in the order of [`Structure::instances`].
-pub fn layout(clipart: &Clipart, structure: &Structure, opts: &BuiltinOptions) -> Vec<InstanceDepth> {
+pub fn layout(
+    clipart: &Clipart,
+    structure: &Structure,
+    opts: &BuiltinOptions,
+) -> Vec<InstanceDepth> {
     let silhouette = Silhouette::new(clipart, structure);
-    let depth = object_depth(silhouette.area(), structure.view, opts);
+    let depth = object_depth(silhouette.area(), silhouette.bbox(), structure.view, opts);
     let half = depth / 2.0;
     let tol = 0.01 * silhouette.area().sqrt();
     let n = structure.instances.len();
@@ -139,14 +170,30 @@ pub fn layout(clipart: &Clipart, structure: &Structure, opts: &BuiltinOptions) -
         })
         .collect();
 
-    // 2. Own thickness, centred.
+    // 2. Own thickness, centred: boards seen edge-on span the object, rods and blobs
+    //    are as deep as they are wide.
+    let sil = silhouette.bbox();
+    let top_view = matches!(structure.view, View::Top | View::Bottom);
     let mut z = vec![0.0; n];
-    let mut d: Vec<f64> = structure
-        .instances
-        .iter()
-        .map(|inst| (2.0 * radius[inst.part]).min(depth).max(1e-6 * depth.max(1e-9)))
-        .collect();
+    let mut d = vec![0.0; n];
     let mut rule = vec![DepthRule::Shape; n];
+    for (i, inst) in structure.instances.iter().enumerate() {
+        let part = &clipart.parts[inst.part];
+        let w = 2.0 * radius[inst.part];
+        let b = part.region.bbox();
+        let band = is_band(part.region.area(), w, b, opts.band);
+        let horizontal = b.width() >= b.height();
+        let grounded = !top_view && b.y1 >= sil.y1 - tol;
+        let single = structure.parts[inst.part].copies == 1;
+        if band && single && !top_view && (horizontal || grounded) {
+            d[i] = depth;
+            rule[i] = DepthRule::Board;
+        } else {
+            let own = w.min(depth);
+            d[i] = if band { own } else { opts.broad * own };
+        }
+        d[i] = d[i].max(1e-6 * depth.max(1e-9));
+    }
 
     // 3. Copies.
     for p in &structure.parts {
@@ -174,7 +221,7 @@ pub fn layout(clipart: &Clipart, structure: &Structure, opts: &BuiltinOptions) -
                 continue;
             }
             let other = &clipart.parts[qi].region;
-            if supports(region, other, tol) {
+            if supports(region, other, tol, opts.band) {
                 for i in q.instances() {
                     lo = lo.min(z[i] - d[i] / 2.0);
                     hi = hi.max(z[i] + d[i] / 2.0);
@@ -293,36 +340,60 @@ fn topological_pairs(structure: &Structure) -> Vec<(usize, usize)> {
         }
     }
     let rank: HashMap<usize, usize> = order.iter().enumerate().map(|(r, &i)| (i, r)).collect();
-    let mut pairs: Vec<(usize, usize)> = structure.order.iter().map(|p| (p.front, p.back)).collect();
-    pairs.sort_by_key(|&(f, b)| (rank.get(&f).copied().unwrap_or(n), rank.get(&b).copied().unwrap_or(n)));
+    let mut pairs: Vec<(usize, usize)> =
+        structure.order.iter().map(|p| (p.front, p.back)).collect();
+    pairs.sort_by_key(|&(f, b)| {
+        (
+            rank.get(&f).copied().unwrap_or(n),
+            rank.get(&b).copied().unwrap_or(n),
+        )
+    });
     pairs
 }
 
-/// Whether `other` touches or overlaps `region` (within `tol`) along `region`'s side: its
-/// extent along `region`'s long axis lies within `region`'s.
-fn supports(region: &Region, other: &Region, tol: f64) -> bool {
+/// Whether a region of `area`, width `w` (twice its inscribed radius) and bounding box
+/// `b` is a band: long (`area ≥ band · w²`) and straight-ish (its length `area / w` is
+/// at most 1.5 times its bounding box's diagonal, which rules out rings and loops).
+fn is_band(area: f64, w: f64, b: Rect, band: f64) -> bool {
+    w > 0.0 && area >= band * w * w && area / w <= 1.5 * b.width().hypot(b.height())
+}
+
+/// Whether `other` touches or overlaps `region` (within `tol`), along `region`'s side when
+/// `region` is elongated (area at least `band / 2` times its squared width): then
+/// `other`'s extent along `region`'s long axis must lie within `region`'s.
+fn supports(region: &Region, other: &Region, tol: f64, band: f64) -> bool {
     let (a, b) = (region.bbox(), other.bbox());
     if a.x0 > b.x1 + tol || b.x0 > a.x1 + tol || a.y0 > b.y1 + tol || b.y0 > a.y1 + tol {
         return false;
     }
+    let w = 2.0 * max_inscribed_radius(region);
+    let elongated = is_band(region.area(), w, a, 0.5 * band);
     let along_x = a.width() >= a.height();
-    let within = if along_x {
-        b.x0 >= a.x0 - tol && b.x1 <= a.x1 + tol
-    } else {
-        b.y0 >= a.y0 - tol && b.y1 <= a.y1 + tol
-    };
+    let within = !elongated
+        || if along_x {
+            b.x0 >= a.x0 - tol && b.x1 <= a.x1 + tol
+        } else {
+            b.y0 >= a.y0 - tol && b.y1 <= a.y1 + tol
+        };
     within && region_distance(region, other) <= tol
 }
 
 /// Distance between two regions (0 when they overlap).
 fn region_distance(a: &Region, b: &Region) -> f64 {
-    let pts = |r: &Region| -> Vec<Point> { r.rings().flat_map(|g| g.points().iter().copied()).collect() };
+    let pts =
+        |r: &Region| -> Vec<Point> { r.rings().flat_map(|g| g.points().iter().copied()).collect() };
     let (pa, pb) = (pts(a), pts(b));
     if pa.iter().any(|&p| b.contains(p)) || pb.iter().any(|&p| a.contains(p)) {
         return 0.0;
     }
-    let da = pa.iter().map(|&p| b.distance_to_outline(p)).fold(f64::INFINITY, f64::min);
-    let db = pb.iter().map(|&p| a.distance_to_outline(p)).fold(f64::INFINITY, f64::min);
+    let da = pa
+        .iter()
+        .map(|&p| b.distance_to_outline(p))
+        .fold(f64::INFINITY, f64::min);
+    let db = pb
+        .iter()
+        .map(|&p| a.distance_to_outline(p))
+        .fold(f64::INFINITY, f64::min);
     da.min(db)
 }
 
@@ -339,7 +410,12 @@ pub fn max_inscribed_radius(region: &Region) -> f64 {
     let nx = ((w / cell).ceil() as usize).max(1) + 2;
     let ny = ((h / cell).ceil() as usize).max(1) + 2;
     let origin = Point::new(b.x0 - cell, b.y0 - cell);
-    let centre = |i: usize, j: usize| Point::new(origin.x + (i as f64 + 0.5) * cell, origin.y + (j as f64 + 0.5) * cell);
+    let centre = |i: usize, j: usize| {
+        Point::new(
+            origin.x + (i as f64 + 0.5) * cell,
+            origin.y + (j as f64 + 0.5) * cell,
+        )
+    };
     // Squared distance (in cells) to the nearest outside cell.
     const INF: f64 = 1e20;
     let mut f = vec![0.0; nx * ny];
@@ -376,10 +452,10 @@ pub fn max_inscribed_radius(region: &Region) -> f64 {
         let out = edt_1d(&f[j * nx..(j + 1) * nx]);
         f[j * nx..(j + 1) * nx].copy_from_slice(&out);
     }
-    let (best, _) = f
-        .iter()
-        .enumerate()
-        .fold((0, -1.0), |acc, (k, &v)| if v > acc.1 { (k, v) } else { acc });
+    let (best, _) = f.iter().enumerate().fold(
+        (0, -1.0),
+        |acc, (k, &v)| if v > acc.1 { (k, v) } else { acc },
+    );
     let (bi, bj) = (best % nx, best / nx);
     // Pattern search on the exact distance from the best cell's centre.
     let score = |p: Point| {
@@ -394,7 +470,16 @@ pub fn max_inscribed_radius(region: &Region) -> f64 {
     let mut step = cell / 2.0;
     while step > cell / 64.0 {
         let mut moved = false;
-        for (dx, dy) in [(1.0, 0.0), (-1.0, 0.0), (0.0, 1.0), (0.0, -1.0), (1.0, 1.0), (-1.0, -1.0), (1.0, -1.0), (-1.0, 1.0)] {
+        for (dx, dy) in [
+            (1.0, 0.0),
+            (-1.0, 0.0),
+            (0.0, 1.0),
+            (0.0, -1.0),
+            (1.0, 1.0),
+            (-1.0, -1.0),
+            (1.0, -1.0),
+            (-1.0, 1.0),
+        ] {
             let q = Point::new(p.x + dx * step, p.y + dy * step);
             let s = score(q);
             if s > r {
@@ -421,7 +506,8 @@ fn edt_1d(f: &[f64]) -> Vec<f64> {
     for q in 1..n {
         loop {
             let p = v[k];
-            let s = ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64));
+            let s =
+                ((f[q] + (q * q) as f64) - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64));
             if s <= zb[k] && k > 0 {
                 k -= 1;
                 continue;
@@ -496,7 +582,14 @@ pub fn samples(
 }
 
 /// About `count` samples on the surface of `region × [z − d/2, z + d/2]`.
-fn slab_samples(region: &Region, z: f64, d: f64, count: usize, rng: &mut Rng, out: &mut Vec<GuideSample>) {
+fn slab_samples(
+    region: &Region,
+    z: f64,
+    d: f64,
+    count: usize,
+    rng: &mut Rng,
+    out: &mut Vec<GuideSample>,
+) {
     let cap_area = region.area();
     let wall_area = region.perimeter() * d;
     let total = 2.0 * cap_area + wall_area;
@@ -510,7 +603,10 @@ fn slab_samples(region: &Region, z: f64, d: f64, count: usize, rng: &mut Rng, ou
     let mut tries = 0;
     while placed < caps && tries < 200 * caps.max(1) {
         tries += 1;
-        let p = Point::new(b.x0 + rng.unit() * b.width(), b.y0 + rng.unit() * b.height());
+        let p = Point::new(
+            b.x0 + rng.unit() * b.width(),
+            b.y0 + rng.unit() * b.height(),
+        );
         if !region.contains(p) {
             continue;
         }

@@ -214,10 +214,9 @@ fn read_obj(bytes: &[u8]) -> Result<Shape, String> {
         ..Default::default()
     };
     let mut reader = BufReader::new(Cursor::new(bytes));
-    let (models, _) = tobj::load_obj_buf(&mut reader, &opts, |_| {
-        Err(tobj::LoadError::OpenFileFailed)
-    })
-    .map_err(|e| e.to_string())?;
+    let (models, _) =
+        tobj::load_obj_buf(&mut reader, &opts, |_| Err(tobj::LoadError::OpenFileFailed))
+            .map_err(|e| e.to_string())?;
     let mut mesh = Mesh::default();
     for m in models {
         let base = mesh.positions.len() as u32;
@@ -267,10 +266,7 @@ fn read_ply(bytes: &[u8]) -> Result<Shape, String> {
             _ => return None,
         })
     };
-    let vertices = ply
-        .payload
-        .get("vertex")
-        .ok_or("no `vertex` element")?;
+    let vertices = ply.payload.get("vertex").ok_or("no `vertex` element")?;
     let mut points = Vec::with_capacity(vertices.len());
     let mut normals = Vec::with_capacity(vertices.len());
     let mut has_normals = true;
@@ -360,7 +356,11 @@ pub(crate) fn parse_off(text: &str) -> Result<(Vec<P3>, Vec<Vec<u32>>), String> 
     }
     // Vertex lines may carry extras (colours), so read them line by line.
     let counts: Vec<usize> = if header.split_whitespace().count() > 1 {
-        header.split_whitespace().skip(1).map(|s| s.parse()).collect::<Result<_, _>>()
+        header
+            .split_whitespace()
+            .skip(1)
+            .map(|s| s.parse())
+            .collect::<Result<_, _>>()
     } else {
         lines
             .next()
@@ -498,7 +498,10 @@ fn read_gltf(bytes: &[u8]) -> Result<Shape, String> {
                 _ => continue, // lines carry no surface
             };
             if tris.iter().flatten().any(|&i| i >= n) {
-                return Err(format!("mesh `{}` has an index out of range", gm.name().unwrap_or("")));
+                return Err(format!(
+                    "mesh `{}` has an index out of range",
+                    gm.name().unwrap_or("")
+                ));
             }
             let base = mesh.positions.len() as u32;
             // A mirroring transform flips the winding.

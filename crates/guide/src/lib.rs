@@ -211,7 +211,11 @@ pub fn guide(
             shape_samples(Shape::Points(cloud), &frame, *gf, &silhouette, opts)
         }
     };
-    mask(samples, &silhouette, opts.mask.then_some(opts.mask_tolerance))
+    mask(
+        samples,
+        &silhouette,
+        opts.mask.then_some(opts.mask_tolerance),
+    )
 }
 
 /// Drops the samples outside the silhouette, keeping those within the relative
@@ -262,7 +266,8 @@ pub fn shape_samples(
             let area = m.area();
             let n = (opts.density * area / silhouette.area().max(f64::MIN_POSITIVE))
                 .round()
-                .clamp(opts.min_samples as f64, opts.max_samples as f64) as usize;
+                .clamp(opts.min_samples as f64, opts.max_samples as f64)
+                as usize;
             m.sample(n, opts.seed)
         }
         Shape::Points(c) => c.samples(),

@@ -101,12 +101,12 @@ impl Camera {
         })
     }
 
-    fn to_camera(&self, p: P3) -> V3 {
+    fn camera_coords(&self, p: P3) -> V3 {
         let d = p - self.eye;
         V3::new(d.dot(&self.right), d.dot(&self.up), d.dot(&self.back))
     }
 
-    fn from_camera(&self, c: V3) -> P3 {
+    fn world_point(&self, c: V3) -> P3 {
         self.eye + self.right * c.x + self.up * c.y + self.back * c.z
     }
 }
@@ -168,7 +168,8 @@ pub fn decode_map(name: &str, bytes: &[u8]) -> Result<Map, Error> {
     for row in 0..height {
         let l = &buf[row * line..row * line + width * 8];
         for px in l.chunks_exact(8) {
-            let c = |k: usize| u16::from_be_bytes([px[2 * k], px[2 * k + 1]]) as f64 / 32768.0 - 1.0;
+            let c =
+                |k: usize| u16::from_be_bytes([px[2 * k], px[2 * k + 1]]) as f64 / 32768.0 - 1.0;
             pixels.push([c(0), c(1), c(2), c(3)]);
         }
     }
@@ -217,14 +218,15 @@ pub fn fuse(
     let mut normals = Vec::new();
     let mut size: Option<(usize, usize)> = None;
     for (k, (name, bytes)) in maps.iter().enumerate() {
-        let view = if by_number { numbers[k].unwrap_or(k) } else { k };
+        let view = if by_number {
+            numbers[k].unwrap_or(k)
+        } else {
+            k
+        };
         let Some(&eye) = eyes.get(view) else {
             return Err(Error::Map {
                 name: name.clone(),
-                message: format!(
-                    "is view {view}, but view.off has {} cameras",
-                    eyes.len()
-                ),
+                message: format!("is view {view}, but view.off has {} cameras", eyes.len()),
             });
         };
         let map = decode_map(name, bytes)?;
@@ -274,7 +276,7 @@ fn back_project(
             let x = (col as f64 + 0.5 - w / 2.0) / (w / 2.0);
             let y = (h / 2.0 - 0.5 - row as f64) / (h / 2.0);
             let z = -(d * (opts.far - opts.near) + (opts.far + opts.near)) / 2.0;
-            points.push(camera.from_camera(V3::new(x * r, y * r, z)));
+            points.push(camera.world_point(V3::new(x * r, y * r, z)));
             let n = n / len;
             normals.push(camera.right * n.x + camera.up * n.y + camera.back * n.z);
         }
@@ -319,7 +321,8 @@ pub fn render_map(mesh: &Mesh, eye: P3, size: usize, opts: &MapOptions) -> Vec<u
         if cross.norm() == 0.0 {
             continue;
         }
-        let mut nc = camera.to_camera(P3::from(cross.normalize())) - camera.to_camera(P3::origin());
+        let mut nc =
+            camera.camera_coords(P3::from(cross.normalize())) - camera.camera_coords(P3::origin());
         if nc.z < 0.0 {
             nc = -nc;
         }
@@ -327,19 +330,33 @@ pub fn render_map(mesh: &Mesh, eye: P3, size: usize, opts: &MapOptions) -> Vec<u
         let q: Vec<(f64, f64, f64)> = tri
             .iter()
             .map(|&p| {
-                let c = camera.to_camera(p);
+                let c = camera.camera_coords(p);
                 let (x, y) = (c.x / r, c.y / r);
                 let z = -(2.0 * c.z + opts.far + opts.near) / (opts.far - opts.near);
                 ((x + 1.0) * n / 2.0 - 0.5, (1.0 - y) * n / 2.0 - 0.5, z)
             })
             .collect();
         let (c0, c1) = (
-            q.iter().map(|v| v.0).fold(f64::INFINITY, f64::min).ceil().max(0.0) as usize,
-            q.iter().map(|v| v.0).fold(f64::NEG_INFINITY, f64::max).floor(),
+            q.iter()
+                .map(|v| v.0)
+                .fold(f64::INFINITY, f64::min)
+                .ceil()
+                .max(0.0) as usize,
+            q.iter()
+                .map(|v| v.0)
+                .fold(f64::NEG_INFINITY, f64::max)
+                .floor(),
         );
         let (r0, r1) = (
-            q.iter().map(|v| v.1).fold(f64::INFINITY, f64::min).ceil().max(0.0) as usize,
-            q.iter().map(|v| v.1).fold(f64::NEG_INFINITY, f64::max).floor(),
+            q.iter()
+                .map(|v| v.1)
+                .fold(f64::INFINITY, f64::min)
+                .ceil()
+                .max(0.0) as usize,
+            q.iter()
+                .map(|v| v.1)
+                .fold(f64::NEG_INFINITY, f64::max)
+                .floor(),
         );
         if c1 < 0.0 || r1 < 0.0 {
             continue;
@@ -372,7 +389,12 @@ pub fn render_map(mesh: &Mesh, eye: P3, size: usize, opts: &MapOptions) -> Vec<u
     let mut data = Vec::with_capacity(size * size * 8);
     for k in 0..size * size {
         let px = if depth[k].is_finite() {
-            [enc(normal[k].x), enc(normal[k].y), enc(normal[k].z), enc(depth[k])]
+            [
+                enc(normal[k].x),
+                enc(normal[k].y),
+                enc(normal[k].z),
+                enc(depth[k]),
+            ]
         } else {
             [u16::MAX; 4]
         };

@@ -111,7 +111,7 @@ impl Mesh {
             total += 0.5 * self.face_cross(t).norm();
             cumulative.push(total);
         }
-        if !(total > 0.0) || count == 0 {
+        if total.is_nan() || total <= 0.0 || count == 0 {
             return Vec::new();
         }
         let flip = if self.signed_volume() < 0.0 {

@@ -107,7 +107,8 @@ pub fn reconstruct(samples: &[GuideSample], opts: &PoissonOptions) -> Result<Mes
         .iter()
         .filter_map(|s| {
             let n = s.n?;
-            (n.norm() > 0.0 && s.p.coords.iter().all(|c| c.is_finite())).then(|| (s.p, n.normalize()))
+            (n.norm() > 0.0 && s.p.coords.iter().all(|c| c.is_finite()))
+                .then(|| (s.p, n.normalize()))
         })
         .collect();
     if pts.len() < 4 {
@@ -372,7 +373,10 @@ fn restrict(r: &Field) -> Field {
                 for (dk, wk) in W.iter().enumerate() {
                     for (dj, wj) in W.iter().enumerate() {
                         for (di, wi) in W.iter().enumerate() {
-                            s += wi * wj * wk * r.v[r.at(2 * i + di - 1, 2 * j + dj - 1, 2 * k + dk - 1)];
+                            s += wi
+                                * wj
+                                * wk
+                                * r.v[r.at(2 * i + di - 1, 2 * j + dj - 1, 2 * k + dk - 1)];
                         }
                     }
                 }
@@ -468,7 +472,8 @@ fn marching_tetrahedra(chi: &Field, iso: f64) -> Mesh {
                         let key = (id[a].min(id[b]), id[a].max(id[b]));
                         *vertex_of.entry(key).or_insert_with(|| {
                             let s = f[a] / (f[a] - f[b]);
-                            mesh.positions.push(P3::from(pos[a] + (pos[b] - pos[a]) * s));
+                            mesh.positions
+                                .push(P3::from(pos[a] + (pos[b] - pos[a]) * s));
                             (mesh.positions.len() - 1) as u32
                         })
                     };
@@ -494,7 +499,8 @@ fn marching_tetrahedra(chi: &Field, iso: f64) -> Mesh {
                     }
                     // Orient outwards: along (outside centroid − inside centroid).
                     let cin: V3 = inside.iter().map(|&c| pos[c]).sum::<V3>() / inside.len() as f64;
-                    let cout: V3 = outside.iter().map(|&c| pos[c]).sum::<V3>() / outside.len() as f64;
+                    let cout: V3 =
+                        outside.iter().map(|&c| pos[c]).sum::<V3>() / outside.len() as f64;
                     let dir = cout - cin;
                     for mut tri in tris {
                         let [p, q, r] = tri.map(|v| mesh.positions[v as usize]);
@@ -605,9 +611,20 @@ mod tests {
         let r = 10.0;
         let c = P3::new(3.0, -2.0, 1.0);
         let samples = uv_sphere(c, r, 64, 128).sample(20_000, 1);
-        let m = reconstruct(&samples, &PoissonOptions { grid: 64, ..Default::default() }).unwrap();
+        let m = reconstruct(
+            &samples,
+            &PoissonOptions {
+                grid: 64,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         check_closed_genus0(&m);
-        let err = m.positions.iter().map(|p| ((p - c).norm() - r).abs()).sum::<f64>()
+        let err = m
+            .positions
+            .iter()
+            .map(|p| ((p - c).norm() - r).abs())
+            .sum::<f64>()
             / m.positions.len() as f64;
         assert!(err < 0.01 * 2.0 * r, "mean error {err}");
     }
@@ -615,9 +632,18 @@ mod tests {
     #[test]
     fn box_is_one_closed_component() {
         let mut cube = unit_cube();
-        cube.positions.iter_mut().for_each(|p| *p = P3::new(p.x * 4.0, p.y * 2.0, p.z));
+        cube.positions
+            .iter_mut()
+            .for_each(|p| *p = P3::new(p.x * 4.0, p.y * 2.0, p.z));
         let samples = cube.sample(20_000, 2);
-        let m = reconstruct(&samples, &PoissonOptions { grid: 64, ..Default::default() }).unwrap();
+        let m = reconstruct(
+            &samples,
+            &PoissonOptions {
+                grid: 64,
+                ..Default::default()
+            },
+        )
+        .unwrap();
         check_closed_genus0(&m);
         // Mean distance to the box surface, as a fraction of its size (4).
         let d = |p: &P3| {
@@ -636,8 +662,16 @@ mod tests {
     #[test]
     fn bad_options_are_errors() {
         let s = unit_cube().sample(100, 1);
-        assert!(reconstruct(&s, &PoissonOptions { grid: 100, ..Default::default() }).is_err());
-        let no_normals: Vec<GuideSample> = s.iter().map(|g| GuideSample { p: g.p, n: None }).collect();
+        assert!(reconstruct(
+            &s,
+            &PoissonOptions {
+                grid: 100,
+                ..Default::default()
+            }
+        )
+        .is_err());
+        let no_normals: Vec<GuideSample> =
+            s.iter().map(|g| GuideSample { p: g.p, n: None }).collect();
         assert!(reconstruct(&no_normals, &PoissonOptions::default()).is_err());
     }
 }

@@ -135,7 +135,12 @@ impl PartIndex {
             return true;
         }
         let b = self.bbox;
-        if tol <= 0.0 || p.x < b.x0 - tol || p.x > b.x1 + tol || p.y < b.y0 - tol || p.y > b.y1 + tol {
+        if tol <= 0.0
+            || p.x < b.x0 - tol
+            || p.x > b.x1 + tol
+            || p.y < b.y0 - tol
+            || p.y > b.y1 + tol
+        {
             return false;
         }
         let fi = ((p.x - b.x0) / self.cell).floor() as i64;
@@ -163,6 +168,42 @@ impl PartIndex {
             .iter()
             .filter(move |&&(r, whole)| whole || self.regions[r as usize].contains(p))
             .map(|&(r, _)| r as usize)
+    }
+
+    /// Area of the union of the regions (see [`Silhouette::area`]).
+    pub fn union_area(&self) -> f64 {
+        const SUB: usize = 8;
+        let mut area = 0.0;
+        for j in 0..self.ny {
+            for i in 0..self.nx {
+                let cell = &self.cells[j * self.nx + i];
+                if cell.is_empty() {
+                    continue;
+                }
+                let r = self.cell_rect(i, j).intersect(self.bbox);
+                if cell.iter().any(|&(_, whole)| whole) {
+                    area += r.area();
+                    continue;
+                }
+                let mut hits = 0;
+                for b in 0..SUB {
+                    for a in 0..SUB {
+                        let p = Point::new(
+                            r.x0 + (a as f64 + 0.5) / SUB as f64 * r.width(),
+                            r.y0 + (b as f64 + 0.5) / SUB as f64 * r.height(),
+                        );
+                        if cell
+                            .iter()
+                            .any(|&(k, _)| self.regions[k as usize].contains(p))
+                        {
+                            hits += 1;
+                        }
+                    }
+                }
+                area += r.area() * hits as f64 / (SUB * SUB) as f64;
+            }
+        }
+        area
     }
 
     pub fn regions(&self) -> &[Region] {
@@ -209,6 +250,7 @@ fn segment_hits_rect(p: Point, q: Point, r: Rect) -> bool {
 #[derive(Clone, Debug)]
 pub struct Silhouette {
     index: PartIndex,
+    area: f64,
     /// `parts[k]`: the clipart part of region `k`.
     parts: Vec<usize>,
 }
@@ -220,17 +262,16 @@ impl Silhouette {
                 structure
                     .parts
                     .get(i)
-                    .map_or(true, |p| p.role == Role::Geometry)
+                    .is_none_or(|p| p.role == Role::Geometry)
             })
             .collect();
         let regions = parts
             .iter()
             .map(|&i| clipart.parts[i].region.clone())
             .collect();
-        Silhouette {
-            index: PartIndex::new(regions),
-            parts,
-        }
+        let index = PartIndex::new(regions);
+        let area = index.union_area();
+        Silhouette { index, area, parts }
     }
 
     pub fn is_empty(&self) -> bool {
@@ -242,9 +283,11 @@ impl Silhouette {
         self.index.bbox()
     }
 
-    /// Total area of the geometry parts (overlaps counted once per part).
+    /// Area of the silhouette (the union of the geometry parts: overlaps count once),
+    /// exact in cells wholly inside a part and measured on an 8 × 8 lattice in cells an
+    /// outline crosses.
     pub fn area(&self) -> f64 {
-        self.index.regions().iter().map(Region::area).sum()
+        self.area
     }
 
     /// Whether `p` (SVG user space) lies in the silhouette.
@@ -300,5 +343,21 @@ mod tests {
             assert_eq!(got, want, "{p:?}");
             assert_eq!(index.contains(p), !want.is_empty());
         }
+        // Union area: 100 − 16 + the triangle (area 73.5) less its overlap with the
+        // donut, measured by the lattice; compare with a fine Monte Carlo estimate.
+        let mut inside = 0;
+        let n = 200_000;
+        for _ in 0..n {
+            let p = Point::new(rng.unit() * 20.0, rng.unit() * 18.0);
+            if donut.contains(p) || tri.contains(p) {
+                inside += 1;
+            }
+        }
+        let mc = 360.0 * inside as f64 / n as f64;
+        assert!(
+            (index.union_area() - mc).abs() < 0.01 * mc,
+            "{} vs {mc}",
+            index.union_area()
+        );
     }
 }

@@ -92,11 +92,21 @@ fn a_cube_in_every_format_gives_the_same_samples() {
             let (faces, mean) = stats(&g);
             for k in 0..6 {
                 // Binomial noise on 8640 samples: σ ≈ 0.004.
-                assert!((faces[k] - 1.0 / 6.0).abs() < 0.02, "{name} face {k}: {}", faces[k]);
+                assert!(
+                    (faces[k] - 1.0 / 6.0).abs() < 0.02,
+                    "{name} face {k}: {}",
+                    faces[k]
+                );
                 assert!((faces[k] - ref_faces[k]).abs() < 0.025, "{name} face {k}");
             }
-            assert!((mean - ref_mean).norm() < 1.5, "{name}: mean {mean} vs {ref_mean}");
-            assert!((mean - P3::new(50.0, -50.0, 0.0)).norm() < 1.5, "{name}: {mean}");
+            assert!(
+                (mean - ref_mean).norm() < 1.5,
+                "{name}: mean {mean} vs {ref_mean}"
+            );
+            assert!(
+                (mean - P3::new(50.0, -50.0, 0.0)).norm() < 1.5,
+                "{name}: {mean}"
+            );
         }
     }
 }
@@ -108,13 +118,24 @@ fn the_same_seed_repeats_and_density_follows_the_silhouette() {
     let b = file_guide("c.obj", &obj(&m), GuideFrame::World).unwrap();
     assert_eq!(a, b);
     // A clipart twice as large, with the cube twice as large: the same sample count.
-    let big = clipart(&SQUARE.replace("0 0 100 100", "0 0 200 200").replace("100", "200"));
+    let big = clipart(
+        &SQUARE
+            .replace("0 0 100 100", "0 0 200 200")
+            .replace("100", "200"),
+    );
     let s = structure(&big, "{}");
     let mut m2 = m.clone();
-    m2.positions.iter_mut().for_each(|p| *p = P3::from(p.coords * 2.0));
+    m2.positions
+        .iter_mut()
+        .for_each(|p| *p = P3::from(p.coords * 2.0));
     let bytes = obj(&m2);
     let g = guide(
-        &GuideSource::File { name: "c.obj", bytes: &bytes, format: None, frame: GuideFrame::World },
+        &GuideSource::File {
+            name: "c.obj",
+            bytes: &bytes,
+            format: None,
+            frame: GuideFrame::World,
+        },
         &big,
         &s,
         &GuideOptions::default(),
@@ -135,7 +156,12 @@ fn world_frame_rotates_into_the_input_view() {
     let s = structure(&c, r#"{"view": "top"}"#);
     let bytes = obj(&m);
     let g = guide(
-        &GuideSource::File { name: "b.obj", bytes: &bytes, format: None, frame: GuideFrame::World },
+        &GuideSource::File {
+            name: "b.obj",
+            bytes: &bytes,
+            format: None,
+            frame: GuideFrame::World,
+        },
         &c,
         &s,
         &GuideOptions::default(),
@@ -169,13 +195,21 @@ fn fit_frame_matches_the_silhouette_box_and_centres_the_depth() {
     }
     let bytes = write_ply_mesh(&m);
     let g = guide(
-        &GuideSource::File { name: "tiny.ply", bytes: &bytes, format: None, frame: GuideFrame::Fit },
+        &GuideSource::File {
+            name: "tiny.ply",
+            bytes: &bytes,
+            format: None,
+            frame: GuideFrame::Fit,
+        },
         &c,
         &s,
         &GuideOptions::default(),
     )
     .unwrap();
-    let (mut lo, mut hi) = (P3::new(f64::MAX, f64::MAX, f64::MAX), P3::new(f64::MIN, f64::MIN, f64::MIN));
+    let (mut lo, mut hi) = (
+        P3::new(f64::MAX, f64::MAX, f64::MAX),
+        P3::new(f64::MIN, f64::MIN, f64::MIN),
+    );
     for smp in &g.samples {
         lo = lo.inf(&smp.p);
         hi = hi.sup(&smp.p);
@@ -200,14 +234,22 @@ fn the_mask_drops_samples_outside_the_geometry_parts() {
     // A cloud on a 10×10 grid over x, y ∈ [0, 100): 25 inside `left`.
     let samples: Vec<GuideSample> = (0..100)
         .map(|k| GuideSample {
-            p: Frame::svg_to_view(Point::new(5.0 + 10.0 * (k % 10) as f64, 5.0 + 10.0 * (k / 10) as f64), 1.0),
+            p: Frame::svg_to_view(
+                Point::new(5.0 + 10.0 * (k % 10) as f64, 5.0 + 10.0 * (k / 10) as f64),
+                1.0,
+            ),
             n: None,
         })
         .collect();
     let bytes = write_ply_points(&samples);
     let opts = GuideOptions::default();
     let g = guide(
-        &GuideSource::File { name: "cloud.ply", bytes: &bytes, format: None, frame: GuideFrame::World },
+        &GuideSource::File {
+            name: "cloud.ply",
+            bytes: &bytes,
+            format: None,
+            frame: GuideFrame::World,
+        },
         &c,
         &s,
         &opts,
@@ -215,24 +257,46 @@ fn the_mask_drops_samples_outside_the_geometry_parts() {
     .unwrap();
     assert_eq!(g.samples.len(), 25);
     assert_eq!(g.dropped, 75);
-    assert!(g.samples.iter().all(|s| s.p.x < 50.0 && s.p.y > -50.0 && s.n.is_none()));
+    assert!(g
+        .samples
+        .iter()
+        .all(|s| s.p.x < 50.0 && s.p.y > -50.0 && s.n.is_none()));
     let counts = part_counts(&g, &c, &s);
     assert_eq!(counts.len(), 1, "shading parts are not reported");
     assert_eq!((counts[0].id.as_str(), counts[0].samples), ("left", 25));
     // Without the mask everything stays.
     let all = guide(
-        &GuideSource::File { name: "cloud.ply", bytes: &bytes, format: None, frame: GuideFrame::World },
+        &GuideSource::File {
+            name: "cloud.ply",
+            bytes: &bytes,
+            format: None,
+            frame: GuideFrame::World,
+        },
         &c,
         &s,
-        &GuideOptions { mask: false, ..opts.clone() },
+        &GuideOptions {
+            mask: false,
+            ..opts.clone()
+        },
     )
     .unwrap();
     assert_eq!((all.samples.len(), all.dropped), (100, 0));
     // A cloud entirely outside is an error that says so.
-    let far: Vec<GuideSample> = samples.iter().map(|s| GuideSample { p: s.p + V3::new(500.0, 0.0, 0.0), n: None }).collect();
+    let far: Vec<GuideSample> = samples
+        .iter()
+        .map(|s| GuideSample {
+            p: s.p + V3::new(500.0, 0.0, 0.0),
+            n: None,
+        })
+        .collect();
     let bytes = write_ply_points(&far);
     let e = guide(
-        &GuideSource::File { name: "far.ply", bytes: &bytes, format: None, frame: GuideFrame::World },
+        &GuideSource::File {
+            name: "far.ply",
+            bytes: &bytes,
+            format: None,
+            frame: GuideFrame::World,
+        },
         &c,
         &s,
         &opts,
@@ -248,11 +312,21 @@ fn saved_guides_read_back_as_the_same_samples() {
     let s = structure(&c, r#"{"view": "right", "roll": 30}"#);
     let m = world_cube();
     let bytes = obj(&m);
-    let src = GuideSource::File { name: "c.obj", bytes: &bytes, format: None, frame: GuideFrame::Fit };
+    let src = GuideSource::File {
+        name: "c.obj",
+        bytes: &bytes,
+        format: None,
+        frame: GuideFrame::Fit,
+    };
     let g = guide(&src, &c, &s, &GuideOptions::default()).unwrap();
     let ply = g.to_ply(&s.frame());
     let back = guide(
-        &GuideSource::File { name: "saved.ply", bytes: &ply, format: None, frame: GuideFrame::World },
+        &GuideSource::File {
+            name: "saved.ply",
+            bytes: &ply,
+            format: None,
+            frame: GuideFrame::World,
+        },
         &c,
         &s,
         &GuideOptions::default(),
@@ -269,7 +343,9 @@ fn saved_guides_read_back_as_the_same_samples() {
 fn gltf_node_transforms_apply() {
     let m = world_cube();
     let shape = read_shape("moved.glb", &glb(&m, [5.0, 0.0, 0.0]), None).unwrap();
-    let Shape::Mesh(moved) = shape else { panic!("a mesh") };
+    let Shape::Mesh(moved) = shape else {
+        panic!("a mesh")
+    };
     let min_x = moved.positions.iter().map(|p| p.x).fold(f64::MAX, f64::min);
     assert!((min_x - 25.0).abs() < 1e-4);
 }
@@ -277,11 +353,18 @@ fn gltf_node_transforms_apply() {
 #[test]
 fn point_clouds_keep_their_normals_in_every_text_format() {
     let obj_cloud = b"v 1 2 3\nv 4 5 6\nvn 0 0 2\nvn 0 1 0\n";
-    let Shape::Points(c) = read_shape("p.obj", obj_cloud, None).unwrap() else { panic!() };
-    assert_eq!(c.points, vec![P3::new(1.0, 2.0, 3.0), P3::new(4.0, 5.0, 6.0)]);
+    let Shape::Points(c) = read_shape("p.obj", obj_cloud, None).unwrap() else {
+        panic!()
+    };
+    assert_eq!(
+        c.points,
+        vec![P3::new(1.0, 2.0, 3.0), P3::new(4.0, 5.0, 6.0)]
+    );
     assert_eq!(c.normals.unwrap()[0], V3::new(0.0, 0.0, 1.0), "normalised");
     let off_cloud = b"OFF\n2 0 0\n1 2 3\n4 5 6\n";
-    let Shape::Points(c) = read_shape("p.off", off_cloud, None).unwrap() else { panic!() };
+    let Shape::Points(c) = read_shape("p.off", off_cloud, None).unwrap() else {
+        panic!()
+    };
     assert_eq!(c.points.len(), 2);
     assert!(c.normals.is_none());
     assert_eq!(Format::detect("noext", off_cloud), Some(Format::Off));
@@ -294,10 +377,19 @@ fn bad_files_are_errors_that_name_the_file() {
         ("junk.ply", b"ply\nformat nonsense\n"),
         ("mystery.xyz", b"\x00\x01\x02"),
         ("short.off", b"OFF\n3 1 0\n0 0 0\n1 0 0\n"),
-        ("badindex.off", b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n"),
+        (
+            "badindex.off",
+            b"OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+        ),
         ("nan.obj", b"v 0 0 0\nv 1 0 nan\nv 0 1 0\nf 1 2 3\n"),
-        ("trunc.stl", b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n"),
-        ("ext.gltf", br#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"a.bin"}]}"#),
+        (
+            "trunc.stl",
+            b"solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0\n",
+        ),
+        (
+            "ext.gltf",
+            br#"{"asset":{"version":"2.0"},"buffers":[{"byteLength":12,"uri":"a.bin"}]}"#,
+        ),
     ];
     for (name, bytes) in cases {
         let e = read_shape(name, bytes, None).expect_err(name);

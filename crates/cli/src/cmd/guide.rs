@@ -220,8 +220,11 @@ fn file_name(p: &Path) -> String {
         .unwrap_or_else(|| p.display().to_string())
 }
 
+/// Named file contents: `(file name, bytes)`.
+type NamedFiles = Vec<(String, Vec<u8>)>;
+
 /// The `*.png` files of a folder (name order) and the views file.
-fn read_maps(dir: &Path, views: &Path) -> Result<(Vec<(String, Vec<u8>)>, Vec<u8>)> {
+fn read_maps(dir: &Path, views: &Path) -> Result<(NamedFiles, Vec<u8>)> {
     let entries = std::fs::read_dir(dir)
         .with_context(|| format!("cannot read the folder {}", dir.display()))?;
     let mut names: Vec<String> = entries

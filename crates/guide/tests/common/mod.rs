@@ -36,7 +36,11 @@ pub fn ply_ascii(m: &Mesh) -> Vec<u8> {
 }
 
 pub fn off(m: &Mesh) -> Vec<u8> {
-    let mut s = format!("OFF\n# a comment\n{} {} 0\n", m.positions.len(), m.triangles.len());
+    let mut s = format!(
+        "OFF\n# a comment\n{} {} 0\n",
+        m.positions.len(),
+        m.triangles.len()
+    );
     for p in &m.positions {
         writeln!(s, "{} {} {}", p.x, p.y, p.z).unwrap();
     }
@@ -93,12 +97,15 @@ fn gltf_parts(m: &Mesh, uri: Option<String>, translation: [f64; 3]) -> (String, 
         }
     }
     let idx_len = bin.len() - pos_len;
-    let (lo, hi) = m.positions.iter().fold(([f64::MAX; 3], [f64::MIN; 3]), |(lo, hi), p| {
-        (
-            [lo[0].min(p.x), lo[1].min(p.y), lo[2].min(p.z)],
-            [hi[0].max(p.x), hi[1].max(p.y), hi[2].max(p.z)],
-        )
-    });
+    let (lo, hi) = m
+        .positions
+        .iter()
+        .fold(([f64::MAX; 3], [f64::MIN; 3]), |(lo, hi), p| {
+            (
+                [lo[0].min(p.x), lo[1].min(p.y), lo[2].min(p.z)],
+                [hi[0].max(p.x), hi[1].max(p.y), hi[2].max(p.z)],
+            )
+        });
     let uri = uri.map(|u| format!(r#","uri":"{u}""#)).unwrap_or_default();
     let json = format!(
         r#"{{"asset":{{"version":"2.0"}},"scene":0,"scenes":[{{"nodes":[0]}}],
@@ -157,7 +164,11 @@ fn base64(data: &[u8]) -> String {
     const A: &[u8] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
     let mut s = String::new();
     for chunk in data.chunks(3) {
-        let b = [chunk[0], *chunk.get(1).unwrap_or(&0), *chunk.get(2).unwrap_or(&0)];
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
         let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
         for k in 0..4 {
             if k <= chunk.len() {
@@ -180,5 +191,7 @@ pub fn structure(c: &Clipart, json: &str) -> Structure {
 
 /// A file of the repository's `fixtures/`.
 pub fn fixture(rel: &str) -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures").join(rel)
+    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../fixtures")
+        .join(rel)
 }
