@@ -70,8 +70,10 @@ pub(crate) fn solve(p: &Problem) -> Result<(Vec<f64>, Vec<f64>), Error> {
             .collect();
     let mut working = vec![false; p.order.len()];
     let start = initial(p);
+    // Components that did not change between lazy rounds are not solved again.
+    let mut cache = Cache::new();
     loop {
-        match relaxation(p, &working, &shape_fixed, &start)? {
+        match relaxation(p, &working, &shape_fixed, &start, &mut cache)? {
             Ok((z, d)) => {
                 let v = p.violated(&z, &d, 1e-9);
                 if v.is_empty() {
@@ -83,6 +85,7 @@ pub(crate) fn solve(p: &Problem) -> Result<(Vec<f64>, Vec<f64>), Error> {
             }
             Err(members) => {
                 let mut freed = false;
+                cache.clear();
                 for &i in &members {
                     let c = p.inst[i].dc;
                     if shape_fixed[c] {
@@ -114,13 +117,19 @@ fn initial(p: &Problem) -> Vec<(f64, f64)> {
 
 /// Solves the problem with only the `working` order pairs. `Err(members)` when a
 /// component (its instances listed) is infeasible.
-#[allow(clippy::type_complexity)]
+/// Solved components by (members, working pairs): the values of their nodes.
+type Cache = std::collections::HashMap<(Vec<usize>, Vec<usize>), Vec<(usize, f64)>>;
+
+/// `(z, d)` of every instance, or the members of an infeasible component.
+type Relaxed = Result<(Vec<f64>, Vec<f64>), Vec<usize>>;
+
 fn relaxation(
     p: &Problem,
     working: &[bool],
     shape_fixed: &[bool],
     start: &[(f64, f64)],
-) -> Result<Result<(Vec<f64>, Vec<f64>), Vec<usize>>, Error> {
+    cache: &mut Cache,
+) -> Result<Relaxed, Error> {
     let nz = p.zc.len();
     let nd = p.dc.len();
     // Node of a class, or its fixed value.
@@ -210,6 +219,13 @@ fn relaxation(
     // Values: every node's value once solved.
     let mut x = vec![f64::NAN; nz + nd];
     for (members, pairs) in &comps {
+        let key = (members.clone(), pairs.clone());
+        if let Some(values) = cache.get(&key) {
+            for &(n, v) in values {
+                x[n] = v;
+            }
+            continue;
+        }
         let solved = if members.len() == 1 && pairs.is_empty() {
             let i = members[0];
             lone(p, i, zval(p.inst[i].zc), dval(p.inst[i].dc), &mut x);
@@ -219,6 +235,15 @@ fn relaxation(
         } else {
             component(p, members, pairs, &zval, &dval, start, &mut x)?
         };
+        if solved {
+            let mut values: Vec<(usize, f64)> = Vec::new();
+            for &i in members {
+                for n in nodes(i) {
+                    values.push((n, x[n]));
+                }
+            }
+            cache.insert(key, values);
+        }
         if !solved {
             return Ok(Err(members.clone()));
         }
@@ -275,19 +300,13 @@ fn inst_cost(p: &Problem, i: usize, z: f64, d: f64) -> f64 {
     e
 }
 
-/// The range of the samples of some instances (normalised), grown by one drawing size.
-fn bracket(p: &Problem, members: &[usize]) -> (f64, f64) {
-    let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-    for &i in members {
-        let s = &p.inst[i];
-        if let (Some(a), Some(b)) = (s.depths.values().first(), s.depths.values().last()) {
-            lo = lo.min(*a);
-            hi = hi.max(*b);
-        }
-        lo = lo.min(s.target);
-        hi = hi.max(s.target);
-    }
-    (lo - 1.0, hi + 1.0)
+/// `[min, max]` of some values, grown by a hair so that rounding cannot leave the
+/// minimiser outside. A sum of convex functions has its minimiser between theirs.
+fn span(v: &[f64]) -> (f64, f64) {
+    let lo = v.iter().copied().fold(f64::INFINITY, f64::min);
+    let hi = v.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+    let pad = 1e-9 * (1.0 + lo.abs().max(hi.abs()));
+    (lo - pad, hi + pad)
 }
 
 /// Components coupled through one scalar, solved by nesting: with that scalar fixed, each
@@ -329,7 +348,18 @@ fn nested(
                         .map(|k| inst_cost(p, members[k], z, d_of(k, z)))
                         .sum()
                 };
-                let (lo, hi) = bracket(p, members);
+                // The sum's minimiser lies between the members' own minimisers.
+                let own: Vec<f64> = (0..n)
+                    .map(|k| {
+                        let s = &p.inst[members[k]];
+                        match ds[k] {
+                            _ if s.depths.is_empty() => s.target,
+                            Value::Fixed(d) => best_z_given_d(&s.depths, d),
+                            Value::Free(_) => best_free(&s.depths, c, a, dmin).0,
+                        }
+                    })
+                    .collect();
+                let (lo, hi) = span(&own);
                 let z = golden(lo, hi, h);
                 x[zn] = z;
                 for (k, v) in ds.iter().enumerate() {
@@ -355,8 +385,18 @@ fn nested(
                         .map(|k| inst_cost(p, members[k], z_of(k, d), d))
                         .sum()
                 };
-                let (lo, hi) = bracket(p, members);
-                let d = golden(dmin, dmin + (hi - lo), h);
+                let own: Vec<f64> = (0..n)
+                    .map(|k| {
+                        let s = &p.inst[members[k]];
+                        match zs[k] {
+                            _ if s.depths.is_empty() => dmin,
+                            Value::Fixed(z) => best_d_given_z(&s.depths, z, c, a, dmin),
+                            Value::Free(_) => best_free(&s.depths, c, a, dmin).1,
+                        }
+                    })
+                    .collect();
+                let (lo, hi) = span(&own);
+                let d = golden(lo.max(dmin), hi.max(dmin), h);
                 x[dn] = d;
                 for (k, v) in zs.iter().enumerate() {
                     if let Value::Free(zn) = *v {
@@ -405,7 +445,8 @@ fn nested(
             let d = d_of(k, f);
             inst_cost(p, members[k], f - 0.5 * d, d)
         };
-        let (lo, hi) = bracket(p, members);
+        // Between where each would put it alone.
+        let (lo, hi) = span(&[af.0 + 0.5 * af.1 - p.eps, ab.0 + 0.5 * ab.1]);
         let t = golden(lo, hi, |t| cost_at(kf, t + p.eps) + cost_at(kb, t));
         let (df, db) = (d_of(kf, t + p.eps), d_of(kb, t));
         ((t + p.eps - 0.5 * df, df), (t - 0.5 * db, db))
