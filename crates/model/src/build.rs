@@ -163,12 +163,11 @@ fn extrude(region: &Region, front: f64, back: f64, frame: &Frame) -> Option<Mesh
             uv.extend([p.x, -p.y]);
         }
     }
-    let n = uv.len() / 2;
     let idx = earcutr::earcut(&uv, &holes, 2).ok()?;
     if idx.is_empty() {
         return None;
     }
-    let pt = |i: usize| (uv[2 * i], uv[2 * i + 1]);
+    let at = |i: usize| (uv[2 * i], uv[2 * i + 1]);
     let mut tris: Vec<[u32; 3]> = idx
         .chunks_exact(3)
         .map(|t| [t[0] as u32, t[1] as u32, t[2] as u32])
@@ -176,7 +175,7 @@ fn extrude(region: &Region, front: f64, back: f64, frame: &Frame) -> Option<Mesh
     let area2: f64 = tris
         .iter()
         .map(|t| {
-            let (a, b, c) = (pt(t[0] as usize), pt(t[1] as usize), pt(t[2] as usize));
+            let (a, b, c) = (at(t[0] as usize), at(t[1] as usize), at(t[2] as usize));
             (b.0 - a.0) * (c.1 - a.1) - (c.0 - a.0) * (b.1 - a.1)
         })
         .sum();
@@ -185,6 +184,10 @@ fn extrude(region: &Region, front: f64, back: f64, frame: &Frame) -> Option<Mesh
             t.swap(1, 2);
         }
     }
+
+    split_pinches(&mut tris, &mut uv);
+    let n = uv.len() / 2;
+    let pt = |i: usize| (uv[2 * i], uv[2 * i + 1]);
 
     // Boundary of the (counter-clockwise) cap: directed edges whose reverse is absent.
     let mut directed: HashMap<(u32, u32), u32> = HashMap::new();
@@ -270,6 +273,77 @@ fn extrude(region: &Region, front: f64, back: f64, frame: &Frame) -> Option<Mesh
     Some(mesh)
 }
 
+/// Gives every wedge of triangles around a pinch vertex (where the cap's boundary passes
+/// through one point twice: a hole touching the outline, two lobes meeting at a corner)
+/// its own copy of the vertex, so that each wall column belongs to one pass of the
+/// boundary and every edge of the solid stays shared by exactly two triangles.
+fn split_pinches(tris: &mut [[u32; 3]], uv: &mut Vec<f64>) {
+    let mut directed: HashMap<(u32, u32), u32> = HashMap::new();
+    for t in tris.iter() {
+        for k in 0..3 {
+            *directed.entry((t[k], t[(k + 1) % 3])).or_default() += 1;
+        }
+    }
+    let mut out_degree: HashMap<u32, u32> = HashMap::new();
+    for (&(a, b), &n) in &directed {
+        if directed.get(&(b, a)).copied().unwrap_or(0) < n {
+            *out_degree.entry(a).or_default() += 1;
+        }
+    }
+    let mut pinches: Vec<u32> = out_degree
+        .into_iter()
+        .filter(|&(_, d)| d > 1)
+        .map(|(v, _)| v)
+        .collect();
+    pinches.sort_unstable();
+    for v in pinches {
+        let around: Vec<usize> = (0..tris.len()).filter(|&t| tris[t].contains(&v)).collect();
+        // Union the triangles around v that share an edge (v, x).
+        let mut parent: Vec<usize> = (0..around.len()).collect();
+        fn find(p: &mut [usize], i: usize) -> usize {
+            let mut r = i;
+            while p[r] != r {
+                r = p[r];
+            }
+            p[i] = r;
+            r
+        }
+        let spoke = |t: &[u32; 3]| {
+            let k = t.iter().position(|&x| x == v).unwrap_or(0);
+            (t[(k + 1) % 3], t[(k + 2) % 3]) // edges v → next and prev → v
+        };
+        for i in 0..around.len() {
+            for j in i + 1..around.len() {
+                let (ni, pi) = spoke(&tris[around[i]]);
+                let (nj, pj) = spoke(&tris[around[j]]);
+                if ni == pj || nj == pi {
+                    let (a, b) = (find(&mut parent, i), find(&mut parent, j));
+                    parent[a] = b;
+                }
+            }
+        }
+        let mut copies: HashMap<usize, u32> = HashMap::new();
+        for i in 0..around.len() {
+            let root = find(&mut parent, i);
+            let first = copies.is_empty();
+            let id = *copies.entry(root).or_insert_with(|| {
+                if first {
+                    v
+                } else {
+                    let id = (uv.len() / 2) as u32;
+                    uv.extend([uv[2 * v as usize], uv[2 * v as usize + 1]]);
+                    id
+                }
+            });
+            for x in tris[around[i]].iter_mut() {
+                if *x == v {
+                    *x = id;
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -315,6 +389,17 @@ mod tests {
                 FaceKind::Wall => assert!(toward.abs() < 1e-9),
             }
         }
+    }
+
+    #[test]
+    fn a_pinch_vertex_gets_one_copy_per_wedge() {
+        // Two triangles meeting only at vertex 0: a bow tie.
+        let mut uv = vec![0.0, 0.0, 1.0, 0.0, 1.0, 1.0, -1.0, 0.0, -1.0, -1.0];
+        let mut tris = vec![[0, 1, 2], [0, 3, 4]];
+        split_pinches(&mut tris, &mut uv);
+        assert_eq!(uv.len(), 12);
+        assert_eq!(tris, vec![[0, 1, 2], [5, 3, 4]]);
+        assert_eq!((uv[10], uv[11]), (0.0, 0.0));
     }
 
     #[test]
