@@ -113,5 +113,42 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-criterion_group!(benches, bench);
+/// The paper's point sets of 100,000 samples against 100 parts (10 × 10 grid of
+/// overlapping rounded shapes: rects with 40-gon ellipses on top).
+fn point_sets(c: &mut Criterion) {
+    let mut svg = String::from(r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">"#);
+    for i in 0..50 {
+        let (x, y) = ((i % 10) as f64 * 10.0, (i / 10) as f64 * 20.0);
+        svg += &format!(r##"<rect x="{x}" y="{y}" width="12" height="12" fill="#888"/>"##);
+        svg += &format!(
+            r##"<ellipse cx="{}" cy="{}" rx="6" ry="5" fill="#444"/>"##,
+            x + 6.0,
+            y + 14.0
+        );
+    }
+    svg += "</svg>";
+    let clipart = clipflip_clipart::Clipart::from_svg(svg.as_bytes(), &Default::default()).unwrap();
+    let structure = clipflip_structure::Structure::defaults(&clipart);
+    let mut rng = synth::Rng(3);
+    let samples = (0..100_000)
+        .map(|_| clipflip_guide::GuideSample {
+            p: clipflip_geom::P3::new(rng.range(0.0, 100.0), -rng.range(0.0, 100.0), rng.unit()),
+            n: None,
+        })
+        .collect();
+    let guide = clipflip_guide::Guide {
+        samples,
+        dropped: 0,
+    };
+    let total: usize = clipflip_extrude::point_sets(&clipart, &structure, &guide)
+        .iter()
+        .map(Vec::len)
+        .sum();
+    eprintln!("{} parts, {} memberships", clipart.parts.len(), total);
+    c.bench_function("point_sets_100k_x_100", |b| {
+        b.iter(|| black_box(clipflip_extrude::point_sets(&clipart, &structure, &guide)))
+    });
+}
+
+criterion_group!(benches, bench, point_sets);
 criterion_main!(benches);

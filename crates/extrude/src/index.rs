@@ -51,8 +51,9 @@ impl RegionIndex {
             .map(|(_, s)| s.bbox.inflate(tol, tol))
             .reduce(|a, b| a.union(b))
             .unwrap_or(Rect::ZERO);
-        let side = (shapes.len() as f64).sqrt().ceil() as usize * 2;
-        let side = side.clamp(1, 128);
+        // About 16 cells per part: a point meets few parts' boxes.
+        let side = (shapes.len() as f64).sqrt().ceil() as usize * 4;
+        let side = side.clamp(1, 256);
         let cell = (bbox.width().max(bbox.height()) / side as f64).max(1e-12);
         let nx = ((bbox.width() / cell).ceil() as usize).max(1);
         let ny = ((bbox.height() / cell).ceil() as usize).max(1);

@@ -35,4 +35,4 @@ pub use error::Error;
 pub use layout::{Constraint, Cost, InstanceLayout, Layout, LayoutSource};
 pub use options::{Attribution, SolveOptions, Solver};
 pub use problem::{drawing_size, Problem, Solution};
-pub use solve::solve;
+pub use solve::{point_sets, solve};

@@ -136,6 +136,34 @@ pub fn solve(
     Ok(run.layout(&lists, &sol, rounds, counted))
 }
 
+/// The paper's point sets `P_i`: for every part of the clipart (in paint order), the
+/// indices into `guide.samples` of the samples whose projection lies in its region (holes
+/// excluded). Parts that are not geometry get none. Found through a spatial index of the
+/// regions: 100,000 samples against 100 parts take milliseconds.
+pub fn point_sets(clipart: &Clipart, structure: &Structure, guide: &Guide) -> Vec<Vec<usize>> {
+    let index = RegionIndex::new(
+        structure
+            .parts
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.copies > 0)
+            .map(|(i, _)| (i, &clipart.parts[i].region)),
+        0.0,
+    );
+    let mut sets = vec![Vec::new(); clipart.parts.len()];
+    let mut inside = Vec::new();
+    for (s, sample) in guide.samples.iter().enumerate() {
+        index.containing(
+            clipflip_geom::Point::new(sample.p.x, -sample.p.y),
+            &mut inside,
+        );
+        for &p in &inside {
+            sets[p].push(s);
+        }
+    }
+    sets
+}
+
 /// State shared by the rounds of one solve.
 struct Run<'a> {
     clipart: &'a Clipart,
