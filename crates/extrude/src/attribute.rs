@@ -18,8 +18,8 @@
 //!   nearest (the distance along the view axis to `[z − d/2, z + d/2]`); ties (a sample
 //!   inside several volumes) go to the instance whose face on the sample's side is nearest.
 //!
-//! Round 0 has no volumes yet: each part starts from its wall samples (they span its depth
-//! exactly when the guide is right), or, for a part with too few walls, from every cap
+//! Round 0 has no volumes yet: each part starts from its wall samples, those whose nearest
+//! outline is the part's (they span its depth exactly when the guide is right), or, for a part with too few walls, from every cap
 //! sample in its column; copies are split by k-means ([`crate::copies`]). Each later round
 //! attributes every sample for the current layout and solves again, until no sample changes
 //! instance. From round 1 on each step can only lower the cost: the attribution picks, for
@@ -42,6 +42,9 @@ pub(crate) struct SampleFacts {
     c_parts: Vec<u32>,
     /// `+1` front-facing cap, `−1` back-facing cap, `0` unknown sign, `2` wall.
     pub facing: Vec<i8>,
+    /// How many of a sample's candidates (listed nearest outline first) share the nearest
+    /// outline: round 0 gives a wall sample to those only.
+    nearest: Vec<u32>,
 }
 
 impl SampleFacts {
@@ -51,6 +54,11 @@ impl SampleFacts {
 
     pub fn containing(&self, s: usize) -> &[u32] {
         &self.c_parts[self.c_offsets[s] as usize..self.c_offsets[s + 1] as usize]
+    }
+
+    /// The candidates on the nearest outline (all candidates of a cap sample).
+    pub fn nearest_candidates(&self, s: usize) -> &[u32] {
+        &self.candidates(s)[..self.nearest[s] as usize]
     }
 
     pub fn is_wall(&self, s: usize) -> bool {
@@ -79,6 +87,7 @@ pub(crate) fn facts(
         c_offsets: Vec::with_capacity(n + 1),
         c_parts: Vec::new(),
         facing: Vec::with_capacity(n),
+        nearest: Vec::with_capacity(n),
     };
     f.offsets.push(0);
     f.c_offsets.push(0);
@@ -102,6 +111,7 @@ pub(crate) fn facts(
             _ => 0,
         };
         let mut wall_parts: Vec<usize> = Vec::new();
+        let mut near = 0;
         if let Some(nv) = normal {
             if nv.z.abs() <= options.wall_normal {
                 // In-plane direction of the normal, SVG coordinates.
@@ -125,19 +135,23 @@ pub(crate) fn facts(
                         .map(|h| h.1.distance)
                         .fold(f64::INFINITY, f64::min);
                     let slack = 0.25 * options.wall_tolerance * length;
-                    wall_parts.extend(
-                        hits.iter()
-                            .filter(|h| h.1.distance <= nearest + slack)
-                            .map(|h| h.0),
-                    );
+                    hits.retain(|h| h.1.distance <= nearest + slack);
+                    hits.sort_by(|a, b| a.1.distance.total_cmp(&b.1.distance));
+                    near = hits
+                        .iter()
+                        .filter(|h| h.1.distance <= nearest + 1e-6 * length)
+                        .count();
+                    wall_parts.extend(hits.iter().map(|h| h.0));
                 }
             }
         }
         if wall_parts.is_empty() {
             f.parts.extend(inside.iter().map(|&i| i as u32));
+            f.nearest.push(inside.len() as u32);
         } else {
             facing = 2;
             f.parts.extend(wall_parts.iter().map(|&i| i as u32));
+            f.nearest.push(near as u32);
         }
         f.offsets.push(f.parts.len() as u32);
         f.facing.push(facing);
@@ -152,7 +166,7 @@ pub(crate) fn initial_sets(facts: &SampleFacts, parts: usize, min_walls: usize) 
     let mut column = vec![Vec::new(); parts];
     for s in 0..facts.len() {
         if facts.is_wall(s) {
-            for &p in facts.candidates(s) {
+            for &p in facts.nearest_candidates(s) {
                 walls[p as usize].push(s);
             }
         }

@@ -12,13 +12,13 @@
 //! `E = (K / N) Σ_i Σ_{p ∈ P_i} dist(p, V_i) / L  +  ω Σ_i (d_i / L)²`
 //!
 //! with `L` the drawing size (the longer side of the bounding box of the geometry parts),
-//! `N` the number of samples in the guide and `K` = [`REFERENCE_SAMPLES`] = 6,000. Both
+//! `N` the number of samples in the guide and `K` = [`REFERENCE_SAMPLES`] = 10,000. Both
 //! terms are then dimensionless and invariant under scaling the clipart and guide together
 //! and (in expectation) under resampling the guide at another density. The meaning of ω:
 //! at the optimum each face of an instance leaves out of its volume a number of its
 //! samples `μ = 2ω (d/L) N / K`, i.e. a fraction `2ω (d/L) / (ρ K)` of them, where `ρ` is
 //! the instance's share of the guide's samples. With ω = 100 (the paper's value), a part
-//! holding a tenth of the guide and a tenth of the drawing deep leaves 3% of its samples
+//! holding a tenth of the guide and a tenth of the drawing deep leaves 2% of its samples
 //! beyond each face: enough to ignore a learned guide's jitter and outliers, while a
 //! perfect guide's faces, where a whole cap of samples sits at one depth, stay exact. One part with `n` samples uniform in
 //! `w ∈ [a, b]` gets `z = (a + b)/2` and `d = (b − a) / (1 + 4ω (b − a) N / (K n L))`.
@@ -29,13 +29,15 @@
 //! reported as [`Cost::prior`](crate::Cost::prior); and ω = 0 is raised to [`MIN_OMEGA`],
 //! which picks the thinnest of the equally good layouts.
 
-/// `K` (see the module docs), chosen on the public benchmark (mean volume IoU with the
+/// `K` (see the module docs). Measured on the public benchmark (mean volume IoU with the
 /// default attribution, perfect guide / noisy guide): 1.000 / 0.624 at `K` = 10,000,
-/// 1.000 / 0.676 at 6,000, 0.993 / 0.699 at 3,500, 0.922 / 0.742 at 1,700. Below about
-/// 6,000 a deep, narrow part (the park bench's side frames, 4 × 30 units) leaves its small
-/// caps outside its faces and loses more than 2% of the drawing size in thickness with a
-/// perfect guide; 6,000 is the smallest `K` that keeps every perfect-guide answer.
-pub const REFERENCE_SAMPLES: f64 = 6_000.0;
+/// 1.000 / 0.676 at 6,000, 0.993 / 0.699 at 3,500, 0.922 / 0.742 at 1,700. A smaller `K`
+/// trims a learned guide's jitter and outliers harder, but leaves the small caps of deep,
+/// narrow parts (a bench's side frames, a small deep box) outside their faces, where the
+/// faces then sit among the wall samples and move with the sampling: at 6,000 random
+/// scenes moved by more than 1% of the drawing size when the guide was resampled at twice
+/// the density. 10,000 keeps every perfect-guide face on its cap and the answers stable.
+pub const REFERENCE_SAMPLES: f64 = 10_000.0;
 
 /// Weight of the pull of an unobserved depth towards its target, in normalised units:
 /// moving such a depth by the whole drawing size costs what 1/1000 of a guide sample

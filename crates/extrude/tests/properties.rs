@@ -42,6 +42,14 @@ pub fn scene(seed: u64, parts: usize, constraints: usize, locks: bool, groups: b
     let mut in_front = Vec::new();
     let mut parts_json = Vec::new();
     let pick = |rng: &mut Rng| (rng.next() % parts as u64) as usize;
+    let copied = rng.next().is_multiple_of(2).then(|| pick(&mut rng));
+    if let Some(q) = copied {
+        // A part with two copies (two of the same object): the hidden layout has a second
+        // box as thick as the first, behind it.
+        parts_json.push(format!(r#""p{q}": {{"copies": 2}}"#));
+        let (r, z, d) = boxes[q];
+        boxes.push((r, z - d - rng.range(3.0, 8.0), d));
+    }
     for _ in 0..constraints {
         let (a, b) = (pick(&mut rng), pick(&mut rng));
         if a == b {
@@ -50,17 +58,11 @@ pub fn scene(seed: u64, parts: usize, constraints: usize, locks: bool, groups: b
         match if groups { rng.next() % 3 } else { 2 } {
             0 => same_depth.push(format!(r#"["p{a}", "p{b}"]"#)),
             1 => same_thickness.push(format!(r#"["p{a}", "p{b}"]"#)),
-            // Explicit pairs follow the paint order, so no cycle can form.
+            // Explicit pairs follow the paint order, so no cycle can form, and leave out
+            // the copied part, whose second copy the hidden layout puts behind.
+            _ if copied == Some(a) || copied == Some(b) => {}
             _ => in_front.push(format!(r#"["p{}", "p{}"]"#, a.max(b), a.min(b))),
         }
-    }
-    if rng.next().is_multiple_of(2) {
-        // A part with two copies (two of the same object): the hidden layout has a second
-        // box as thick as the first, behind it.
-        let q = pick(&mut rng);
-        parts_json.push(format!(r#""p{q}": {{"copies": 2}}"#));
-        let (r, z, d) = boxes[q];
-        boxes.push((r, z - d - rng.range(3.0, 8.0), d));
     }
     if locks {
         let a = pick(&mut rng);
