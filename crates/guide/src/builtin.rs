@@ -67,11 +67,10 @@
 use std::collections::HashMap;
 
 use clipflip_clipart::Clipart;
-use clipflip_geom::{Frame, Point, Rect, Region, View, P3, V3};
+use clipflip_geom::{Frame, Point, Rect, Region, Rng, View, P3, V3};
 use clipflip_structure::{Role, Structure};
 use serde::{Deserialize, Serialize};
 
-use crate::rng::Rng;
 use crate::{Error, GuideSample, Silhouette};
 
 /// Parameters of the builtin guide.

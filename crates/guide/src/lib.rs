@@ -32,7 +32,6 @@ pub mod maps;
 pub mod mesh;
 pub mod poisson;
 mod report;
-mod rng;
 mod sample;
 pub mod silhouette;
 pub mod sketch;

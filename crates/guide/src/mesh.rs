@@ -1,8 +1,7 @@
 //! Triangle meshes and point clouds, and the area-uniform sampling of meshes.
 
-use clipflip_geom::{P3, V3};
+use clipflip_geom::{Rng, P3, V3};
 
-use crate::rng::Rng;
 use crate::GuideSample;
 
 /// An indexed triangle mesh. Faces run counter-clockwise seen from outside (the OBJ, PLY,

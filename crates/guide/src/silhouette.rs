@@ -330,7 +330,7 @@ mod tests {
         );
         let tri = Region::new(ring(&[(5.0, 5.0), (20.0, 8.0), (9.0, 18.0)]), vec![]);
         let index = PartIndex::new(vec![donut.clone(), tri.clone()]);
-        let mut rng = crate::rng::Rng::new(1);
+        let mut rng = clipflip_geom::Rng::new(1);
         for _ in 0..20_000 {
             let p = Point::new(rng.unit() * 24.0 - 2.0, rng.unit() * 24.0 - 2.0);
             let want: Vec<usize> = [&donut, &tri]
