@@ -22,14 +22,36 @@ fn main() {
         .iter()
         .map(|m| m.mesh.walls.len() + 2)
         .sum();
-    let t = std::time::Instant::now();
+    // The fastest of ten runs: the machine is shared.
+    let min_of = |f: &dyn Fn()| {
+        (0..10)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                f();
+                t.elapsed()
+            })
+            .min()
+            .unwrap()
+    };
     let svg = render_svg(&case.model, &case.style, &cam, &opts);
-    let t_svg = t.elapsed();
-    let t = std::time::Instant::now();
-    let _p = render_pixmap(&case.model, &case.style, &cam, &opts);
-    let t_png = t.elapsed();
+    let t_svg = min_of(&|| {
+        render_svg(&case.model, &case.style, &cam, &opts);
+    });
+    let t_png = min_of(&|| {
+        render_pixmap(&case.model, &case.style, &cam, &opts);
+    });
+    let tree = usvg::Tree::from_data(&case.svg, &usvg::Options::default()).unwrap();
+    let t_resvg = min_of(&|| {
+        let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
+        let s = opts.size as f32 / tree.size().width();
+        resvg::render(
+            &tree,
+            tiny_skia::Transform::from_scale(s, s),
+            &mut p.as_mut(),
+        );
+    });
     println!(
-        "{}: {} instances, {faces} faces; svg {t_svg:?} ({} bytes), pixmap {t_png:?}",
+        "{}: {} instances, {faces} faces; svg {t_svg:?} ({} bytes), pixmap {t_png:?}, resvg of the input {t_resvg:?}",
         args[1],
         case.model.instances.len(),
         svg.len()

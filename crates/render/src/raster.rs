@@ -1,27 +1,24 @@
-//! The raster scaffold: a supersampled z-buffer.
+//! The raster scaffold: an adaptively supersampled z-buffer.
 //!
-//! Every front-facing triangle is scan-converted into a grid of `samples × samples` depth
-//! samples per pixel (a sample takes the nearest surface; ties within the scene's depth
-//! tolerance go to the later-painted part, as in the vector output); the samples are
-//! averaged into pixels, shading parts are laid onto the samples of their host caps, and
-//! outlines are stroked (tiny-skia, anti-aliased) along the stretches of every silhouette
-//! and crease edge that the depth buffer shows, independently of the vector renderer's
-//! exact visibility.
+//! Every front-facing triangle is scan-converted into a depth buffer of one sample per
+//! pixel (a sample takes the nearest surface; ties within the scene's depth tolerance go
+//! to the later-painted part, as in the vector output). Pixels whose 8 neighbours do not
+//! all show the same surface are edge pixels; they are scan-converted again with
+//! `samples × samples` samples each, and only they, so interiors cost one sample while
+//! every edge is anti-aliased as with full supersampling. Shading parts are laid onto the
+//! samples of their host caps. Outlines are stroked (tiny-skia, anti-aliased) along the
+//! visible stretches of every silhouette and crease edge, computed exactly as for the
+//! vector output: a depth-buffer test at pixel resolution misjudges lines that run along
+//! a face boundary, and lines are what a designer traces.
 
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 use crate::scene::{Scene, Viewport};
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
 use crate::svg::highlight_width;
+use crate::visibility::visible_edges;
 
 const EMPTY: u32 = u32::MAX;
-
-struct Buffer {
-    w: usize,
-    h: usize,
-    depth: Vec<f32>,
-    id: Vec<u32>,
-}
 
 /// Maps image coordinates to sample coordinates.
 #[derive(Clone, Copy)]
@@ -37,9 +34,26 @@ impl ToSamples {
     }
 }
 
+/// A triangle in sample coordinates, with depth.
+type SampleTri = [[f64; 3]; 3];
+/// A decal's triangles: (host surface, paint id, triangles).
+type DecalTris<T> = (u32, u32, Vec<T>);
+
+/// The sample grid of one pass: `n × n` samples per pixel over `pw × ph` pixels, either
+/// dense (`slots` is `None`: sample index `y · pw·n + x`) or only in the pixels that have
+/// a slot (index `slot · n² + sub-sample`).
+#[derive(Clone, Copy)]
+struct Grid<'a> {
+    pw: usize,
+    ph: usize,
+    n: usize,
+    slots: Option<&'a [u32]>,
+}
+
 /// Scan-converts a triangle (sample coordinates, with depth) and calls `hit(index, depth)`
-/// for every sample centre inside it (edges inclusive).
-fn scan(p: [[f64; 3]; 3], w: usize, h: usize, mut hit: impl FnMut(usize, f64)) {
+/// for every sample centre of `grid` inside it (edges inclusive).
+fn scan(p: [[f64; 3]; 3], grid: Grid, mut hit: impl FnMut(usize, f64)) {
+    let (w, h, n) = (grid.pw * grid.n, grid.ph * grid.n, grid.n);
     let [a, b, c] = p;
     let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
     if area.abs() < 1e-12 {
@@ -55,7 +69,6 @@ fn scan(p: [[f64; 3]; 3], w: usize, h: usize, mut hit: impl FnMut(usize, f64)) {
     let inv = 1.0 / area;
     // Barycentric weights as affine functions of (x, y).
     let edge = |p: [f64; 3], q: [f64; 3]| {
-        // w(x, y) = ((q − p) × (s − p)) / area
         let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
         [-ey * inv, ex * inv, (ey * p[0] - ex * p[1]) * inv]
     };
@@ -87,53 +100,58 @@ fn scan(p: [[f64; 3]; 3], w: usize, h: usize, mut hit: impl FnMut(usize, f64)) {
         if lo.is_nan() || hi.is_nan() || lo > hi {
             continue;
         }
-        let xa = ((lo - 0.5).ceil() as i64).max(x0);
+        let xa = ((lo - 0.5).ceil() as i64).max(x0) as usize;
         let xb = ((hi - 0.5).floor() as i64).min(x1);
-        let row = y as usize * w;
-        for x in xa..=xb {
-            let sx = x as f64 + 0.5;
-            hit(row + x as usize, dz[0] * sx + dz[1] * sy + dz[2]);
+        if xb < xa as i64 {
+            continue;
+        }
+        let xb = xb as usize;
+        let depth_at = |x: usize| dz[0] * (x as f64 + 0.5) + dz[1] * sy + dz[2];
+        match grid.slots {
+            None => {
+                let row = y as usize * w;
+                for x in xa..=xb {
+                    hit(row + x, depth_at(x));
+                }
+            }
+            Some(slots) => {
+                let (py, sub_y) = (y as usize / n, y as usize % n);
+                for px in xa / n..=xb / n {
+                    let slot = slots[py * grid.pw + px];
+                    if slot == EMPTY {
+                        continue;
+                    }
+                    let base = slot as usize * n * n + sub_y * n;
+                    for x in xa.max(px * n)..=xb.min(px * n + n - 1) {
+                        hit(base + x - px * n, depth_at(x));
+                    }
+                }
+            }
         }
     }
 }
 
-/// Renders the scene into a pixmap `pw × ph`.
-pub(crate) fn render_pixmap(
-    style: &Style,
+/// One z-buffer pass: the nearest surface at every sample of `grid`, then the decals.
+/// Returns (depth, surface id, paint id) per sample.
+fn pass(
     scene: &Scene,
-    options: &RenderOptions,
-    pw: u32,
-    ph: u32,
-) -> Pixmap {
-    let n = options.samples.clamp(1, 16) as usize;
-    let (s, dx, dy) = scene.viewport.to_pixels(pw, ph);
-    let ts = ToSamples {
-        s: s * n as f64,
-        dx: dx * n as f64,
-        dy: dy * n as f64,
-    };
-    let (w, h) = (pw as usize * n, ph as usize * n);
-    let mut buf = Buffer {
-        w,
-        h,
-        depth: vec![f32::NEG_INFINITY; w * h],
-        id: vec![EMPTY; w * h],
-    };
+    tris: &[SampleTri],
+    decals: &[DecalTris<SampleTri>],
+    grid: Grid,
+    len: usize,
+) -> (Vec<f32>, Vec<u32>, Vec<u32>) {
     let eps = scene.eps;
     let prio: Vec<(usize, usize)> = scene
         .surfaces
         .iter()
         .map(|s| (s.prio, s.instance))
         .collect();
-    for t in &scene.tris {
-        let p = t.p.map(|q| {
-            let xy = ts.apply([q[0], q[1]]);
-            [xy[0], xy[1], q[2]]
-        });
+    let mut depth = vec![f32::NEG_INFINITY; len];
+    let mut id = vec![EMPTY; len];
+    for (t, p) in scene.tris.iter().zip(tris) {
         let surf = t.surface;
         let my = prio[surf as usize];
-        let Buffer { depth, id, .. } = &mut buf;
-        scan(p, w, h, |i, d| {
+        scan(*p, grid, |i, d| {
             let zb = f64::from(depth[i]);
             let old = id[i];
             let wins = d > zb + eps
@@ -147,11 +165,53 @@ pub(crate) fn render_pixmap(
             }
         });
     }
+    let mut paint = id.clone();
+    for (host, k, ts) in decals {
+        for p in ts {
+            scan(*p, grid, |i, _| {
+                if id[i] == *host {
+                    paint[i] = *k;
+                }
+            });
+        }
+    }
+    (depth, id, paint)
+}
 
-    // Colours: surfaces, then decals.
+/// Renders the scene into a pixmap `pw × ph`.
+///
+/// Adaptive supersampling: one sample per pixel first; the pixels where the surface
+/// changes between neighbours (every edge, silhouette or crease) then get
+/// `samples × samples` samples, and only those. Interiors cost one sample.
+pub(crate) fn render_pixmap(
+    style: &Style,
+    scene: &Scene,
+    options: &RenderOptions,
+    pw: u32,
+    ph: u32,
+) -> Pixmap {
+    let n = options.samples.clamp(1, 16) as usize;
+    let (s, dx, dy) = scene.viewport.to_pixels(pw, ph);
+    let (pwu, phu) = (pw as usize, ph as usize);
+    let to = |k: f64| ToSamples {
+        s: s * k,
+        dx: dx * k,
+        dy: dy * k,
+    };
+    let tri_at = |ts: ToSamples| -> Vec<SampleTri> {
+        scene
+            .tris
+            .iter()
+            .map(|t| {
+                t.p.map(|q| {
+                    let xy = ts.apply([q[0], q[1]]);
+                    [xy[0], xy[1], q[2]]
+                })
+            })
+            .collect()
+    };
     let mut colors: Vec<[f32; 4]> = scene.surfaces.iter().map(|s| premul(s.color)).collect();
-    // Decals repaint samples of their host cap; without decals the ids are the paint.
-    let mut decal_paint: Option<Vec<u32>> = None;
+    let mut decal_tris: Vec<DecalTris<[[f64; 2]; 3]>> = Vec::new();
     for d in &scene.decals {
         let k = colors.len() as u32;
         colors.push(premul(d.color));
@@ -162,26 +222,91 @@ pub(crate) fn render_pixmap(
                 holes.push(flat.len() / 2);
             }
             for p in c {
-                let q = ts.apply(*p);
-                flat.extend(q);
+                flat.extend(p);
             }
         }
         let Ok(idx) = earcutr::earcut(&flat, &holes, 2) else {
             continue;
         };
-        for t in idx.chunks_exact(3) {
-            let p = [t[0], t[1], t[2]].map(|i| [flat[2 * i], flat[2 * i + 1], 0.0]);
-            let id = &buf.id;
-            let paint = decal_paint.get_or_insert_with(|| id.clone());
-            scan(p, w, h, |i, _| {
-                if id[i] == d.host {
-                    paint[i] = k;
+        let tris = idx
+            .chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]].map(|i| [flat[2 * i], flat[2 * i + 1]]))
+            .collect();
+        decal_tris.push((d.host, k, tris));
+    }
+    let decals_at = |ts: ToSamples| -> Vec<DecalTris<SampleTri>> {
+        decal_tris
+            .iter()
+            .map(|(h, k, tris)| {
+                let t = tris
+                    .iter()
+                    .map(|t| {
+                        t.map(|q| {
+                            let xy = ts.apply(q);
+                            [xy[0], xy[1], 0.0]
+                        })
+                    })
+                    .collect();
+                (*h, *k, t)
+            })
+            .collect()
+    };
+
+    // Pass 1: pixel centres.
+    let ts1 = to(1.0);
+    let dense = Grid {
+        pw: pwu,
+        ph: phu,
+        n: 1,
+        slots: None,
+    };
+    let (_, id1, paint1) = pass(scene, &tri_at(ts1), &decals_at(ts1), dense, pwu * phu);
+
+    // Pixels on an edge: a neighbour (8-connected) shows another surface or paint.
+    let mut slots = vec![EMPTY; pwu * phu];
+    let mut edge_pixels: Vec<usize> = Vec::new();
+    if n > 1 {
+        for y in 0..phu {
+            for x in 0..pwu {
+                let i = y * pwu + x;
+                let me = (id1[i], paint1[i]);
+                let mut edge = false;
+                'nb: for yy in y.saturating_sub(1)..=(y + 1).min(phu - 1) {
+                    for xx in x.saturating_sub(1)..=(x + 1).min(pwu - 1) {
+                        let j = yy * pwu + xx;
+                        if (id1[j], paint1[j]) != me {
+                            edge = true;
+                            break 'nb;
+                        }
+                    }
                 }
-            });
+                if edge {
+                    slots[i] = edge_pixels.len() as u32;
+                    edge_pixels.push(i);
+                }
+            }
         }
     }
+    // Pass 2: n × n samples in the edge pixels only.
+    let tsn = to(n as f64);
+    let sparse = Grid {
+        pw: pwu,
+        ph: phu,
+        n,
+        slots: Some(&slots),
+    };
+    let (_, _, paint_n) = if edge_pixels.is_empty() {
+        (Vec::new(), Vec::new(), Vec::new())
+    } else {
+        pass(
+            scene,
+            &tri_at(tsn),
+            &decals_at(tsn),
+            sparse,
+            edge_pixels.len() * n * n,
+        )
+    };
 
-    let paint: &[u32] = decal_paint.as_deref().unwrap_or(&buf.id);
     // Premultiplied colours in 8-bit fixed point, summed over a pixel's samples in u32.
     let fixed: Vec<[u32; 4]> = colors
         .iter()
@@ -189,30 +314,27 @@ pub(crate) fn render_pixmap(
         .collect();
     let mut pixmap = Pixmap::new(pw, ph).expect("a non-empty raster");
     let data = pixmap.data_mut();
+    for (i, &k) in paint1.iter().enumerate() {
+        if k != EMPTY && slots[i] == EMPTY {
+            let c = &fixed[k as usize];
+            for j in 0..4 {
+                data[4 * i + j] = c[j].min(255) as u8;
+            }
+        }
+    }
     let nn = (n * n) as u32;
-    for py in 0..ph as usize {
-        for px in 0..pw as usize {
-            let mut acc = [0u32; 4];
-            let mut any = false;
-            for sy in 0..n {
-                let row = (py * n + sy) * w + px * n;
-                for &k in &paint[row..row + n] {
-                    if k != EMPTY {
-                        any = true;
-                        let c = &fixed[k as usize];
-                        acc[0] += c[0];
-                        acc[1] += c[1];
-                        acc[2] += c[2];
-                        acc[3] += c[3];
-                    }
-                }
-            }
-            if any {
-                let o = (py * pw as usize + px) * 4;
+    for (slot, &i) in edge_pixels.iter().enumerate() {
+        let mut acc = [0u32; 4];
+        for &k in &paint_n[slot * n * n..(slot + 1) * n * n] {
+            if k != EMPTY {
+                let c = &fixed[k as usize];
                 for j in 0..4 {
-                    data[o + j] = ((acc[j] + nn / 2) / nn).min(255) as u8;
+                    acc[j] += c[j];
                 }
             }
+        }
+        for j in 0..4 {
+            data[4 * i + j] = ((acc[j] + nn / 2) / nn).min(255) as u8;
         }
     }
 
@@ -226,13 +348,23 @@ pub(crate) fn render_pixmap(
             .max(scene.viewport.view_box.height());
         let mut normal = PathBuilder::new();
         let mut high = PathBuilder::new();
-        for e in &scene.edges {
+        for (e, stretches) in scene.edges.iter().zip(visible_edges(scene)) {
             let pb = if scene.highlight[e.instance] {
                 &mut high
             } else {
                 &mut normal
             };
-            edge_runs(&buf, ts, e, eps, s / ts.s, pb);
+            for [t0, t1] in stretches {
+                let at = |t: f64| {
+                    ts1.apply([
+                        e.a[0] + t * (e.b[0] - e.a[0]),
+                        e.a[1] + t * (e.b[1] - e.a[1]),
+                    ])
+                };
+                let (p, q) = (at(t0), at(t1));
+                pb.move_to(p[0] as f32, p[1] as f32);
+                pb.line_to(q[0] as f32, q[1] as f32);
+            }
         }
         let transform = Transform::identity();
         if let (Some(o), Some(path)) = (outline, normal.finish()) {
@@ -263,65 +395,6 @@ fn stroke(
         ..Stroke::default()
     };
     pixmap.stroke_path(path, &paint, &stroke, ts, None);
-}
-
-/// Appends the stretches of `e` that the depth buffer shows, in pixel coordinates.
-fn edge_runs(
-    buf: &Buffer,
-    ts: ToSamples,
-    e: &crate::scene::Edge,
-    eps: f64,
-    sample_to_px: f64,
-    pb: &mut PathBuilder,
-) {
-    let a = ts.apply([e.a[0], e.a[1]]);
-    let b = ts.apply([e.b[0], e.b[1]]);
-    let len = (b[0] - a[0]).hypot(b[1] - a[1]);
-    let steps = ((len * 2.0).ceil() as usize).max(1);
-    let visible_at = |t: f64| -> bool {
-        let x = a[0] + t * (b[0] - a[0]);
-        let y = a[1] + t * (b[1] - a[1]);
-        let d = e.a[2] + t * (e.b[2] - e.a[2]);
-        let (ix, iy) = ((x - 0.5).floor() as i64, (y - 0.5).floor() as i64);
-        for (qx, qy) in [(ix, iy), (ix + 1, iy), (ix, iy + 1), (ix + 1, iy + 1)] {
-            if qx < 0 || qy < 0 || qx >= buf.w as i64 || qy >= buf.h as i64 {
-                return true;
-            }
-            let i = qy as usize * buf.w + qx as usize;
-            let id = buf.id[i];
-            if id == EMPTY || e.adj.contains(&id) || f64::from(buf.depth[i]) <= d + 1e3 * eps {
-                return true;
-            }
-        }
-        false
-    };
-    let px = |t: f64| {
-        [
-            ((a[0] + t * (b[0] - a[0])) * sample_to_px) as f32,
-            ((a[1] + t * (b[1] - a[1])) * sample_to_px) as f32,
-        ]
-    };
-    let mut run_start: Option<f64> = None;
-    for k in 0..=steps {
-        let t = k as f64 / steps as f64;
-        let vis = visible_at(t);
-        match (vis, run_start) {
-            (true, None) => run_start = Some(t),
-            (false, Some(t0)) => {
-                let t1 = (k as f64 - 0.5) / steps as f64;
-                let (p, q) = (px(t0), px(t1.max(t0)));
-                pb.move_to(p[0], p[1]);
-                pb.line_to(q[0], q[1]);
-                run_start = None;
-            }
-            _ => {}
-        }
-    }
-    if let Some(t0) = run_start {
-        let (p, q) = (px(t0), px(1.0));
-        pb.move_to(p[0], p[1]);
-        pb.line_to(q[0], q[1]);
-    }
 }
 
 fn premul(c: clipflip_geom::Rgba) -> [f32; 4] {

@@ -52,3 +52,33 @@ fn svg_and_png_agree_on_every_benchmark_case_and_view() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The same with outlines (OpenMoji's black line layer) and curved parts.
+#[test]
+fn svg_and_png_agree_with_outlines() {
+    let mut failures = Vec::new();
+    for rel in [
+        "openmoji/1FA91.svg",
+        "openmoji/1F697.svg",
+        "twemoji/1f697.svg",
+    ] {
+        let case = common::load_corpus(rel);
+        for v in ["upper45", "right", "top", "az-30,el20"] {
+            let cam = Camera::named(v).unwrap();
+            let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
+            let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+            let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
+            let (agree, covered) = common::agreement(&png, &svg, TOLERANCE);
+            println!("{rel} {v}: {agree:.4} of {covered} covered pixels agree");
+            if agree < MIN_AGREEMENT {
+                let dir = common::artefacts();
+                let stem = format!("agreement-{}-{}", case.name, cam.name);
+                common::diff_image(&png, &svg, TOLERANCE)
+                    .save_png(dir.join(format!("{stem}-diff.png")))
+                    .unwrap();
+                failures.push(format!("{rel} {v}: {agree:.4}"));
+            }
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}
