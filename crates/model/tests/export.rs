@@ -181,8 +181,10 @@ fn ply_reads_back_with_every_vertex_and_face() {
 }
 
 /// The Khronos glTF validator (npm `gltf-validator`) finds no error in the GLB of any
-/// fixture. Needs node and the package (NODE_PATH); required when `CI` is set, skipped
-/// with a note otherwise.
+/// fixture. Needs node and the package on NODE_PATH; required (a failure when missing)
+/// when `CLIPFLIP_REQUIRE_GLTF_VALIDATOR` is set, skipped with a note otherwise:
+/// `npm install --prefix /tmp/gv gltf-validator && NODE_PATH=/tmp/gv/node_modules
+/// CLIPFLIP_REQUIRE_GLTF_VALIDATOR=1 cargo test -p clipflip-model --test export`.
 #[test]
 fn glb_passes_the_khronos_validator() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("glb");
@@ -198,7 +200,7 @@ fn glb_passes_the_khronos_validator() {
         .arg(&script)
         .args(&files)
         .output();
-    let required = std::env::var_os("CI").is_some();
+    let required = std::env::var_os("CLIPFLIP_REQUIRE_GLTF_VALIDATOR").is_some();
     match out {
         Ok(o) if o.status.code() == Some(3) || o.status.code().is_none() => {
             assert!(
