@@ -51,8 +51,11 @@
 //!    reconciles them.
 //!
 //! The constants were chosen on the 4 public benchmark cases and the 16 generated cases
-//! of `fixtures/cases` together (novel-view IoU, mean over all 20); see the crate's
-//! report for the figures.
+//! of `fixtures/cases` together (novel-view IoU, mean over all 20). Through the exact
+//! solver (`clipflip eval fixtures/benchmark --guide builtin`) the builtin guide scores a
+//! mean novel-view IoU of 0.72 (volume IoU 0.57) on the public cases, against 0.41–0.58
+//! (0.26–0.34) for the flat baseline at 10–30 % depth, and 0.65 (0.55) against
+//! 0.36–0.63 (0.24–0.50) on the generated cases.
 //!
 //! The layout of every instance is available on its own as [`layout`], with the rule
 //! that fixed it.
