@@ -146,15 +146,23 @@ impl PartIndex {
         let fi = ((p.x - b.x0) / self.cell).floor() as i64;
         let fj = ((p.y - b.y0) / self.cell).floor() as i64;
         let k = (tol / self.cell).ceil() as i64;
+        let near = |i: i64, j: i64| -> bool {
+            if i < 0 || j < 0 || i >= self.nx as i64 || j >= self.ny as i64 {
+                return false;
+            }
+            self.cells[j as usize * self.nx + i as usize]
+                .iter()
+                .any(|&(r, whole)| !whole && self.regions[r as usize].distance_to_outline(p) <= tol)
+        };
+        // The point's own cell first: a sample on an outline almost always lies in a cell
+        // that outline crosses.
+        if near(fi, fj) {
+            return true;
+        }
         for j in fj - k..=fj + k {
             for i in fi - k..=fi + k {
-                if i < 0 || j < 0 || i >= self.nx as i64 || j >= self.ny as i64 {
-                    continue;
-                }
-                for &(r, whole) in &self.cells[j as usize * self.nx + i as usize] {
-                    if !whole && self.regions[r as usize].distance_to_outline(p) <= tol {
-                        return true;
-                    }
+                if (i, j) != (fi, fj) && near(i, j) {
+                    return true;
                 }
             }
         }
@@ -172,35 +180,41 @@ impl PartIndex {
 
     /// Area of the union of the regions (see [`Silhouette::area`]).
     pub fn union_area(&self) -> f64 {
+        // Midpoint rule over scanlines, 8 per cell row: on each line, the union of the
+        // regions' inside intervals (crossing number over all rings of a region).
         const SUB: usize = 8;
+        let lines = self.ny * SUB;
+        let dy = self.bbox.height() / lines as f64;
         let mut area = 0.0;
-        for j in 0..self.ny {
-            for i in 0..self.nx {
-                let cell = &self.cells[j * self.nx + i];
-                if cell.is_empty() {
+        let mut spans: Vec<(f64, f64)> = Vec::new();
+        let mut xs: Vec<f64> = Vec::new();
+        for l in 0..lines {
+            let y = self.bbox.y0 + (l as f64 + 0.5) * dy;
+            spans.clear();
+            for region in &self.regions {
+                let b = region.bbox();
+                if y < b.y0 || y > b.y1 {
                     continue;
                 }
-                let r = self.cell_rect(i, j).intersect(self.bbox);
-                if cell.iter().any(|&(_, whole)| whole) {
-                    area += r.area();
-                    continue;
-                }
-                let mut hits = 0;
-                for b in 0..SUB {
-                    for a in 0..SUB {
-                        let p = Point::new(
-                            r.x0 + (a as f64 + 0.5) / SUB as f64 * r.width(),
-                            r.y0 + (b as f64 + 0.5) / SUB as f64 * r.height(),
-                        );
-                        if cell
-                            .iter()
-                            .any(|&(k, _)| self.regions[k as usize].contains(p))
-                        {
-                            hits += 1;
+                xs.clear();
+                for ring in region.rings() {
+                    for (p, q) in ring.edges() {
+                        if (p.y > y) != (q.y > y) {
+                            xs.push(p.x + (y - p.y) / (q.y - p.y) * (q.x - p.x));
                         }
                     }
                 }
-                area += r.area() * hits as f64 / (SUB * SUB) as f64;
+                xs.sort_by(f64::total_cmp);
+                spans.extend(xs.chunks_exact(2).map(|c| (c[0], c[1])));
+            }
+            spans.sort_by(|a, b| a.0.total_cmp(&b.0));
+            let mut end = f64::NEG_INFINITY;
+            for &(a, b) in &spans {
+                let a = a.max(end);
+                if b > a {
+                    area += (b - a) * dy;
+                    end = b;
+                }
             }
         }
         area
@@ -283,9 +297,8 @@ impl Silhouette {
         self.index.bbox()
     }
 
-    /// Area of the silhouette (the union of the geometry parts: overlaps count once),
-    /// exact in cells wholly inside a part and measured on an 8 × 8 lattice in cells an
-    /// outline crosses.
+    /// Area of the silhouette (the union of the geometry parts: overlaps count once), by
+    /// the midpoint rule over 8 scanlines per grid row (1024 on the long side).
     pub fn area(&self) -> f64 {
         self.area
     }
