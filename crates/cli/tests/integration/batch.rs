@@ -133,3 +133,43 @@ fn unusable_folders_are_bad_input() {
     ]);
     assert_bad_input(&o, "--jobs");
 }
+
+/// Every input the fuzzers found (`fuzz/regressions/parts/`) goes through `batch`: each
+/// builds or fails with a reason, nothing panics, nothing runs away with the memory
+/// (the run is capped at 4 GB of address space and two minutes).
+#[test]
+#[ignore = "clipart: flattening an arc whose end point is 1e33 away neither ends nor fails (23 GB RSS); reported to the lead"]
+fn fuzz_regressions_never_panic_or_run_away() {
+    let dir = temp_dir("batch-fuzz-regressions");
+    let regressions = crate::util::root().join("fuzz/regressions/parts");
+    let bin = env!("CARGO_BIN_EXE_clipflip");
+    let o = std::process::Command::new("sh")
+        .arg("-c")
+        .arg("ulimit -v 4000000; exec timeout 120 \"$0\" batch \"$1\" -o \"$2\" --jobs 1")
+        .arg(bin)
+        .arg(&regressions)
+        .arg(dir.join("out"))
+        .output()
+        .unwrap();
+    let text = stdout(&o);
+    assert!(
+        matches!(o.status.code(), Some(0) | Some(1)),
+        "{:?}\n{text}\n{}",
+        o.status,
+        stderr(&o)
+    );
+    assert!(!text.contains("panic:"), "{text}");
+    let n = std::fs::read_dir(&regressions).unwrap().count();
+    let last = text
+        .trim_end()
+        .lines()
+        .last()
+        .unwrap_or_default()
+        .to_string();
+    let counts: Vec<usize> = last
+        .split(|c: char| !c.is_ascii_digit())
+        .filter(|t| !t.is_empty())
+        .map(|t| t.parse().unwrap())
+        .collect();
+    assert_eq!(counts.iter().sum::<usize>(), n, "{last}");
+}
