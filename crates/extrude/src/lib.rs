@@ -18,6 +18,7 @@ pub mod attribute;
 mod conflict;
 pub mod copies;
 pub mod cost;
+pub mod denoise;
 mod depths;
 mod error;
 pub mod exact;

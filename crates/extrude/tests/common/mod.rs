@@ -28,13 +28,18 @@ pub struct Case {
 }
 
 pub fn case(name: &str) -> Case {
-    let dir = fixtures().join("benchmark").join(name);
+    case_at(&fixtures().join("benchmark").join(name))
+}
+
+pub fn case_at(dir: &Path) -> Case {
+    let dir = dir.to_path_buf();
+    let name = dir.file_name().unwrap().to_string_lossy().into_owned();
     let svg = std::fs::read(dir.join("clipart.svg")).unwrap();
     let clipart = Clipart::from_svg(&svg, &ParseOptions::default()).unwrap();
     let ann = std::fs::read_to_string(dir.join("annotations.json")).unwrap();
     let structure = Structure::resolve(&Annotations::from_json(&ann).unwrap(), &clipart).unwrap();
     Case {
-        name: name.into(),
+        name,
         clipart,
         structure,
         dir,
