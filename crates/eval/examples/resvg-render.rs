@@ -32,15 +32,28 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     let tree = usvg::Tree::from_data(&data, &usvg::Options::default()).ok()?;
                     let size = tree.size();
                     let scale = 512.0 / size.width().max(size.height());
-                    let (w, h) = ((size.width() * scale).ceil() as u32, (size.height() * scale).ceil() as u32);
+                    let (w, h) = (
+                        (size.width() * scale).ceil() as u32,
+                        (size.height() * scale).ceil() as u32,
+                    );
                     let mut pixmap = tiny_skia::Pixmap::new(w.max(1), h.max(1))?;
-                    resvg::render(&tree, tiny_skia::Transform::from_scale(scale, scale), &mut pixmap.as_mut());
+                    resvg::render(
+                        &tree,
+                        tiny_skia::Transform::from_scale(scale, scale),
+                        &mut pixmap.as_mut(),
+                    );
                     pixmap.encode_png().ok()
                 };
                 match render() {
                     Some(png) => {
-                        let name = f.file_stem().unwrap_or_default().to_string_lossy().into_owned();
-                        std::fs::write(out.join(format!("{name}.png")), png).map(|_| 0).unwrap_or(1)
+                        let name = f
+                            .file_stem()
+                            .unwrap_or_default()
+                            .to_string_lossy()
+                            .into_owned();
+                        std::fs::write(out.join(format!("{name}.png")), png)
+                            .map(|_| 0)
+                            .unwrap_or(1)
                     }
                     None => 1,
                 }
