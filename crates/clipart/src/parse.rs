@@ -83,6 +83,7 @@ impl Clipart {
                 root.tag_name().name()
             )));
         }
+        check_arcs(&doc)?;
         let mut warnings = scan_unsupported(&doc);
 
         let tree = usvg::Tree::from_str(text, &usvg::Options::default())
@@ -108,8 +109,10 @@ impl Clipart {
         )
         .inverse();
 
+        let reach = 1000.0 * view_box.width().max(view_box.height());
         let mut walker = Walker {
             tolerance,
+            bound: view_box.inflate(reach, reach),
             size_eps: 1e-9 * view_box.width().max(view_box.height()).max(1e-9),
             element_count: 0,
             used_ids: Vec::new(),
@@ -152,6 +155,8 @@ impl Clipart {
 
 struct Walker<'a> {
     tolerance: f64,
+    /// Paths reaching outside this box are skipped (see [`flatten`]).
+    bound: Rect,
     /// Areas below `size_eps²` are numerical dust.
     size_eps: f64,
     element_count: usize,
@@ -208,7 +213,7 @@ impl Walker<'_> {
     fn clip_shapes(&mut self, clip: &usvg::ClipPath, ts: Affine) -> Shapes {
         let ts = ts * to_affine(clip.transform());
         let mut contours = Contours::new();
-        collect_clip_contours(clip.root(), ts, self.tolerance, &mut contours);
+        collect_clip_contours(clip.root(), ts, self.tolerance, self.bound, &mut contours);
         let mut shapes = contours.simplify_shape(OverlayFillRule::NonZero);
         if let Some(inner) = clip.clip_path() {
             let inner = self.clip_shapes(inner, ts);
@@ -224,7 +229,14 @@ impl Walker<'_> {
             return;
         }
         let element = self.unique_element_name(path.id(), index);
-        let subpaths = flatten(path.data(), ts, self.tolerance);
+        let Some(subpaths) = flatten(path.data(), ts, self.tolerance, self.bound) else {
+            self.warn(
+                WarningKind::OutOfRange,
+                element,
+                "coordinates reach more than 1000 drawing sizes outside the viewBox; skipped",
+            );
+            return;
+        };
         let scale = ts.determinant().abs().sqrt();
         let stroke = path.stroke().map(|s| StrokeStyle {
             color: self.paint_color(s.paint(), f64::from(s.opacity().get()) * opacity, &element),
@@ -423,18 +435,25 @@ impl Walker<'_> {
     }
 }
 
-fn collect_clip_contours(g: &usvg::Group, ts: Affine, tolerance: f64, out: &mut Contours) {
+fn collect_clip_contours(
+    g: &usvg::Group,
+    ts: Affine,
+    tolerance: f64,
+    bound: Rect,
+    out: &mut Contours,
+) {
     for node in g.children() {
         match node {
             usvg::Node::Path(p) if p.is_visible() => {
-                for s in flatten(p.data(), ts, tolerance) {
+                for s in flatten(p.data(), ts, tolerance, bound).unwrap_or_default() {
                     if s.points.len() >= 3 {
                         out.push(s.points.iter().map(|q| [q.x, q.y]).collect());
                     }
                 }
             }
             usvg::Node::Group(child) => {
-                collect_clip_contours(child, ts * to_affine(child.transform()), tolerance, out)
+                let ts = ts * to_affine(child.transform());
+                collect_clip_contours(child, ts, tolerance, bound, out)
             }
             _ => {}
         }
@@ -485,7 +504,15 @@ fn average_stops(stops: &[usvg::Stop]) -> ([f64; 3], f64) {
 }
 
 /// The path data under `ts`, flattened within `tolerance`.
-fn flatten(data: &usvg::tiny_skia_path::Path, ts: Affine, tolerance: f64) -> Vec<Subpath> {
+///
+/// `None` when the path reaches outside `bound` (or is not finite): flattening a curve
+/// 10^33 units long within a fraction of a unit would never end.
+fn flatten(
+    data: &usvg::tiny_skia_path::Path,
+    ts: Affine,
+    tolerance: f64,
+    bound: Rect,
+) -> Option<Vec<Subpath>> {
     let mut bez = BezPath::new();
     let p = |pt: usvg::tiny_skia_path::Point| kurbo::Point::new(f64::from(pt.x), f64::from(pt.y));
     for seg in data.segments() {
@@ -498,6 +525,15 @@ fn flatten(data: &usvg::tiny_skia_path::Path, ts: Affine, tolerance: f64) -> Vec
         }
     }
     bez.apply_affine(ts);
+    let reach = bez.control_box();
+    let inside = |v: f64, lo: f64, hi: f64| v.is_finite() && v >= lo && v <= hi;
+    if !(inside(reach.x0, bound.x0, bound.x1)
+        && inside(reach.x1, bound.x0, bound.x1)
+        && inside(reach.y0, bound.y0, bound.y1)
+        && inside(reach.y1, bound.y0, bound.y1))
+    {
+        return None;
+    }
     let mut out: Vec<Subpath> = Vec::new();
     kurbo::flatten(bez.elements().iter().copied(), tolerance, |el| match el {
         PathEl::MoveTo(a) => out.push(Subpath {
@@ -521,7 +557,7 @@ fn flatten(data: &usvg::tiny_skia_path::Path, ts: Affine, tolerance: f64) -> Vec
         PathEl::QuadTo(..) | PathEl::CurveTo(..) => {}
     });
     out.retain(|s| s.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()));
-    out
+    Some(out)
 }
 
 fn to_affine(t: usvg::Transform) -> Affine {
@@ -572,6 +608,40 @@ fn viewbox_transform(vb: Rect, width: f64, height: f64, aspect: &str) -> Affine 
     let tx = (width - w) * fx - vb.x0 * s;
     let ty = (height - h) * fy - vb.y0 * s;
     Affine::new([s, 0.0, 0.0, s, tx, ty])
+}
+
+/// Largest number an arc of path data may hold. usvg turns arcs into cubics at a fixed
+/// tolerance, so an arc 10^33 long takes it minutes and gigabytes (found by fuzzing);
+/// up to 10^12 it takes microseconds. Nothing drawable comes near.
+const MAX_ARC_VALUE: f64 = 1e12;
+
+/// Refuses path data whose arcs usvg could not convert in reasonable time.
+fn check_arcs(doc: &roxmltree::Document) -> Result<(), Error> {
+    let with_data = doc
+        .descendants()
+        .filter(|n| n.is_element() && n.has_attribute("d"));
+    for (n, node) in with_data.enumerate() {
+        let d = node.attribute("d").unwrap_or("");
+        for seg in svgtypes::PathParser::from(d).flatten() {
+            if let svgtypes::PathSegment::EllipticalArc { rx, ry, x, y, .. } = seg {
+                let too_big = [rx, ry, x, y]
+                    .into_iter()
+                    .find(|v| !(v.abs() <= MAX_ARC_VALUE));
+                if let Some(v) = too_big {
+                    let tag = node.tag_name().name();
+                    let element = match node.attribute("id") {
+                        Some(id) => element_name(tag, id),
+                        None => format!("<{tag}> #{n} (counting elements with path data)"),
+                    };
+                    return Err(Error::NotSvg(format!(
+                        "{element} has an arc with the value {v:e}, beyond what can be drawn \
+                         (at most {MAX_ARC_VALUE:e})"
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Text and foreign objects, which usvg (built without text support) drops silently.

@@ -207,4 +207,6 @@ pub enum WarningKind {
     Pattern,
     /// An element whose fill resolved to nothing (zero area).
     Degenerate,
+    /// An element whose coordinates reach absurdly far outside the viewBox.
+    OutOfRange,
 }

@@ -297,6 +297,30 @@ fn duplicate_ids_stay_unique() {
 }
 
 #[test]
+fn absurd_coordinates_are_skipped_not_flattened_forever() {
+    // Found by fuzzing: an arc to 1e33 takes usvg minutes and gigabytes.
+    let arc = svg(r##"<path id="far" fill="#c19a65" d="M10 10a1 1 0 0 1 1 1e33Z"/>"##);
+    let e = Clipart::from_svg(arc.as_bytes(), &ParseOptions::default()).unwrap_err();
+    assert!(e.to_string().contains(r#"<path id="far">"#), "{e}");
+    // A line that far is cheap for usvg; we skip it rather than flatten it.
+    let c = parse(&svg(
+        r##"<path id="far" fill="#c19a65" d="M10 10L11 1e30L0 10Z"/><rect width="5" height="5"/>"##,
+    ));
+    assert_eq!(ids(&c), ["path1"]);
+    let w = c
+        .warnings
+        .iter()
+        .find(|w| w.kind == WarningKind::OutOfRange)
+        .unwrap();
+    assert_eq!(w.element, "far");
+    let huge = svg(r##"<g transform="scale(1e30)"><rect width="5" height="5"/></g>"##);
+    assert_eq!(
+        Clipart::from_svg(huge.as_bytes(), &ParseOptions::default()),
+        Err(Error::NoParts)
+    );
+}
+
+#[test]
 fn bad_input_is_an_error_not_a_panic() {
     let o = ParseOptions::default();
     assert_eq!(Clipart::from_svg(b"", &o), Err(Error::Empty));

@@ -138,7 +138,6 @@ fn unusable_folders_are_bad_input() {
 /// builds or fails with a reason, nothing panics, nothing runs away with the memory
 /// (the run is capped at 4 GB of address space and two minutes).
 #[test]
-#[ignore = "clipart: flattening an arc whose end point is 1e33 away neither ends nor fails (23 GB RSS); reported to the lead"]
 fn fuzz_regressions_never_panic_or_run_away() {
     let dir = temp_dir("batch-fuzz-regressions");
     let regressions = crate::util::root().join("fuzz/regressions/parts");
