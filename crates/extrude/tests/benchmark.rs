@@ -97,7 +97,12 @@ fn attribution_beats_the_papers_point_sets_on_volume_iou() {
 #[test]
 fn denoise_probe() {
     use clipflip_extrude::denoise::{denoise, DenoiseOptions};
-    let env = |k: &str, d: f64| std::env::var(k).ok().and_then(|v| v.parse().ok()).unwrap_or(d);
+    let env = |k: &str, d: f64| {
+        std::env::var(k)
+            .ok()
+            .and_then(|v| v.parse().ok())
+            .unwrap_or(d)
+    };
     let o = DenoiseOptions {
         neighbours: env("DN_K", 24.0) as usize,
         radius: env("DN_R", 0.05),
@@ -105,8 +110,15 @@ fn denoise_probe() {
         min_support: env("DN_S", 4.0) as usize,
         passes: env("DN_P", 2.0) as usize,
     };
-    let mut dirs: Vec<std::path::PathBuf> = CASES.iter().map(|n| common::fixtures().join("benchmark").join(n)).collect();
-    let mut own: Vec<_> = std::fs::read_dir(common::fixtures().join("cases")).unwrap().map(|e| e.unwrap().path()).filter(|p| p.is_dir()).collect();
+    let mut dirs: Vec<std::path::PathBuf> = CASES
+        .iter()
+        .map(|n| common::fixtures().join("benchmark").join(n))
+        .collect();
+    let mut own: Vec<_> = std::fs::read_dir(common::fixtures().join("cases"))
+        .unwrap()
+        .map(|e| e.unwrap().path())
+        .filter(|p| p.is_dir())
+        .collect();
     own.sort();
     dirs.extend(own);
     let mut report = String::new();
@@ -122,10 +134,24 @@ fn denoise_probe() {
         for (k, g) in [&guide, &clean].into_iter().enumerate() {
             let layout = solve(&c.clipart, &c.structure, g, &SolveOptions::default()).unwrap();
             iou[k] = c.volume_iou(&zd(&layout), &truth);
-            if ci < 4 { mp[k] += iou[k] / 4.0 } else { mo[k] += iou[k] / (dirs.len() - 4) as f64 }
+            if ci < 4 {
+                mp[k] += iou[k] / 4.0
+            } else {
+                mo[k] += iou[k] / (dirs.len() - 4) as f64
+            }
         }
-        report += &format!("{:24} raw {:.3} denoised {:.3}  ({} -> {} samples)\n", c.name, iou[0], iou[1], guide.samples.len(), clean.samples.len());
+        report += &format!(
+            "{:24} raw {:.3} denoised {:.3}  ({} -> {} samples)\n",
+            c.name,
+            iou[0],
+            iou[1],
+            guide.samples.len(),
+            clean.samples.len()
+        );
     }
-    report += &format!("public mean raw {:.3} denoised {:.3}\nown mean raw {:.3} denoised {:.3}\n", mp[0], mp[1], mo[0], mo[1]);
+    report += &format!(
+        "public mean raw {:.3} denoised {:.3}\nown mean raw {:.3} denoised {:.3}\n",
+        mp[0], mp[1], mo[0], mo[1]
+    );
     println!("{report}");
 }

@@ -75,6 +75,9 @@ mod tests {
         let g: Vec<f64> = (0..20_000).map(|_| r.gaussian()).collect();
         let mean = g.iter().sum::<f64>() / g.len() as f64;
         let var = g.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / g.len() as f64;
-        assert!(mean.abs() < 0.03 && (var - 1.0).abs() < 0.05, "{mean} {var}");
+        assert!(
+            mean.abs() < 0.03 && (var - 1.0).abs() < 0.05,
+            "{mean} {var}"
+        );
     }
 }
