@@ -626,7 +626,7 @@ fn check_arcs(doc: &roxmltree::Document) -> Result<(), Error> {
             if let svgtypes::PathSegment::EllipticalArc { rx, ry, x, y, .. } = seg {
                 let too_big = [rx, ry, x, y]
                     .into_iter()
-                    .find(|v| !(v.abs() <= MAX_ARC_VALUE));
+                    .find(|v| v.is_nan() || v.abs() > MAX_ARC_VALUE);
                 if let Some(v) = too_big {
                     let tag = node.tag_name().name();
                     let element = match node.attribute("id") {
