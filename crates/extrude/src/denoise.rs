@@ -11,6 +11,21 @@
 //! for k such neighbours. A point with too few neighbours facing its way is an outlier
 //! and is dropped.
 //!
+//! When: [`solve`](crate::solve) runs this pass first when
+//! [`SolveOptions::denoise`](crate::SolveOptions::denoise) is set, which the pipeline does
+//! for guides read from point clouds (PLY/XYZ without faces, fused depth/normal maps) and
+//! not for meshes, whose exact samples it would only blur.
+//!
+//! Parameters (the defaults of [`DenoiseOptions`], on a drawing of size `L`): 40
+//! neighbours within 0.08 `L`, same-facing within 30°, at least 4 of them, 3 passes. The
+//! radius is about six times the benchmark's jitter (σ ≈ 0.0137 of the model's size, see
+//! `shared/benchmark/README.md`) so that a neighbourhood holds enough same-facing points
+//! for the median to shrink the jitter, and small enough to stay on one face of a
+//! 4-unit leg; 30° keeps the two faces of a thin board (opposite normals) and a box's
+//! adjacent faces (90°) apart, so smoothing never pulls one face onto another. Measured
+//! on the noisy guides (mean volume IoU of the extrusions, default solve): public cases
+//! 0.624 raw → 0.828, our 16 cases 0.764 → 0.921 (`tests/benchmark.rs`).
+//!
 //! Limits, stated honestly: on a curved surface the plane fit pulls points inwards by about
 //! r²/(2R) for a neighbourhood radius r and a curvature radius R, so the pass is meant for
 //! noisy point clouds, not for samples of an exact mesh; and points without a normal are
@@ -20,9 +35,12 @@ use std::num::NonZero;
 
 use clipflip_guide::GuideSample;
 use kiddo::{ImmutableKdTree, SquaredEuclidean};
+use serde::{Deserialize, Serialize};
+
+use crate::Error;
 
 /// Options of [`denoise`]; sizes are fractions of the drawing size `L`.
-#[derive(Clone, Copy, Debug, PartialEq)]
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DenoiseOptions {
     /// Neighbours looked at per point. Default 40.
     pub neighbours: usize,
@@ -32,8 +50,32 @@ pub struct DenoiseOptions {
     pub same_facing: f64,
     /// A point with fewer same-facing neighbours than this is an outlier. Default 4.
     pub min_support: usize,
-    /// Smoothing passes. Default 3.
+    /// Smoothing passes; 0 leaves the samples as they are. Default 3.
     pub passes: usize,
+}
+
+impl DenoiseOptions {
+    pub(crate) fn check(&self) -> Result<(), Error> {
+        if !(self.radius.is_finite() && self.radius > 0.0) {
+            return Err(Error::Option {
+                key: "denoise.radius",
+                message: format!("must be a finite number > 0, got {}", self.radius),
+            });
+        }
+        if !(-1.0..=1.0).contains(&self.same_facing) {
+            return Err(Error::Option {
+                key: "denoise.same_facing",
+                message: format!("must lie in [-1, 1], got {}", self.same_facing),
+            });
+        }
+        if self.neighbours == 0 {
+            return Err(Error::Option {
+                key: "denoise.neighbours",
+                message: "must be at least 1".into(),
+            });
+        }
+        Ok(())
+    }
 }
 
 impl Default for DenoiseOptions {
@@ -52,7 +94,7 @@ impl Default for DenoiseOptions {
 /// `size` is the drawing size `L` (user units).
 pub fn denoise(samples: &[GuideSample], o: &DenoiseOptions, size: f64) -> Vec<GuideSample> {
     let mut pts: Vec<GuideSample> = samples.to_vec();
-    for pass in 0..o.passes.max(1) {
+    for pass in 0..o.passes {
         if pts.len() < 2 {
             break;
         }

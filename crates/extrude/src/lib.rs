@@ -3,6 +3,7 @@
 //!
 //! [`solve`] takes the clipart's parts, the validated structure and the guide samples (view
 //! frame) and returns a [`Layout`]. Inside:
+//! 0. A point-cloud guide is denoised when [`SolveOptions::denoise`] asks ([`denoise`]).
 //! 1. The samples are matched to parts through a spatial index of the part regions
 //!    ([`SolveOptions::attribution`]: the paper's column point sets, or the default
 //!    attribution of each sample to one instance, see [`attribute`]); copies of a part are

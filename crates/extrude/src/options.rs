@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::denoise::DenoiseOptions;
 use crate::Error;
 
 /// Which solver minimises the cost.
@@ -105,6 +106,14 @@ pub struct SolveOptions {
     pub max_rounds: usize,
     /// Seed of the k-means++ of copies. Default 0x5eed.
     pub seed: u64,
+    /// Point-cloud denoising before attribution ([`crate::denoise`]). `None` (the default):
+    /// the samples are used as given, right for samples of an exact mesh and for the
+    /// builtin guide, which smoothing would only blur. The pipeline (`clipflip build`,
+    /// `clipflip eval`, the server) sets [`DenoiseOptions::default`] for guides read from
+    /// point clouds (a PLY or XYZ file without faces, fused depth/normal maps) unless this
+    /// is already `Some`; `Some` with `passes: 0` keeps such a guide as it is.
+    #[serde(default)]
+    pub denoise: Option<DenoiseOptions>,
 }
 
 impl Default for SolveOptions {
@@ -119,6 +128,7 @@ impl Default for SolveOptions {
             wall_normal: 0.5,
             max_rounds: 20,
             seed: 0x5eed,
+            denoise: None,
         }
     }
 }
@@ -151,6 +161,9 @@ impl SolveOptions {
                 key: "wall_normal",
                 message: format!("must lie in [0, 1], got {}", self.wall_normal),
             });
+        }
+        if let Some(d) = &self.denoise {
+            d.check()?;
         }
         if self.max_rounds == 0 {
             return Err(Error::Option {

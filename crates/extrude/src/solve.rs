@@ -2,7 +2,7 @@
 
 use clipflip_clipart::Clipart;
 use clipflip_geom::{P3, V3};
-use clipflip_guide::Guide;
+use clipflip_guide::{Guide, GuideSample};
 use clipflip_structure::{OrderSource, Structure};
 
 use crate::attribute::{self, SampleFacts};
@@ -47,11 +47,23 @@ pub fn solve(
             .map(|(i, _)| (i, &clipart.parts[i].region)),
         options.wall_tolerance * length,
     );
-    let samples: Vec<_> = guide
+    let finite: Vec<GuideSample> = guide
         .samples
         .iter()
         .filter(|s| s.p.coords.iter().all(|c| c.is_finite()))
+        .copied()
         .collect();
+    let cleaned;
+    let (samples, n_guide): (&[GuideSample], usize) = match &options.denoise {
+        Some(o) if o.passes > 0 => {
+            cleaned = crate::denoise::denoise(&finite, o, length);
+            // The density the cost is normalised by is the cleaned cloud's: outliers
+            // dropped here are not samples of the surface.
+            let n = guide.samples.len() - (finite.len() - cleaned.len()).min(guide.samples.len());
+            (&cleaned, n)
+        }
+        _ => (&finite, guide.samples.len()),
+    };
     let points: Vec<P3> = samples.iter().map(|s| s.p).collect();
     let with_normals = samples.iter().filter(|s| s.n.is_some()).count();
     let (normals, oriented): (Vec<Option<V3>>, bool) = if with_normals * 2 >= samples.len().max(1) {
@@ -72,7 +84,7 @@ pub fn solve(
         options,
         origin,
         length,
-        n_guide: guide.samples.len(),
+        n_guide,
         spread: vec![false; structure.parts.len()],
         targets: vec![None; structure.instances.len()],
         part_sets: Vec::new(),

@@ -94,22 +94,12 @@ fn attribution_beats_the_papers_point_sets_on_volume_iou() {
     assert!(mean[1][1] >= mean[1][0], "{report}");
 }
 
+/// Denoising the noisy point clouds (what the pipeline does for point-cloud guides) lifts
+/// the mean volume IoU on the public cases and on our own; the floors sit just under the
+/// measured means (public 0.827, own 0.920 with the default attribution and solver).
 #[test]
-fn denoise_probe() {
-    use clipflip_extrude::denoise::{denoise, DenoiseOptions};
-    let env = |k: &str, d: f64| {
-        std::env::var(k)
-            .ok()
-            .and_then(|v| v.parse().ok())
-            .unwrap_or(d)
-    };
-    let o = DenoiseOptions {
-        neighbours: env("DN_K", 24.0) as usize,
-        radius: env("DN_R", 0.05),
-        same_facing: env("DN_C", 0.866),
-        min_support: env("DN_S", 4.0) as usize,
-        passes: env("DN_P", 2.0) as usize,
-    };
+fn denoising_the_noisy_guides_lifts_the_volume_iou() {
+    use clipflip_extrude::denoise::DenoiseOptions;
     let mut dirs: Vec<std::path::PathBuf> = CASES
         .iter()
         .map(|n| common::fixtures().join("benchmark").join(n))
@@ -120,38 +110,39 @@ fn denoise_probe() {
         .filter(|p| p.is_dir())
         .collect();
     own.sort();
+    assert!(own.len() >= 12, "own cases: {own:?}");
     dirs.extend(own);
     let mut report = String::new();
-    let (mut mp, mut mo) = ([0.0; 2], [0.0; 2]);
+    let (mut public, mut ours) = ([0.0; 2], [0.0; 2]);
+    let denoised = SolveOptions {
+        denoise: Some(DenoiseOptions::default()),
+        ..SolveOptions::default()
+    };
     for (ci, dir) in dirs.iter().enumerate() {
         let c = common::case_at(dir);
         let truth = c.truth_zd();
         let guide = c.guide("guide_noisy.ply");
-        let size = drawing_size(&c.clipart, &c.structure);
-        let mut clean = guide.clone();
-        clean.samples = denoise(&guide.samples, &o, size);
         let mut iou = [0.0; 2];
-        for (k, g) in [&guide, &clean].into_iter().enumerate() {
-            let layout = solve(&c.clipart, &c.structure, g, &SolveOptions::default()).unwrap();
+        for (k, o) in [SolveOptions::default(), denoised].iter().enumerate() {
+            let layout = solve(&c.clipart, &c.structure, &guide, o).unwrap();
             iou[k] = c.volume_iou(&zd(&layout), &truth);
-            if ci < 4 {
-                mp[k] += iou[k] / 4.0
+            if ci < CASES.len() {
+                public[k] += iou[k] / CASES.len() as f64
             } else {
-                mo[k] += iou[k] / (dirs.len() - 4) as f64
+                ours[k] += iou[k] / (dirs.len() - CASES.len()) as f64
             }
         }
-        report += &format!(
-            "{:24} raw {:.3} denoised {:.3}  ({} -> {} samples)\n",
-            c.name,
-            iou[0],
-            iou[1],
-            guide.samples.len(),
-            clean.samples.len()
-        );
+        report += &format!("{:24} raw {:.3} denoised {:.3}\n", c.name, iou[0], iou[1]);
     }
     report += &format!(
         "public mean raw {:.3} denoised {:.3}\nown mean raw {:.3} denoised {:.3}\n",
-        mp[0], mp[1], mo[0], mo[1]
+        public[0], public[1], ours[0], ours[1]
     );
     println!("{report}");
+    assert!(public[1] >= 0.82, "{report}");
+    assert!(ours[1] >= 0.91, "{report}");
+    assert!(
+        public[1] >= public[0] + 0.1 && ours[1] >= ours[0] + 0.1,
+        "{report}"
+    );
 }

@@ -199,12 +199,11 @@ impl Project {
         self.timings.guide += t.elapsed();
         if let Some(guide) = guide {
             let t = Instant::now();
-            let layout = clipflip_extrude::solve(
-                &self.clipart,
-                &self.structure,
-                &guide,
-                &self.options.solve,
-            )?;
+            let mut solve = self.options.solve;
+            if solve.denoise.is_none() && self.guide_is_point_cloud() {
+                solve.denoise = Some(clipflip_extrude::denoise::DenoiseOptions::default());
+            }
+            let layout = clipflip_extrude::solve(&self.clipart, &self.structure, &guide, &solve)?;
             self.timings.solve = t.elapsed();
             self.guide = guide;
             self.layout = layout;
@@ -219,6 +218,20 @@ impl Project {
         self.style = Style::from_clipart(&self.clipart, &self.structure, &self.model);
         self.timings.model = t.elapsed();
         Ok(())
+    }
+
+    /// The guide is a point cloud (a file without faces, fused maps), whose jitter and
+    /// outliers the solve smooths out unless the options say otherwise (see
+    /// [`SolveOptions::denoise`](clipflip_extrude::SolveOptions::denoise)); exactly
+    /// sampled meshes and the builtin guide are used as they are.
+    fn guide_is_point_cloud(&self) -> bool {
+        matches!(
+            self.guide_cache,
+            GuideCache::Shape {
+                shape: Shape::Points(_),
+                ..
+            }
+        )
     }
 
     /// The guide for the current structure; `None` when the project has none (a given

@@ -141,3 +141,44 @@ fn re_annotating_reuses_the_guide_and_moves_the_part() {
     assert!(names.contains(&"scaffold-front.svg".to_string()));
     assert!(names.contains(&"scaffold-upper45.png".to_string()));
 }
+
+/// A point-cloud guide file is denoised before the solve (an exact mesh is not): the
+/// public noisy guides score well above what the raw cloud gives, and
+/// `denoise: Some(passes: 0)` keeps the raw cloud.
+#[test]
+fn point_cloud_guides_are_denoised() {
+    let mut mean = [0.0; 2];
+    let cases = views();
+    for (name, view) in &cases {
+        let dir = common::root().join("fixtures/benchmark").join(name);
+        let svg = std::fs::read(dir.join("clipart.svg")).unwrap();
+        let ann = std::fs::read_to_string(dir.join("annotations.json")).unwrap();
+        let guide = GuideInput::File {
+            name: "guide_noisy.ply".into(),
+            bytes: std::fs::read(dir.join("guide_noisy.ply")).unwrap(),
+            frame: GuideFrame::World,
+        };
+        let mut raw = BuildOptions::default();
+        raw.solve.denoise = Some(clipflip_extrude::denoise::DenoiseOptions {
+            passes: 0,
+            ..Default::default()
+        });
+        for (k, o) in [BuildOptions::default(), raw].iter().enumerate() {
+            let p = Project::open(&svg, Some(&ann), guide.clone(), o).unwrap();
+            let s = score(name, &p, view);
+            println!(
+                "{name} (noisy guide, {}): novel {:.4}, volume {:.4}",
+                ["denoised", "raw"][k],
+                s.novel_mean,
+                s.volume
+            );
+            mean[k] += s.volume / cases.len() as f64;
+        }
+    }
+    println!(
+        "mean volume IoU: denoised {:.4}, raw {:.4}",
+        mean[0], mean[1]
+    );
+    assert!(mean[0] >= 0.8, "denoised {:.4}", mean[0]);
+    assert!(mean[0] >= mean[1] + 0.1, "{mean:?}");
+}
