@@ -3,13 +3,16 @@
 //! Every front-facing triangle is scan-converted into a depth buffer of one sample per
 //! pixel (a sample takes the nearest surface; ties within the scene's depth tolerance go
 //! to the later-painted part, as in the vector output). Pixels whose 8 neighbours do not
-//! all show the same surface are edge pixels; they are scan-converted again with
-//! `samples × samples` samples each, and only they, so interiors cost one sample while
-//! every edge is anti-aliased as with full supersampling. Shading parts are laid onto the
-//! samples of their host caps. Outlines are stroked (tiny-skia, anti-aliased) along the
-//! visible stretches of every silhouette and crease edge, computed exactly as for the
-//! vector output: a depth-buffer test at pixel resolution misjudges lines that run along
-//! a face boundary, and lines are what a designer traces.
+//! all show the same colour are edge pixels; they are scan-converted again with
+//! `samples × samples` samples each, and only they (each triangle visits only the edge
+//! pixels of the rows it spans), so interiors cost one sample while every edge is
+//! anti-aliased as with full supersampling. Edges between surfaces of one colour (the
+//! strips of a curved wall) are no edges here: supersampling them could not change a
+//! pixel. Shading parts are laid onto the samples of their host caps. Outlines are
+//! stroked (tiny-skia, anti-aliased) along the visible stretches of every silhouette and
+//! crease edge, computed exactly as for the vector output: a depth-buffer test at pixel
+//! resolution misjudges lines that run along a face boundary, and lines are what a
+//! designer traces.
 
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
@@ -36,153 +39,250 @@ impl ToSamples {
 
 /// A triangle in sample coordinates, with depth.
 type SampleTri = [[f64; 3]; 3];
-/// A decal's triangles: (host surface, paint id, triangles).
-type DecalTris<T> = (u32, u32, Vec<T>);
+/// A decal's triangles in image coordinates: (host surface, colour class, triangles).
+type DecalTris = (u32, u32, Vec<[[f64; 2]; 3]>);
 
-/// The sample grid of one pass: `n × n` samples per pixel over `pw × ph` pixels, either
-/// dense (`slots` is `None`: sample index `y · pw·n + x`) or only in the pixels that have
-/// a slot (index `slot · n² + sub-sample`).
-#[derive(Clone, Copy)]
-struct Grid<'a> {
-    pw: usize,
-    ph: usize,
-    n: usize,
-    slots: Option<&'a [u32]>,
+/// `⌊x⌋` without a libm call (x86-64's baseline has no rounding instruction); `x` must be
+/// finite and within `i64`.
+#[inline(always)]
+fn floor_i(x: f64) -> i64 {
+    let t = x as i64;
+    t - i64::from((t as f64) > x)
 }
 
-/// Scan-converts a triangle (sample coordinates, with depth) and calls `hit(index, depth)`
-/// for every sample centre of `grid` inside it (edges inclusive).
-fn scan(p: [[f64; 3]; 3], grid: Grid, mut hit: impl FnMut(usize, f64)) {
-    let (w, h, n) = (grid.pw * grid.n, grid.ph * grid.n, grid.n);
-    let [a, b, c] = p;
-    let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
-    if area.abs() < 1e-12 {
-        return;
+/// `⌈x⌉`, as [`floor_i`].
+#[inline(always)]
+fn ceil_i(x: f64) -> i64 {
+    let t = x as i64;
+    t + i64::from((t as f64) < x)
+}
+
+/// A triangle set up for scan conversion on a grid of `w × h` samples: its bounding rows
+/// and columns, barycentric weights and depth as affine functions of the sample position.
+struct Setup {
+    x0: i64,
+    x1: i64,
+    y0: i64,
+    y1: i64,
+    e: [[f64; 3]; 3],
+    dz: [f64; 3],
+}
+
+impl Setup {
+    fn new(p: &SampleTri, w: usize, h: usize) -> Option<Setup> {
+        let [a, b, c] = *p;
+        let area = (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]);
+        if area.is_nan() || area.abs() < 1e-12 {
+            return None;
+        }
+        let clamp = |v: f64, hi: f64| v.clamp(-1.0, hi);
+        let (wf, hf) = (w as f64, h as f64);
+        let x0 = ceil_i(clamp(a[0].min(b[0]).min(c[0]) - 0.5, wf)).max(0);
+        let x1 = floor_i(clamp(a[0].max(b[0]).max(c[0]) - 0.5, wf)).min(w as i64 - 1);
+        let y0 = ceil_i(clamp(a[1].min(b[1]).min(c[1]) - 0.5, hf)).max(0);
+        let y1 = floor_i(clamp(a[1].max(b[1]).max(c[1]) - 0.5, hf)).min(h as i64 - 1);
+        if x0 > x1 || y0 > y1 {
+            return None;
+        }
+        let inv = 1.0 / area;
+        let edge = |p: [f64; 3], q: [f64; 3]| {
+            let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
+            [-ey * inv, ex * inv, (ey * p[0] - ex * p[1]) * inv]
+        };
+        let e = [edge(b, c), edge(c, a), edge(a, b)];
+        let dz = [0, 1, 2].map(|k| e[0][k] * a[2] + e[1][k] * b[2] + e[2][k] * c[2]);
+        Some(Setup {
+            x0,
+            x1,
+            y0,
+            y1,
+            e,
+            dz,
+        })
     }
-    let x0 = (a[0].min(b[0]).min(c[0]) - 0.5).ceil().max(0.0) as i64;
-    let x1 = (a[0].max(b[0]).max(c[0]) - 0.5).floor().min(w as f64 - 1.0) as i64;
-    let y0 = (a[1].min(b[1]).min(c[1]) - 0.5).ceil().max(0.0) as i64;
-    let y1 = (a[1].max(b[1]).max(c[1]) - 0.5).floor().min(h as f64 - 1.0) as i64;
-    if x0 > x1 || y0 > y1 {
-        return;
-    }
-    let inv = 1.0 / area;
-    // Barycentric weights as affine functions of (x, y).
-    let edge = |p: [f64; 3], q: [f64; 3]| {
-        let (ex, ey) = (q[0] - p[0], q[1] - p[1]);
-        [-ey * inv, ex * inv, (ey * p[0] - ex * p[1]) * inv]
-    };
-    let (ea, eb, ec) = (edge(b, c), edge(c, a), edge(a, b));
-    let dz = [
-        ea[0] * a[2] + eb[0] * b[2] + ec[0] * c[2],
-        ea[1] * a[2] + eb[1] * b[2] + ec[1] * c[2],
-        ea[2] * a[2] + eb[2] * b[2] + ec[2] * c[2],
-    ];
-    const TOL: f64 = -1e-9;
-    let (x0f, x1f) = (x0 as f64, x1 as f64);
-    for y in y0..=y1 {
+
+    /// The columns of row `y` whose sample centres `x + 0.5` are inside the triangle
+    /// (edges inclusive): each barycentric weight is affine in x, so each bounds x from
+    /// one side, and long thin triangles (walls seen at a grazing angle) cost their span,
+    /// not their bounding box.
+    #[inline]
+    fn span(&self, y: i64) -> Option<(usize, usize)> {
+        const TOL: f64 = -1e-9;
         let sy = y as f64 + 0.5;
-        // The span of sample centres x + 0.5 where all three weights are ≥ TOL: each
-        // weight is affine in x, so each bounds x from one side. Scanning only the span
-        // keeps long thin triangles (walls seen at a grazing angle) from costing their
-        // whole bounding box.
-        let (mut lo, mut hi) = (x0f + 0.5, x1f + 0.5);
-        for e in [&ea, &eb, &ec] {
+        let (mut lo, mut hi) = (self.x0 as f64 + 0.5, self.x1 as f64 + 0.5);
+        for e in &self.e {
             let c = e[1] * sy + e[2] - TOL;
             if e[0] > 0.0 {
                 lo = lo.max(-c / e[0]);
             } else if e[0] < 0.0 {
                 hi = hi.min(-c / e[0]);
             } else if c < 0.0 {
-                lo = f64::INFINITY;
+                return None;
             }
         }
         if lo.is_nan() || hi.is_nan() || lo > hi {
-            continue;
+            return None;
         }
-        let xa = ((lo - 0.5).ceil() as i64).max(x0) as usize;
-        let xb = ((hi - 0.5).floor() as i64).min(x1);
-        if xb < xa as i64 {
-            continue;
-        }
-        let xb = xb as usize;
-        let depth_at = |x: usize| dz[0] * (x as f64 + 0.5) + dz[1] * sy + dz[2];
-        match grid.slots {
-            None => {
-                let row = y as usize * w;
-                for x in xa..=xb {
-                    hit(row + x, depth_at(x));
-                }
-            }
-            Some(slots) => {
-                let (py, sub_y) = (y as usize / n, y as usize % n);
-                for px in xa / n..=xb / n {
-                    let slot = slots[py * grid.pw + px];
-                    if slot == EMPTY {
-                        continue;
-                    }
-                    let base = slot as usize * n * n + sub_y * n;
-                    for x in xa.max(px * n)..=xb.min(px * n + n - 1) {
-                        hit(base + x - px * n, depth_at(x));
-                    }
-                }
-            }
-        }
+        let xa = ceil_i(lo - 0.5).max(self.x0);
+        let xb = floor_i(hi - 0.5).min(self.x1);
+        (xa <= xb).then_some((xa as usize, xb as usize))
+    }
+
+    #[inline(always)]
+    fn depth(&self, x: usize, y: i64) -> f64 {
+        self.dz[0] * (x as f64 + 0.5) + self.dz[1] * (y as f64 + 0.5) + self.dz[2]
     }
 }
 
-/// One z-buffer pass: the nearest surface at every sample of `grid`, then the decals.
-/// Returns (depth, surface id, paint id) per sample.
-fn pass(
-    scene: &Scene,
-    tris: &[SampleTri],
-    decals: &[DecalTris<SampleTri>],
-    grid: Grid,
-    len: usize,
-) -> (Vec<f32>, Vec<u32>, Vec<u32>) {
-    let eps = scene.eps;
-    let prio: Vec<(usize, usize)> = scene
-        .surfaces
-        .iter()
-        .map(|s| (s.prio, s.instance))
-        .collect();
-    let mut depth = vec![f32::NEG_INFINITY; len];
-    let mut id = vec![EMPTY; len];
-    for (t, p) in scene.tris.iter().zip(tris) {
-        let surf = t.surface;
-        let my = prio[surf as usize];
-        scan(*p, grid, |i, d| {
-            let zb = f64::from(depth[i]);
-            let old = id[i];
-            let wins = d > zb + eps
-                || (d >= zb - eps
-                    && old != EMPTY
-                    && prio[old as usize].1 != my.1
-                    && my > prio[old as usize]);
-            if wins {
-                depth[i] = d as f32;
-                id[i] = surf;
-            }
-        });
+/// The depth test of both passes: the nearer surface wins; within the scene's tolerance
+/// the later-painted part of another instance does, as in the vector output.
+struct DepthTest {
+    eps: f64,
+    /// Per surface: (paint order, instance).
+    prio: Vec<(usize, usize)>,
+}
+
+impl DepthTest {
+    #[inline(always)]
+    fn wins(&self, d: f64, zb: f32, old: u32, surf: u32) -> bool {
+        let zb = f64::from(zb);
+        if d > zb + self.eps {
+            return true;
+        }
+        if d < zb - self.eps || old == EMPTY {
+            return false;
+        }
+        let (mine, theirs) = (self.prio[surf as usize], self.prio[old as usize]);
+        theirs.1 != mine.1 && mine > theirs
     }
-    let mut paint = id.clone();
-    for (host, k, ts) in decals {
-        for p in ts {
-            scan(*p, grid, |i, _| {
-                if id[i] == *host {
-                    paint[i] = *k;
+}
+
+/// The edge pixels, row by row: `xs[rows[y]..rows[y + 1]]` are the sorted columns of
+/// row `y`'s edge pixels, and a pixel's index in `xs` is its slot of `n × n` samples.
+struct EdgePixels {
+    rows: Vec<u32>,
+    xs: Vec<u32>,
+}
+
+impl EdgePixels {
+    /// Pixels on an edge: one of its 8 neighbours shows another colour. Marking both
+    /// ends of every unequal pair among the four forward neighbours finds exactly those.
+    fn find(cls: &[u32], pw: usize, ph: usize, bbox: [usize; 4]) -> EdgePixels {
+        let mut mark = vec![false; pw * ph];
+        if bbox[0] <= bbox[2] {
+            let (xa, xb) = (bbox[0].saturating_sub(1), (bbox[2] + 1).min(pw - 1));
+            let (ya, yb) = (bbox[1].saturating_sub(1), (bbox[3] + 1).min(ph - 1));
+            for y in ya..=yb {
+                let row = y * pw;
+                let below = y + 1 < ph;
+                for x in xa..=xb {
+                    let i = row + x;
+                    let c = cls[i];
+                    if x + 1 < pw && cls[i + 1] != c {
+                        mark[i] = true;
+                        mark[i + 1] = true;
+                    }
+                    if below {
+                        let j = i + pw;
+                        if cls[j] != c {
+                            mark[i] = true;
+                            mark[j] = true;
+                        }
+                        if x + 1 < pw && cls[j + 1] != c {
+                            mark[i] = true;
+                            mark[j + 1] = true;
+                        }
+                        if x > 0 && cls[j - 1] != c {
+                            mark[i] = true;
+                            mark[j - 1] = true;
+                        }
+                    }
                 }
-            });
+            }
+        }
+        let mut rows = Vec::with_capacity(ph + 1);
+        let mut xs = Vec::new();
+        for y in 0..ph {
+            rows.push(xs.len() as u32);
+            let row = &mark[y * pw..(y + 1) * pw];
+            xs.extend(
+                row.iter()
+                    .enumerate()
+                    .filter(|(_, &m)| m)
+                    .map(|(x, _)| x as u32),
+            );
+        }
+        rows.push(xs.len() as u32);
+        EdgePixels { rows, xs }
+    }
+
+    /// The edge pixels of row `y` with columns in `xa..=xb`: (slot, column).
+    #[inline]
+    fn in_row(&self, y: usize, xa: usize, xb: usize) -> impl Iterator<Item = (usize, usize)> + '_ {
+        let (r0, r1) = (self.rows[y] as usize, self.rows[y + 1] as usize);
+        let row = &self.xs[r0..r1];
+        let k = row.partition_point(|&x| (x as usize) < xa);
+        row[k..]
+            .iter()
+            .take_while(move |&&x| (x as usize) <= xb)
+            .enumerate()
+            .map(move |(j, &x)| (r0 + k + j, x as usize))
+    }
+}
+
+/// Calls `hit(slot, sub-sample, column, row)` (sample coordinates) for every sample of
+/// an edge pixel inside the triangle of `setup` on a grid of `n × n` samples per pixel.
+#[inline]
+fn scan_edges(
+    setup: &Setup,
+    n: usize,
+    edges: &EdgePixels,
+    mut hit: impl FnMut(usize, usize, usize, i64),
+) {
+    let (py0, py1) = (setup.y0 as usize / n, setup.y1 as usize / n);
+    let mut spans = [(0usize, 0usize); 16];
+    for py in py0..=py1 {
+        if edges.rows[py] == edges.rows[py + 1] {
+            continue;
+        }
+        // The spans of the pixel row's n sample rows, and their union.
+        let (mut lo, mut hi) = (usize::MAX, 0);
+        let mut any = false;
+        for (sub, span) in spans[..n].iter_mut().enumerate() {
+            let y = (py * n + sub) as i64;
+            *span = match (y >= setup.y0 && y <= setup.y1)
+                .then(|| setup.span(y))
+                .flatten()
+            {
+                Some((a, b)) => {
+                    lo = lo.min(a);
+                    hi = hi.max(b);
+                    any = true;
+                    (a, b + 1)
+                }
+                None => (1, 0),
+            };
+        }
+        if !any {
+            continue;
+        }
+        for (slot, px) in edges.in_row(py, lo / n, hi / n) {
+            let (c0, c1) = (px * n, px * n + n);
+            for (sub, &(a, b)) in spans[..n].iter().enumerate() {
+                let y = (py * n + sub) as i64;
+                for x in a.max(c0)..b.min(c1) {
+                    hit(slot, sub * n + (x - c0), x, y);
+                }
+            }
         }
     }
-    (depth, id, paint)
 }
 
 /// Renders the scene into a pixmap `pw × ph`.
 ///
-/// Adaptive supersampling: one sample per pixel first; the pixels where the surface
-/// changes between neighbours (every edge, silhouette or crease) then get
-/// `samples × samples` samples, and only those. Interiors cost one sample.
+/// Adaptive supersampling: one sample per pixel first; the pixels where the colour
+/// changes between neighbours (every edge, silhouette or crease between different tones)
+/// then get `samples × samples` samples, and only those. Interiors cost one sample.
 pub(crate) fn render_pixmap(
     style: &Style,
     scene: &Scene,
@@ -198,23 +298,34 @@ pub(crate) fn render_pixmap(
         dx: dx * k,
         dy: dy * k,
     };
-    let tri_at = |ts: ToSamples| -> Vec<SampleTri> {
-        scene
-            .tris
+    let ts1 = to(1.0);
+    let test = DepthTest {
+        eps: scene.eps,
+        prio: scene
+            .surfaces
             .iter()
-            .map(|t| {
-                t.p.map(|q| {
-                    let xy = ts.apply([q[0], q[1]]);
-                    [xy[0], xy[1], q[2]]
-                })
-            })
-            .collect()
+            .map(|s| (s.prio, s.instance))
+            .collect(),
     };
-    let mut colors: Vec<[f32; 4]> = scene.surfaces.iter().map(|s| premul(s.color)).collect();
-    let mut decal_tris: Vec<DecalTris<[[f64; 2]; 3]>> = Vec::new();
+
+    // Colour classes: surfaces and decals of the same colour share one, so that edges
+    // between same-coloured surfaces (the strips of a curved wall) need no supersampling.
+    let mut fixed: Vec<[u32; 4]> = Vec::new();
+    let mut class_of = |c: clipflip_geom::Rgba| -> u32 {
+        let f = premul(c).map(|v| (v * 255.0 + 0.5) as u32);
+        match fixed.iter().position(|g| *g == f) {
+            Some(k) => k as u32,
+            None => {
+                fixed.push(f);
+                (fixed.len() - 1) as u32
+            }
+        }
+    };
+    let surface_class: Vec<u32> = scene.surfaces.iter().map(|s| class_of(s.color)).collect();
+    // Decals as triangles in image coordinates: (host surface, class, triangles).
+    let mut decal_tris: Vec<DecalTris> = Vec::new();
     for d in &scene.decals {
-        let k = colors.len() as u32;
-        colors.push(premul(d.color));
+        let k = class_of(d.color);
         let mut flat: Vec<f64> = Vec::new();
         let mut holes = Vec::new();
         for (i, c) in d.contours.iter().enumerate() {
@@ -234,107 +345,158 @@ pub(crate) fn render_pixmap(
             .collect();
         decal_tris.push((d.host, k, tris));
     }
-    let decals_at = |ts: ToSamples| -> Vec<DecalTris<SampleTri>> {
-        decal_tris
-            .iter()
-            .map(|(h, k, tris)| {
-                let t = tris
-                    .iter()
-                    .map(|t| {
-                        t.map(|q| {
-                            let xy = ts.apply(q);
-                            [xy[0], xy[1], 0.0]
-                        })
-                    })
-                    .collect();
-                (*h, *k, t)
-            })
-            .collect()
+    let tri_at = |ts: ToSamples, p: &[[f64; 3]; 3]| -> SampleTri {
+        p.map(|q| {
+            let xy = ts.apply([q[0], q[1]]);
+            [xy[0], xy[1], q[2]]
+        })
+    };
+    let decal_at = |ts: ToSamples, p: &[[f64; 2]; 3]| -> SampleTri {
+        p.map(|q| {
+            let xy = ts.apply(q);
+            [xy[0], xy[1], 0.0]
+        })
     };
 
-    // Pass 1: pixel centres.
-    let ts1 = to(1.0);
-    let dense = Grid {
-        pw: pwu,
-        ph: phu,
-        n: 1,
-        slots: None,
-    };
-    let (_, id1, paint1) = pass(scene, &tri_at(ts1), &decals_at(ts1), dense, pwu * phu);
-
-    // Pixels on an edge: a neighbour (8-connected) shows another surface or paint.
-    let mut slots = vec![EMPTY; pwu * phu];
-    let mut edge_pixels: Vec<usize> = Vec::new();
-    if n > 1 {
-        for y in 0..phu {
-            for x in 0..pwu {
-                let i = y * pwu + x;
-                let me = (id1[i], paint1[i]);
-                let mut edge = false;
-                'nb: for yy in y.saturating_sub(1)..=(y + 1).min(phu - 1) {
-                    for xx in x.saturating_sub(1)..=(x + 1).min(pwu - 1) {
-                        let j = yy * pwu + xx;
-                        if (id1[j], paint1[j]) != me {
-                            edge = true;
-                            break 'nb;
-                        }
-                    }
+    // Pass 1: pixel centres. Nearest surface per pixel, then decals, as colour classes.
+    let len = pwu * phu;
+    let mut depth = vec![f32::NEG_INFINITY; len];
+    let mut id = vec![EMPTY; len];
+    let mut bbox = [usize::MAX, usize::MAX, 0, 0];
+    for t in &scene.tris {
+        let Some(st) = Setup::new(&tri_at(ts1, &t.p), pwu, phu) else {
+            continue;
+        };
+        let surf = t.surface;
+        bbox = [
+            bbox[0].min(st.x0 as usize),
+            bbox[1].min(st.y0 as usize),
+            bbox[2].max(st.x1 as usize),
+            bbox[3].max(st.y1 as usize),
+        ];
+        for y in st.y0..=st.y1 {
+            let Some((xa, xb)) = st.span(y) else { continue };
+            let row = y as usize * pwu;
+            let (dxz, mut d) = (st.dz[0], st.depth(xa, y));
+            for i in row + xa..=row + xb {
+                if test.wins(d, depth[i], id[i], surf) {
+                    depth[i] = d as f32;
+                    id[i] = surf;
                 }
-                if edge {
-                    slots[i] = edge_pixels.len() as u32;
-                    edge_pixels.push(i);
+                d += dxz;
+            }
+        }
+    }
+    let mut cls: Vec<u32> = id
+        .iter()
+        .map(|&k| {
+            if k == EMPTY {
+                EMPTY
+            } else {
+                surface_class[k as usize]
+            }
+        })
+        .collect();
+    for (host, k, ts) in &decal_tris {
+        for p in ts {
+            let Some(st) = Setup::new(&decal_at(ts1, p), pwu, phu) else {
+                continue;
+            };
+            for y in st.y0..=st.y1 {
+                let Some((xa, xb)) = st.span(y) else { continue };
+                let row = y as usize * pwu;
+                for i in row + xa..=row + xb {
+                    if id[i] == *host {
+                        cls[i] = *k;
+                    }
                 }
             }
         }
     }
+
     // Pass 2: n × n samples in the edge pixels only.
-    let tsn = to(n as f64);
-    let sparse = Grid {
-        pw: pwu,
-        ph: phu,
-        n,
-        slots: Some(&slots),
-    };
-    let (_, _, paint_n) = if edge_pixels.is_empty() {
-        (Vec::new(), Vec::new(), Vec::new())
+    let edges = if n > 1 {
+        EdgePixels::find(&cls, pwu, phu, bbox)
     } else {
-        pass(
-            scene,
-            &tri_at(tsn),
-            &decals_at(tsn),
-            sparse,
-            edge_pixels.len() * n * n,
-        )
+        EdgePixels {
+            rows: vec![0; phu + 1],
+            xs: Vec::new(),
+        }
     };
+    let nn = n * n;
+    let slots = edges.xs.len();
+    let mut sdepth = vec![f32::NEG_INFINITY; slots * nn];
+    let mut sid = vec![EMPTY; slots * nn];
+    let (ws, hs) = (pwu * n, phu * n);
+    if slots > 0 {
+        let tsn = to(n as f64);
+        for t in &scene.tris {
+            let Some(st) = Setup::new(&tri_at(tsn, &t.p), ws, hs) else {
+                continue;
+            };
+            let surf = t.surface;
+            scan_edges(&st, n, &edges, |slot, sub, x, y| {
+                let i = slot * nn + sub;
+                let d = st.depth(x, y);
+                if test.wins(d, sdepth[i], sid[i], surf) {
+                    sdepth[i] = d as f32;
+                    sid[i] = surf;
+                }
+            });
+        }
+        let mut scls: Vec<u32> = sid
+            .iter()
+            .map(|&k| {
+                if k == EMPTY {
+                    EMPTY
+                } else {
+                    surface_class[k as usize]
+                }
+            })
+            .collect();
+        for (host, k, ts) in &decal_tris {
+            for p in ts {
+                let Some(st) = Setup::new(&decal_at(tsn, p), ws, hs) else {
+                    continue;
+                };
+                scan_edges(&st, n, &edges, |slot, sub, _, _| {
+                    let i = slot * nn + sub;
+                    if sid[i] == *host {
+                        scls[i] = *k;
+                    }
+                });
+            }
+        }
+        sid = scls;
+    }
 
     // Premultiplied colours in 8-bit fixed point, summed over a pixel's samples in u32.
-    let fixed: Vec<[u32; 4]> = colors
-        .iter()
-        .map(|c| c.map(|v| (v * 255.0 + 0.5) as u32))
-        .collect();
     let mut pixmap = Pixmap::new(pw, ph).expect("a non-empty raster");
     let data = pixmap.data_mut();
-    for (i, &k) in paint1.iter().enumerate() {
-        if k != EMPTY && slots[i] == EMPTY {
+    for (i, &k) in cls.iter().enumerate() {
+        if k != EMPTY {
             let c = &fixed[k as usize];
             for j in 0..4 {
                 data[4 * i + j] = c[j].min(255) as u8;
             }
         }
     }
-    let nn = (n * n) as u32;
-    for (slot, &i) in edge_pixels.iter().enumerate() {
-        let mut acc = [0u32; 4];
-        for &k in &paint_n[slot * n * n..(slot + 1) * n * n] {
-            if k != EMPTY {
-                let c = &fixed[k as usize];
-                for j in 0..4 {
-                    acc[j] += c[j];
+    let nn32 = nn as u32;
+    for y in 0..phu {
+        for slot in edges.rows[y] as usize..edges.rows[y + 1] as usize {
+            let i = y * pwu + edges.xs[slot] as usize;
+            let mut acc = [0u32; 4];
+            for &k in &sid[slot * nn..(slot + 1) * nn] {
+                if k != EMPTY {
+                    let c = &fixed[k as usize];
+                    for j in 0..4 {
+                        acc[j] += c[j];
+                    }
                 }
             }
-        }
-        for j in 0..4 {
-            data[4 * i + j] = ((acc[j] + nn / 2) / nn).min(255) as u8;
+            for j in 0..4 {
+                data[4 * i + j] = ((acc[j] + nn32 / 2) / nn32).min(255) as u8;
+            }
         }
     }
 

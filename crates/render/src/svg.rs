@@ -42,7 +42,65 @@ impl Num {
         Num { decimals }
     }
 
+    /// Writes `v` with at most `decimals` decimals, trailing zeros dropped. Integer
+    /// arithmetic for the usual magnitudes (formatting floats is otherwise the bulk of
+    /// writing an SVG); the last digit may differ from `format!`'s exact decimal rounding
+    /// by one unit, far below a pixel.
     fn write(&self, out: &mut String, v: f64) {
+        const POW10: [u64; 13] = [
+            1,
+            10,
+            100,
+            1_000,
+            10_000,
+            100_000,
+            1_000_000,
+            10_000_000,
+            100_000_000,
+            1_000_000_000,
+            10_000_000_000,
+            100_000_000_000,
+            1_000_000_000_000,
+        ];
+        let scale = POW10[self.decimals];
+        let scaled = v.abs() * scale as f64 + 0.5;
+        if scaled < 1e15 {
+            let m = scaled as u64;
+            if m == 0 {
+                out.push('0');
+                return;
+            }
+            if v < 0.0 {
+                out.push('-');
+            }
+            let mut buf = [0u8; 24];
+            let mut k = buf.len();
+            let (mut int, mut frac) = (m / scale, m % scale);
+            let mut digits = self.decimals;
+            while digits > 0 && frac % 10 == 0 {
+                frac /= 10;
+                digits -= 1;
+            }
+            if digits > 0 {
+                for _ in 0..digits {
+                    k -= 1;
+                    buf[k] = b'0' + (frac % 10) as u8;
+                    frac /= 10;
+                }
+                k -= 1;
+                buf[k] = b'.';
+            }
+            loop {
+                k -= 1;
+                buf[k] = b'0' + (int % 10) as u8;
+                int /= 10;
+                if int == 0 {
+                    break;
+                }
+            }
+            out.push_str(std::str::from_utf8(&buf[k..]).expect("ASCII digits"));
+            return;
+        }
         let s = format!("{:.*}", self.decimals, v);
         let s = if s.contains('.') {
             s.trim_end_matches('0').trim_end_matches('.')
@@ -308,4 +366,50 @@ pub(crate) fn write_svg(
 pub(crate) fn highlight_width(outline: Option<f64>, extent: f64) -> f64 {
     let min = 0.008 * extent;
     outline.map_or(min, |w| (1.5 * w).max(min))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Num;
+
+    /// The integer fast path writes what `format!` does, up to one unit of the last
+    /// decimal where the two round a tie differently.
+    #[test]
+    fn numbers_are_written_like_format_does() {
+        let reference = |decimals: usize, v: f64| {
+            let s = format!("{:.*}", decimals, v);
+            let s = if s.contains('.') {
+                s.trim_end_matches('0').trim_end_matches('.').to_string()
+            } else {
+                s
+            };
+            if s == "-0" {
+                "0".to_string()
+            } else {
+                s
+            }
+        };
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for extent in [0.5, 1.0, 36.0, 512.0, 1e4, 3e7] {
+            let num = Num::new(extent);
+            for _ in 0..2000 {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                let v = ((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 4.0 * extent;
+                for v in [v, v.round(), 0.0, -0.0, 1e-9, -1e-9] {
+                    let mut out = String::new();
+                    num.write(&mut out, v);
+                    let want = reference(num.decimals, v);
+                    let unit = 0.1f64.powi(num.decimals as i32);
+                    let (a, b): (f64, f64) = (out.parse().unwrap(), want.parse().unwrap());
+                    assert!((a - b).abs() <= 1.01 * unit, "{v}: {out} vs {want}");
+                    assert!(!out.ends_with('.') && out != "-0", "{out}");
+                    if out.contains('.') {
+                        assert!(!out.ends_with('0'), "{out}");
+                    }
+                }
+            }
+        }
+    }
 }
