@@ -71,7 +71,7 @@ use std::collections::HashMap;
 
 use clipflip_clipart::Clipart;
 use clipflip_geom::{Frame, Point, Rect, Region, Rng, View, P3, V3};
-use clipflip_structure::{Role, Structure};
+use clipflip_structure::{overlap_area, Role, Structure};
 use serde::{Deserialize, Serialize};
 
 use crate::{Error, GuideSample, Silhouette};
@@ -89,9 +89,30 @@ pub struct BuiltinOptions {
     /// A part is a band (a board seen edge-on, or a rod) when its area is at least this
     /// many times its squared width `(2r)²`. Default 3.
     pub band: f64,
-    /// Thickness of a broad part (not a band), as a fraction of its inflation thickness
-    /// `min(2r, D)`. Default 1.
-    pub broad: f64,
+    /// A band is shaped like a plank (a board, a bar) when its area is at least this
+    /// many times its squared width. Default 4.
+    pub plank: f64,
+    /// A board seen edge-on is at most this fraction of the object depth thick.
+    /// Default 1/3.
+    pub board_thickness: f64,
+    /// A board seen edge-on is at least this fraction of the silhouette long (along its
+    /// own long axis). Default 0.4.
+    pub board_length: f64,
+    /// A part counts as drawn on an earlier, larger one when at least this fraction of
+    /// its area lies inside it. Default 0.9.
+    pub contained: f64,
+    /// Thickness of a detail (a relief on the part it is drawn on) as a fraction of `D`,
+    /// at most its inflation thickness. Default 0.05.
+    pub relief: f64,
+    /// Seen from above, height of a detail standing on the part it is drawn on, as a
+    /// fraction of its inflation thickness `min(2r, D)`. Default 0.5.
+    pub stand: f64,
+    /// Thickness of a plate (a broad part crossed by a bar) as a fraction of `D`, at
+    /// most its inflation thickness. Default 0.1.
+    pub plate: f64,
+    /// A broad part joins an earlier broad part it overlaps and reaches out of when its
+    /// area is at least this fraction of that part's. Default 0.25.
+    pub join: f64,
     /// Total number of samples, spread over the instances by surface area. Default
     /// 20 000.
     pub samples: usize,
@@ -104,7 +125,14 @@ impl Default for BuiltinOptions {
             depth_ratio_top: 0.3,
             gap: 0.01,
             band: 3.0,
-            broad: 1.0,
+            plank: 4.0,
+            board_thickness: 1.0 / 3.0,
+            board_length: 0.4,
+            contained: 0.9,
+            relief: 0.05,
+            stand: 0.5,
+            plate: 0.1,
+            join: 0.25,
             samples: 20_000,
         }
     }
@@ -126,6 +154,28 @@ pub enum DepthRule {
     Locked,
     /// A `same_depth` group with a fixed member.
     Group,
+    /// Drawn on a larger part: a relief on its front face (seen from above: standing on
+    /// it).
+    Detail,
+    /// A broad part crossed by a bar (a backrest behind a seat): a thin plate.
+    Plate,
+    /// A broad part reaching out of a comparable earlier one (a roof on its walls):
+    /// spans its depth.
+    Joined,
+}
+
+impl DepthRule {
+    /// Whether the rule fixes the slab against the paint-order pass.
+    fn is_fixed(self) -> bool {
+        matches!(
+            self,
+            DepthRule::Copy
+                | DepthRule::Support
+                | DepthRule::Board
+                | DepthRule::Locked
+                | DepthRule::Group
+        )
+    }
 }
 
 /// The builtin guide's slab of one instance, in the view frame.
@@ -159,42 +209,57 @@ pub fn layout(
     let half = depth / 2.0;
     let tol = 0.01 * silhouette.area().sqrt();
     let n = structure.instances.len();
-    let radius: Vec<f64> = clipart
-        .parts
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            if structure.parts.get(i).is_some_and(|s| s.copies > 0) {
-                max_inscribed_radius(&p.region)
-            } else {
-                0.0
-            }
-        })
-        .collect();
-
-    // 2. Own thickness, centred: boards seen edge-on span the object, rods and blobs
-    //    are as deep as they are wide.
     let sil = silhouette.bbox();
     let top_view = matches!(structure.view, View::Top | View::Bottom);
+    let shapes: Vec<Shape> = clipart
+        .parts
+        .iter()
+        .zip(&structure.parts)
+        .map(|(p, s)| Shape::of(&p.region, s.copies > 0, opts))
+        .collect();
+    let boards: Vec<bool> = shapes
+        .iter()
+        .map(|s| s.is_board(sil, depth, tol, top_view, opts))
+        .collect();
+    let rel = Relations::new(clipart, structure, &shapes, &boards, top_view, opts);
+
+    // 2. Own thickness: boards seen edge-on span the object, plates are thin, details
+    //    are reliefs (seen from above: things standing on what they are drawn on),
+    //    everything else is inflated; all centred for now.
     let mut z = vec![0.0; n];
     let mut d = vec![0.0; n];
     let mut rule = vec![DepthRule::Shape; n];
     for (i, inst) in structure.instances.iter().enumerate() {
-        let part = &clipart.parts[inst.part];
-        let w = 2.0 * radius[inst.part];
-        let b = part.region.bbox();
-        let band = is_band(part.region.area(), w, b, opts.band);
-        let horizontal = b.width() >= b.height();
-        let grounded = !top_view && b.y1 >= sil.y1 - tol;
-        let single = structure.parts[inst.part].copies == 1;
-        if band && single && !top_view && (horizontal || grounded) {
-            d[i] = depth;
-            rule[i] = DepthRule::Board;
-        } else {
-            let own = w.min(depth);
-            d[i] = if band { own } else { opts.broad * own };
+        let pi = inst.part;
+        let own = shapes[pi].width.min(depth);
+        d[i] = own;
+        if structure.parts[pi].copies == 1 {
+            if rel.board[pi] {
+                d[i] = depth;
+                // Seen from above, a board stands on what it is drawn on.
+                rule[i] = if rel.container[pi].is_some() {
+                    DepthRule::Detail
+                } else {
+                    DepthRule::Board
+                };
+            } else if rel.container[pi].is_some() {
+                let k = if top_view {
+                    opts.stand * own
+                } else {
+                    opts.relief * depth
+                };
+                d[i] = own.min(k);
+                rule[i] = DepthRule::Detail;
+            } else if rel.plate[pi] {
+                d[i] = own.min(opts.plate * depth);
+                rule[i] = DepthRule::Plate;
+            }
         }
         d[i] = d[i].max(1e-6 * depth.max(1e-9));
+        if rule[i] == DepthRule::Detail {
+            // Placed by the paint-order pass, onto what it is drawn on.
+            z[i] = -half;
+        }
     }
 
     // 3. Copies.
@@ -213,7 +278,8 @@ pub fn layout(
 
     // 4. Support: single-copy parts touching a copied part along their side.
     for (pi, p) in structure.parts.iter().enumerate() {
-        if p.copies != 1 {
+        let i = p.first_instance;
+        if p.copies != 1 || shapes[pi].wire || rule[i] == DepthRule::Detail {
             continue;
         }
         let region = &clipart.parts[pi].region;
@@ -223,7 +289,7 @@ pub fn layout(
                 continue;
             }
             let other = &clipart.parts[qi].region;
-            if supports(region, other, tol, opts.band) {
+            if supports(region, &shapes[pi], other, tol, opts.band) {
                 for i in q.instances() {
                     lo = lo.min(z[i] - d[i] / 2.0);
                     hi = hi.max(z[i] + d[i] / 2.0);
@@ -231,10 +297,41 @@ pub fn layout(
             }
         }
         if lo < hi {
-            let i = p.first_instance;
             z[i] = 0.5 * (lo + hi);
             d[i] = hi - lo;
             rule[i] = DepthRule::Support;
+        }
+    }
+
+    // 4b. In paint order: a plate sits at the back of the boards it holds or that cross
+    //     it (seen from above: at their middle); a joined part spans the body it
+    //     extends.
+    for (pi, p) in structure.parts.iter().enumerate() {
+        if p.copies != 1 {
+            continue;
+        }
+        let i = p.first_instance;
+        if rule[i] == DepthRule::Plate {
+            let (lo, hi) = rel.crossers[pi]
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), &q| {
+                    (lo.min(z[q] - d[q] / 2.0), hi.max(z[q] + d[q] / 2.0))
+                });
+            if lo < hi {
+                z[i] = if top_view {
+                    0.5 * (lo + hi)
+                } else {
+                    lo + d[i] / 2.0
+                };
+            }
+        } else if rule[i] == DepthRule::Shape {
+            if let Some(b) = rel.joined[pi] {
+                if d[b] > d[i] {
+                    z[i] = z[b];
+                    d[i] = d[b];
+                    rule[i] = DepthRule::Joined;
+                }
+            }
         }
     }
 
@@ -261,7 +358,6 @@ pub fn layout(
             }
         }
     }
-    let fixed = |r: DepthRule| r != DepthRule::Shape;
     for g in &structure.same_depth {
         if g.members.is_empty() {
             continue;
@@ -271,14 +367,14 @@ pub fn layout(
             .iter()
             .find(|&&m| structure.instances[m].depth.is_some())
             .or_else(|| g.members.iter().find(|&&m| rule[m] == DepthRule::Copy))
-            .or_else(|| g.members.iter().find(|&&m| fixed(rule[m])));
+            .or_else(|| g.members.iter().find(|&&m| rule[m].is_fixed()));
         let target = match anchor {
             Some(&a) => z[a],
             None => g.members.iter().map(|&m| z[m]).sum::<f64>() / g.members.len() as f64,
         };
         for &m in &g.members {
             z[m] = target;
-            if anchor.is_some() && rule[m] == DepthRule::Shape {
+            if anchor.is_some() && !rule[m].is_fixed() {
                 rule[m] = DepthRule::Group;
             }
         }
@@ -286,7 +382,7 @@ pub fn layout(
     // Fixed slabs that stick out of the object get thinner (never below a tenth of
     // their own thickness, and locks stay).
     for i in 0..n {
-        if fixed(rule[i]) && structure.instances[i].thickness.is_none() {
+        if rule[i].is_fixed() && structure.instances[i].thickness.is_none() {
             let room = 2.0 * (half - z[i].abs());
             if room < d[i] {
                 d[i] = room.max(0.1 * d[i]);
@@ -294,16 +390,26 @@ pub fn layout(
         }
     }
 
-    // 6. Paint order, in topological order of the order pairs.
+    // 6. Paint order, in topological order of the order pairs: a detail rests on what
+    //    it is drawn on; any other movable part's front face goes a gap in front of the
+    //    front face of each part it covers.
     let gap = opts.gap * depth;
     for (front, back) in topological_pairs(structure) {
-        if fixed(rule[front]) {
+        if rule[front].is_fixed() {
             continue;
         }
-        let need = z[back] + d[back] / 2.0 + gap;
+        let on = rel.container[structure.instances[front].part]
+            .is_some_and(|c| structure.parts[c].instances().contains(&back));
+        let need = z[back] + d[back] / 2.0 + if on { d[front] } else { gap };
         let have = z[front] + d[front] / 2.0;
         if have < need {
             z[front] += need - have;
+        }
+    }
+    // A detail no pair placed (its container is not in front of it) stays centred.
+    for i in 0..n {
+        if rule[i] == DepthRule::Detail && z[i] == -half {
+            z[i] = 0.0;
         }
     }
 
@@ -315,6 +421,189 @@ pub fn layout(
             rule: rule[i],
         })
         .collect()
+}
+
+/// What the builtin guide reads off one region's 2D shape.
+#[derive(Clone, Debug)]
+struct Shape {
+    /// `w`, twice the maximal inscribed radius.
+    width: f64,
+    bbox: Rect,
+    area: f64,
+    /// Long and straight (see [`is_band`]).
+    band: bool,
+    /// A band shaped like a plank: area at least [`BuiltinOptions::plank`] `· w²`.
+    plank: bool,
+    /// A thin loop: a region with holes whose width is under a quarter of its bounding
+    /// box's short side (a wheel's rim, a bicycle frame, a picture frame).
+    wire: bool,
+}
+
+impl Shape {
+    fn of(region: &Region, geometry: bool, opts: &BuiltinOptions) -> Shape {
+        let width = if geometry {
+            2.0 * max_inscribed_radius(region)
+        } else {
+            0.0
+        };
+        let bbox = region.bbox();
+        let area = region.area();
+        let short = bbox.width().min(bbox.height());
+        let band = is_band(area, width, bbox, opts.band);
+        Shape {
+            width,
+            bbox,
+            area,
+            band,
+            plank: band && area >= opts.plank * width * width,
+            wire: !region.holes().is_empty() && width < 0.25 * short,
+        }
+    }
+
+    fn horizontal(&self) -> bool {
+        self.bbox.width() >= self.bbox.height()
+    }
+
+    /// Could be a board seen edge-on (see the module docs): a plank, thin against the
+    /// object depth and long against the silhouette; in a front, back or side view also
+    /// horizontal or standing on the ground. Whether it is one also depends on what it
+    /// is drawn on ([`Relations`]).
+    fn is_board(
+        &self,
+        sil: Rect,
+        depth: f64,
+        tol: f64,
+        top_view: bool,
+        opts: &BuiltinOptions,
+    ) -> bool {
+        if !self.plank || self.wire || self.width > opts.board_thickness * depth {
+            return false;
+        }
+        let b = self.bbox;
+        let long = if self.horizontal() {
+            b.width() >= opts.board_length * sil.width()
+        } else {
+            b.height() >= opts.board_length * sil.height()
+        };
+        let grounded = b.y1 >= sil.y1 - tol;
+        long && (top_view || self.horizontal() || grounded)
+    }
+}
+
+/// How parts relate through the paint order (order pairs only, so the cost grows with
+/// the overlaps, not with the square of the parts).
+struct Relations {
+    /// Per part: a board seen edge-on (seen from above: a panel standing on what it is
+    /// drawn on).
+    board: Vec<bool>,
+    /// Per part: the front-most earlier, larger part that holds nearly all of it (it is
+    /// drawn on that part), unless it is a board spanning that part.
+    container: Vec<Option<usize>>,
+    /// Per part: a plate, a broad part holding a board or crossed by a plank.
+    plate: Vec<bool>,
+    /// Per part: the instances of those boards and planks.
+    crossers: Vec<Vec<usize>>,
+    /// Per part: the largest earlier broad part or board (single copy, its instance) of
+    /// comparable size that it overlaps and reaches out of (a roof on its walls).
+    joined: Vec<Option<usize>>,
+}
+
+impl Relations {
+    fn new(
+        clipart: &Clipart,
+        structure: &Structure,
+        shapes: &[Shape],
+        boards: &[bool],
+        top_view: bool,
+        opts: &BuiltinOptions,
+    ) -> Relations {
+        let m = structure.parts.len();
+        let mut rel = Relations {
+            board: vec![false; m],
+            container: vec![None; m],
+            plate: vec![false; m],
+            crossers: vec![Vec::new(); m],
+            joined: vec![None; m],
+        };
+        let single = |p: usize| structure.parts[p].copies == 1;
+        let broad = |s: &Shape| !s.band && !s.wire;
+        let mut seen = std::collections::HashSet::new();
+        let mut joined_area = vec![0.0f64; m];
+        let mut spans_container = vec![false; m];
+        for pair in &structure.order {
+            let (fi, bi) = (
+                structure.instances[pair.front].part,
+                structure.instances[pair.back].part,
+            );
+            // Only later parts are drawn on earlier ones.
+            if fi <= bi || !seen.insert((fi, bi)) || !single(fi) || !single(bi) {
+                continue;
+            }
+            let (f, b) = (&shapes[fi], &shapes[bi]);
+            if f.area <= 0.0 || b.area <= 0.0 {
+                continue;
+            }
+            let (rf, rb) = (&clipart.parts[fi].region, &clipart.parts[bi].region);
+            let shared = overlap_area(rf, rb);
+            let inside = shared / f.area;
+            if inside >= opts.contained && !b.wire && b.area > f.area {
+                if rel.container[fi].is_none_or(|c| bi > c) {
+                    rel.container[fi] = Some(bi);
+                    spans_container[fi] = across(f, b) >= opts.contained;
+                }
+            } else if f.plank
+                && broad(b)
+                && shared / b.area < opts.contained
+                && across(f, b) >= 0.75
+            {
+                rel.plate[bi] = true;
+                rel.crossers[bi].push(structure.parts[fi].first_instance);
+            } else if !f.plank
+                && !f.wire
+                && (broad(b) || boards[bi])
+                && inside < opts.contained
+                && f.area >= opts.join * b.area
+                && b.area > joined_area[fi]
+            {
+                joined_area[fi] = b.area;
+                rel.joined[fi] = Some(structure.parts[bi].first_instance);
+            }
+        }
+        for p in 0..m {
+            rel.board[p] = single(p)
+                && boards[p]
+                && match rel.container[p] {
+                    // Seen from above, a board drawn on a part stands on it.
+                    Some(_) if top_view => true,
+                    // A board spanning the part it is drawn on (a shelf in front of the
+                    // back panel) is a board, and that part a plate.
+                    Some(c) => spans_container[p] && broad(&shapes[c]),
+                    None => !top_view,
+                };
+            if let Some(c) = rel.container[p] {
+                if rel.board[p] && !top_view {
+                    rel.container[p] = None;
+                    rel.plate[c] = true;
+                    rel.crossers[c].push(structure.parts[p].first_instance);
+                }
+            }
+        }
+        rel
+    }
+}
+
+/// How much of `b`'s extent along `f`'s long axis `f` covers (0 to 1).
+fn across(f: &Shape, b: &Shape) -> f64 {
+    let (bar, b) = (f.bbox, b.bbox);
+    let (lo, hi, blo, bhi) = if f.horizontal() {
+        (bar.x0, bar.x1, b.x0, b.x1)
+    } else {
+        (bar.y0, bar.y1, b.y0, b.y1)
+    };
+    if bhi <= blo {
+        return 0.0;
+    }
+    ((hi.min(bhi) - lo.max(blo)) / (bhi - blo)).max(0.0)
 }
 
 /// The order pairs `(front, back)` sorted so that a pair comes after every pair that
@@ -363,13 +652,12 @@ fn is_band(area: f64, w: f64, b: Rect, band: f64) -> bool {
 /// Whether `other` touches or overlaps `region` (within `tol`), along `region`'s side when
 /// `region` is elongated (area at least `band / 2` times its squared width): then
 /// `other`'s extent along `region`'s long axis must lie within `region`'s.
-fn supports(region: &Region, other: &Region, tol: f64, band: f64) -> bool {
-    let (a, b) = (region.bbox(), other.bbox());
+fn supports(region: &Region, shape: &Shape, other: &Region, tol: f64, band: f64) -> bool {
+    let (a, b) = (shape.bbox, other.bbox());
     if a.x0 > b.x1 + tol || b.x0 > a.x1 + tol || a.y0 > b.y1 + tol || b.y0 > a.y1 + tol {
         return false;
     }
-    let w = 2.0 * max_inscribed_radius(region);
-    let elongated = is_band(region.area(), w, a, 0.5 * band);
+    let elongated = is_band(shape.area, shape.width, a, 0.5 * band);
     let along_x = a.width() >= a.height();
     let within = !elongated
         || if along_x {
