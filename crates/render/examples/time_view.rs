@@ -4,7 +4,7 @@
 #[path = "../tests/common/mod.rs"]
 mod common;
 
-use clipflip_render::{render_pixmap, render_svg, Camera, RenderOptions};
+use clipflip_render::{render, render_pixmap, render_svg, Camera, Raster, RenderOptions};
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
@@ -40,6 +40,16 @@ fn main() {
     let t_png = min_of(&|| {
         render_pixmap(&case.model, &case.style, &cam, &opts);
     });
+    let zopts = RenderOptions {
+        raster: Raster::ZBuffer,
+        ..opts.clone()
+    };
+    let t_zbuf = min_of(&|| {
+        render_pixmap(&case.model, &case.style, &cam, &zopts);
+    });
+    let t_both = min_of(&|| {
+        render(&case.model, &case.style, &cam, &opts).unwrap();
+    });
     let tree = usvg::Tree::from_data(&case.svg, &usvg::Options::default()).unwrap();
     let t_resvg = min_of(&|| {
         let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
@@ -51,7 +61,8 @@ fn main() {
         );
     });
     println!(
-        "{}: {} instances, {faces} faces; svg {t_svg:?} ({} bytes), pixmap {t_png:?}, resvg of the input {t_resvg:?}",
+        "{}: {} instances, {faces} faces; svg {t_svg:?} ({} bytes), pixmap {t_png:?} (z-buffer \
+         {t_zbuf:?}), svg + png encoded {t_both:?}, resvg of the input {t_resvg:?}",
         args[1],
         case.model.instances.len(),
         svg.len()

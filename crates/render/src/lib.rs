@@ -6,14 +6,18 @@
 //! - [`Style`]: what the scaffold takes from the clipart: the outline stroke and the
 //!   shading parts, laid back onto the caps they sit on.
 //! - [`render`]: the [`Scaffold`], as SVG with exact visibility (every face clipped by the
-//!   half-planes where other faces are in front, see the `visibility` module) and as PNG
-//!   from an independent supersampled z-buffer. Both draw caps facing the input viewer in
-//!   the part's fill exactly and faces turned away in the model's darker flat tones.
+//!   half-planes where other faces are in front, see the `visibility` module) and as PNG,
+//!   by default those same visible regions filled with analytic anti-aliasing
+//!   ([`Raster::Vector`]), or from an independent supersampled z-buffer
+//!   ([`Raster::ZBuffer`]). Both draw caps facing the input viewer in the part's fill
+//!   exactly and faces turned away in the model's darker flat tones.
 //! - [`steps`]: the instances back to front, one drawing step each, and [`render_step`]
 //!   for a step view.
 
 mod camera;
+mod drawing;
 mod error;
+mod fill;
 mod raster;
 mod scene;
 mod style;
@@ -23,10 +27,11 @@ mod visibility;
 pub use camera::Camera;
 pub use error::Error;
 pub use scene::Viewport;
-pub use style::{Decal, RenderOptions, Style, HIGHLIGHT};
+pub use style::{Decal, Raster, RenderOptions, Style, HIGHLIGHT};
 pub use tiny_skia::Pixmap;
 
 use clipflip_model::Model;
+use drawing::Drawing;
 use scene::Scene;
 
 /// One view of the model, as vector and raster.
@@ -51,9 +56,16 @@ pub fn render(
     options: &RenderOptions,
 ) -> Result<Scaffold, Error> {
     let scene = scene_for(model, style, camera, options);
-    let order = order(model, camera);
-    let svg = svg::write_svg(model, style, &scene, options, &title(camera), &order);
-    let png = encode(&pixmap_of(style, &scene, options))?;
+    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera));
+    let svg = svg::write_svg(model, &scene, &drawing, &title(camera));
+    let pixmap = match options.raster {
+        Raster::Vector => {
+            let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
+            fill::fill_pixmap(&drawing, &scene, pw, ph)
+        }
+        Raster::ZBuffer => pixmap_of(model, style, &scene, options, camera),
+    };
+    let png = encode(&pixmap)?;
     Ok(Scaffold {
         view: camera.name.clone(),
         svg,
@@ -69,17 +81,11 @@ pub fn render_svg(
     options: &RenderOptions,
 ) -> String {
     let scene = scene_for(model, style, camera, options);
-    svg::write_svg(
-        model,
-        style,
-        &scene,
-        options,
-        &title(camera),
-        &order(model, camera),
-    )
+    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera));
+    svg::write_svg(model, &scene, &drawing, &title(camera))
 }
 
-/// The raster scaffold alone, as a premultiplied pixmap.
+/// The raster scaffold alone, as a premultiplied pixmap (made as `options.raster` says).
 pub fn render_pixmap(
     model: &Model,
     style: &Style,
@@ -87,7 +93,7 @@ pub fn render_pixmap(
     options: &RenderOptions,
 ) -> Pixmap {
     let scene = scene_for(model, style, camera, options);
-    pixmap_of(style, &scene, options)
+    pixmap_of(model, style, &scene, options, camera)
 }
 
 /// The raster scaffold alone, as PNG bytes.
@@ -132,13 +138,27 @@ fn scene_for(model: &Model, style: &Style, camera: &Camera, options: &RenderOpti
     Scene::new(model, style, camera, vp, options)
 }
 
-fn pixmap_of(style: &Style, scene: &Scene, options: &RenderOptions) -> Pixmap {
+fn pixmap_of(
+    model: &Model,
+    style: &Style,
+    scene: &Scene,
+    options: &RenderOptions,
+    camera: &Camera,
+) -> Pixmap {
     let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
-    raster::render_pixmap(style, scene, options, pw, ph)
+    match options.raster {
+        Raster::Vector => {
+            let drawing = Drawing::new(model, style, scene, options, &order(model, camera));
+            fill::fill_pixmap(&drawing, scene, pw, ph)
+        }
+        Raster::ZBuffer => raster::render_pixmap(style, scene, options, pw, ph),
+    }
 }
 
-/// PNG with straight alpha, fast deflate: flat-colour scaffolds compress well even so,
-/// and the default level costs more than the render itself.
+/// PNG with straight alpha, fast deflate and the `Up` filter on every row: flat-colour
+/// scaffolds compress well even so (as well as with adaptive filtering, which tries every
+/// filter on every row and costs three times as much), and the default level costs more
+/// than the render itself.
 fn encode(p: &Pixmap) -> Result<Vec<u8>, Error> {
     let mut data = p.data().to_vec();
     for px in data.chunks_exact_mut(4) {
@@ -154,6 +174,7 @@ fn encode(p: &Pixmap) -> Result<Vec<u8>, Error> {
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::Fast);
+    enc.set_filter(png::Filter::Up);
     let err = |e: png::EncodingError| Error::Png(e.to_string());
     let mut w = enc.write_header().map_err(err)?;
     w.write_image_data(&data).map_err(err)?;

@@ -16,9 +16,9 @@
 
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
+use crate::drawing::highlight_width;
 use crate::scene::{Scene, Viewport};
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
-use crate::svg::highlight_width;
 use crate::visibility::visible_edges;
 
 const EMPTY: u32 = u32::MAX;

@@ -93,6 +93,21 @@ fn region_of(shape: &[Vec<[f64; 2]>]) -> Option<Region> {
     ))
 }
 
+/// How the raster scaffold is made.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Raster {
+    /// The exact visible regions of the vector scaffold, filled with analytic
+    /// anti-aliasing (tiny-skia): the PNG shows exactly what the SVG shows, and when both
+    /// are rendered ([`crate::render`]) the visibility is computed once.
+    #[default]
+    Vector,
+    /// An adaptively supersampled z-buffer, independent of the vector output's visibility
+    /// computation (it checks it: the two agree on ≥ 99% of pixels, see
+    /// `tests/agreement.rs`).
+    ZBuffer,
+}
+
 /// Options of a render.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct RenderOptions {
@@ -107,7 +122,11 @@ pub struct RenderOptions {
     pub outlines: bool,
     /// Lay shading parts onto their caps; default true.
     pub shading: bool,
-    /// Raster anti-aliasing: `samples × samples` depth samples per pixel; default 4.
+    /// How the PNG is made; default [`Raster::Vector`].
+    #[serde(default)]
+    pub raster: Raster,
+    /// Anti-aliasing of [`Raster::ZBuffer`]: `samples × samples` depth samples per pixel;
+    /// default 4.
     pub samples: u32,
     /// Walls meeting at more than this angle (degrees) get an outline between them;
     /// default 30, so flattened curves stay smooth.
@@ -124,6 +143,7 @@ impl Default for RenderOptions {
             margin: 0.06,
             outlines: true,
             shading: true,
+            raster: Raster::default(),
             samples: 4,
             crease_angle_deg: 30.0,
             highlight: Vec::new(),

@@ -3,17 +3,10 @@
 use std::fmt::Write as _;
 
 use clipflip_geom::Rgba;
-use clipflip_model::{Model, Tone};
-use i_overlay::core::fill_rule::FillRule;
-use i_overlay::core::overlay_rule::OverlayRule;
-use i_overlay::float::simplify::SimplifyShape;
-use i_overlay::float::single::SingleFloatOverlay;
-use i_overlay::mesh::float::outline::offset::OutlineOffset;
-use i_overlay::mesh::float::style::OutlineStyle;
+use clipflip_model::Model;
 
+use crate::drawing::{Drawing, LayerKind};
 use crate::scene::{signed_area, Contour, Scene};
-use crate::style::{RenderOptions, Style, HIGHLIGHT};
-use crate::visibility::{visible_edges, visible_faces};
 
 /// Escapes text for an XML attribute value.
 pub(crate) fn xml_escape(s: &str) -> String {
@@ -144,21 +137,10 @@ fn path_data(out: &mut String, num: &Num, shapes: &[Vec<Contour>]) {
     }
 }
 
-/// Writes the SVG scaffold of a scene. `order` lists the model instances back to front.
-pub(crate) fn write_svg(
-    model: &Model,
-    style: &Style,
-    scene: &Scene,
-    options: &RenderOptions,
-    title: &str,
-    order: &[usize],
-) -> String {
+/// Writes the SVG scaffold of a drawing.
+pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: &str) -> String {
     let vb = scene.viewport.view_box;
     let num = Num::new(vb.width().max(vb.height()));
-    let visible = visible_faces(scene);
-    // Image units per CSS pixel of the SVG's own size.
-    let px = (vb.width() / scene.viewport.width).max(vb.height() / scene.viewport.height);
-    let inset = 0.6 * px;
     let mut out = String::new();
     out.push_str("<svg xmlns=\"http://www.w3.org/2000/svg\"");
     let _ = write!(out, " width=\"");
@@ -178,194 +160,73 @@ pub(crate) fn write_svg(
     out.push_str("\">\n");
     let _ = writeln!(out, "<title>{}</title>", xml_escape(title));
 
-    // Visible shapes per instance and tone.
-    let n = model.instances.len();
-    let mut groups: Vec<[Vec<Vec<Contour>>; 4]> = (0..n).map(|_| Default::default()).collect();
-    let mut host_visible: Vec<Vec<Vec<Contour>>> = vec![Vec::new(); scene.surfaces.len()];
-    for (face, shapes) in scene.faces.iter().zip(visible) {
-        let s = scene.surfaces[face.surface as usize];
-        let slot = Tone::ALL.iter().position(|t| *t == s.tone).unwrap_or(0);
-        if s.tone == Tone::Fill && scene.decals.iter().any(|d| d.host == face.surface) {
-            host_visible[face.surface as usize] = shapes.clone();
-        }
-        groups[s.instance][slot].extend(shapes);
+    if let Some((color, shapes)) = &drawing.base {
+        out.push_str("<path id=\"clipflip-underpaint\"");
+        color_attrs(&mut out, "fill", *color);
+        out.push_str(" d=\"");
+        path_data(&mut out, &num, shapes);
+        out.push_str("\"/>\n");
     }
-    // The same underpaint under the whole model, against seams between instances.
-    {
-        let all: Vec<Contour> = groups
-            .iter()
-            .flatten()
-            .flatten()
-            .flatten()
-            .cloned()
-            .collect();
-        let opaque = model.instances.iter().all(|m| m.fill.a == 255);
-        let largest = model
-            .instances
-            .iter()
-            .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
-        if let (true, false, Some(m)) = (opaque, all.is_empty(), largest) {
-            let union = all.simplify_shape(FillRule::NonZero);
-            let base: Vec<Vec<Contour>> = union.outline(&OutlineStyle::new(-inset));
-            if !base.is_empty() {
-                out.push_str("<path id=\"clipflip-underpaint\"");
-                color_attrs(&mut out, "fill", model.color(m, Tone::Mid));
-                out.push_str(" d=\"");
-                path_data(&mut out, &num, &base);
-                out.push_str("\"/>\n");
-            }
-        }
-    }
-    for &mi in order {
-        let m = &model.instances[mi];
-        let has_any = groups[mi].iter().any(|g| !g.is_empty());
-        if !has_any {
-            continue;
-        }
+    for g in &drawing.groups {
+        let m = &model.instances[g.instance];
         let _ = write!(
             out,
             "<g id=\"{}\" data-part=\"{}\">",
             xml_escape(&m.id),
             xml_escape(m.part_id.as_str())
         );
-        // Underpaint: the instance's visible region, inset by a little over half a pixel,
-        // in its middle tone. Renderers anti-alias each path on its own, so where two
-        // tones meet, both half-covered edge pixels would let the background show through
-        // (a seam); over the underpaint they blend with it instead. The inset keeps it off
-        // the silhouette, whose edge pixels it would otherwise darken. Opaque parts only:
-        // under a translucent fill it would show.
-        let tones_present = groups[mi].iter().filter(|g| !g.is_empty()).count();
-        if tones_present > 1 && m.fill.a == 255 {
-            let all: Vec<Contour> = groups[mi].iter().flatten().flatten().cloned().collect();
-            let union = all.simplify_shape(FillRule::NonZero);
-            let base: Vec<Vec<Contour>> = union.outline(&OutlineStyle::new(-inset));
-            if !base.is_empty() {
-                let mut c = model.color(m, Tone::Mid);
-                if scene.highlight[mi] {
-                    c = crate::scene::tint(c);
+        for layer in &g.layers {
+            match layer.kind {
+                LayerKind::Base => {
+                    out.push_str("\n<path");
+                    color_attrs(&mut out, "fill", layer.color);
+                    out.push_str(" data-tone=\"base\" d=\"");
                 }
-                out.push_str("\n<path");
-                color_attrs(&mut out, "fill", c);
-                out.push_str(" data-tone=\"base\" d=\"");
-                path_data(&mut out, &num, &base);
-                out.push_str("\"/>");
+                LayerKind::Tone(tone) => {
+                    out.push_str("\n<path");
+                    color_attrs(&mut out, "fill", layer.color);
+                    let _ = write!(out, " data-tone=\"{}\" d=\"", tone.name());
+                }
+                LayerKind::Shading => {
+                    out.push_str("\n<path data-shading=\"true\"");
+                    color_attrs(&mut out, "fill", layer.color);
+                    out.push_str(" d=\"");
+                }
             }
-        }
-        // Darker tones first: they never overlap the others, this only settles which
-        // side of a shared edge anti-aliasing favours.
-        for tone in [Tone::Dark, Tone::Mid, Tone::Light, Tone::Fill] {
-            let slot = Tone::ALL.iter().position(|t| *t == tone).unwrap_or(0);
-            let shapes = &groups[mi][slot];
-            if shapes.is_empty() {
-                continue;
-            }
-            let mut c = model.color(m, tone);
-            if scene.highlight[mi] {
-                c = crate::scene::tint(c);
-            }
-            out.push_str("\n<path");
-            color_attrs(&mut out, "fill", c);
-            let _ = write!(out, " data-tone=\"{}\" d=\"", tone.name());
-            path_data(&mut out, &num, shapes);
-            out.push_str("\"/>");
-        }
-        for d in scene.decals.iter().filter(|d| d.instance == mi) {
-            let host = &host_visible[d.host as usize];
-            if host.is_empty() {
-                continue;
-            }
-            let clip: Vec<Contour> = host.iter().flatten().cloned().collect();
-            let shapes = d
-                .contours
-                .overlay(&clip, OverlayRule::Intersect, FillRule::NonZero);
-            if shapes.is_empty() {
-                continue;
-            }
-            out.push_str("\n<path data-shading=\"true\"");
-            color_attrs(&mut out, "fill", d.color);
-            out.push_str(" d=\"");
-            path_data(&mut out, &num, &shapes);
+            path_data(&mut out, &num, &layer.shapes);
             out.push_str("\"/>");
         }
         out.push_str("\n</g>\n");
     }
 
-    // Outlines on top of every fill, as clipart draws its line layer.
-    let outline = style.outline.filter(|_| options.outlines);
-    let any_highlight = scene.highlight.iter().any(|&h| h);
-    if outline.is_some() || any_highlight {
-        let stretches = visible_edges(scene);
-        let mut lines: Vec<String> = vec![String::new(); n];
-        for (e, st) in scene.edges.iter().zip(&stretches) {
-            let line = &mut lines[e.instance];
-            for s in st {
-                let p = |t: f64| {
-                    [
-                        e.a[0] + t * (e.b[0] - e.a[0]),
-                        e.a[1] + t * (e.b[1] - e.a[1]),
-                    ]
-                };
-                let (a, b) = (p(s[0]), p(s[1]));
-                line.push('M');
-                num.write(line, a[0]);
-                line.push(' ');
-                num.write(line, a[1]);
-                line.push('L');
-                num.write(line, b[0]);
-                line.push(' ');
-                num.write(line, b[1]);
+    for lines in &drawing.lines {
+        let _ = write!(out, "<g id=\"{}\" fill=\"none\"", lines.id);
+        color_attrs(&mut out, "stroke", lines.color);
+        out.push_str(" stroke-width=\"");
+        num.write(&mut out, lines.width);
+        out.push_str("\" stroke-linecap=\"round\" stroke-linejoin=\"round\">");
+        for (mi, segments) in &lines.paths {
+            let _ = write!(
+                out,
+                "\n<path data-instance=\"{}\" d=\"",
+                xml_escape(&model.instances[*mi].id)
+            );
+            for [a, b] in segments {
+                out.push('M');
+                num.write(&mut out, a[0]);
+                out.push(' ');
+                num.write(&mut out, a[1]);
+                out.push('L');
+                num.write(&mut out, b[0]);
+                out.push(' ');
+                num.write(&mut out, b[1]);
             }
+            out.push_str("\"/>");
         }
-        let extent = vb.width().max(vb.height());
-        if let Some(o) = outline {
-            out.push_str("<g id=\"clipflip-outlines\" fill=\"none\"");
-            color_attrs(&mut out, "stroke", o.color);
-            out.push_str(" stroke-width=\"");
-            num.write(&mut out, o.width);
-            out.push_str("\" stroke-linecap=\"round\" stroke-linejoin=\"round\">");
-            for &mi in order {
-                if lines[mi].is_empty() || scene.highlight[mi] {
-                    continue;
-                }
-                let _ = write!(
-                    out,
-                    "\n<path data-instance=\"{}\" d=\"{}\"/>",
-                    xml_escape(&model.instances[mi].id),
-                    lines[mi]
-                );
-            }
-            out.push_str("\n</g>\n");
-        }
-        if any_highlight {
-            let w = highlight_width(outline.map(|o| o.width), extent);
-            out.push_str("<g id=\"clipflip-highlight\" fill=\"none\"");
-            color_attrs(&mut out, "stroke", HIGHLIGHT);
-            out.push_str(" stroke-width=\"");
-            num.write(&mut out, w);
-            out.push_str("\" stroke-linecap=\"round\" stroke-linejoin=\"round\">");
-            for &mi in order {
-                if lines[mi].is_empty() || !scene.highlight[mi] {
-                    continue;
-                }
-                let _ = write!(
-                    out,
-                    "\n<path data-instance=\"{}\" d=\"{}\"/>",
-                    xml_escape(&model.instances[mi].id),
-                    lines[mi]
-                );
-            }
-            out.push_str("\n</g>\n");
-        }
+        out.push_str("\n</g>\n");
     }
     out.push_str("</svg>\n");
     out
-}
-
-/// The stroke width of step highlights: a little wider than the outlines, and visible
-/// when the clipart has none.
-pub(crate) fn highlight_width(outline: Option<f64>, extent: f64) -> f64 {
-    let min = 0.008 * extent;
-    outline.map_or(min, |w| (1.5 * w).max(min))
 }
 
 #[cfg(test)]

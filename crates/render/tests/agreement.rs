@@ -1,15 +1,46 @@
-//! The vector and the raster scaffold agree: the SVG rasterised by resvg and the z-buffer
-//! PNG match on nearly every covered pixel, for every public benchmark case and view.
+//! The vector and the raster scaffold agree: the SVG rasterised by resvg and the PNG
+//! match on nearly every covered pixel, for every public benchmark case and view. Checked
+//! for both rasters: the z-buffer, which shares no visibility code with the SVG (so this
+//! checks the exact visibility), and the default fill of the SVG's own visible regions.
 
 mod common;
 
-use clipflip_render::{render, Camera, RenderOptions};
+use clipflip_render::{render, Camera, Raster, RenderOptions};
 
 /// Per-channel tolerance (premultiplied, 0–255): anti-aliasing of a 4×4-sample z-buffer
 /// against resvg's exact coverage differs by up to about 1/8 of full contrast at an edge.
 pub const TOLERANCE: u8 = 40;
 /// Fraction of covered pixels that must agree.
 pub const MIN_AGREEMENT: f64 = 0.99;
+
+/// Renders `cam` with both rasters and records every one that agrees less than
+/// [`MIN_AGREEMENT`] with resvg's rendering of the SVG.
+fn check(case: &common::Case, label: &str, cam: &Camera, failures: &mut Vec<String>) {
+    for raster in [Raster::ZBuffer, Raster::Vector] {
+        let options = RenderOptions {
+            raster,
+            ..RenderOptions::default()
+        };
+        let s = render(&case.model, &case.style, cam, &options).unwrap();
+        let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+        let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
+        let (agree, covered) = common::agreement(&png, &svg, TOLERANCE);
+        assert!(covered > 1000, "{label}: only {covered} covered pixels");
+        println!("{label} {raster:?}: {agree:.4} of {covered} covered pixels agree");
+        if agree < MIN_AGREEMENT {
+            let dir = common::artefacts();
+            let stem = format!("agreement-{}-{}-{raster:?}", case.name, cam.name);
+            common::diff_image(&png, &svg, TOLERANCE)
+                .save_png(dir.join(format!("{stem}-diff.png")))
+                .unwrap();
+            std::fs::write(dir.join(format!("{stem}.svg")), &s.svg).unwrap();
+            failures.push(format!(
+                "{label} {raster:?}: {agree:.4} (see {})",
+                dir.display()
+            ));
+        }
+    }
+}
 
 #[test]
 fn svg_and_png_agree_on_every_benchmark_case_and_view() {
@@ -33,21 +64,7 @@ fn svg_and_png_agree_on_every_benchmark_case_and_view() {
             } else {
                 Camera::named(v).unwrap()
             };
-            let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
-            let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
-            let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
-            let (agree, covered) = common::agreement(&png, &svg, TOLERANCE);
-            assert!(covered > 1000, "{name} {v}: only {covered} covered pixels");
-            println!("{name} {v}: {agree:.4} of {covered} covered pixels agree");
-            if agree < MIN_AGREEMENT {
-                let dir = common::artefacts();
-                let stem = format!("agreement-{name}-{}", cam.name);
-                common::diff_image(&png, &svg, TOLERANCE)
-                    .save_png(dir.join(format!("{stem}-diff.png")))
-                    .unwrap();
-                std::fs::write(dir.join(format!("{stem}.svg")), &s.svg).unwrap();
-                failures.push(format!("{name} {v}: {agree:.4} (see {})", dir.display()));
-            }
+            check(&case, &format!("{name} {v}"), &cam, &mut failures);
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");
@@ -65,19 +82,7 @@ fn svg_and_png_agree_with_outlines() {
         let case = common::load_corpus(rel);
         for v in ["upper45", "right", "top", "az-30,el20"] {
             let cam = Camera::named(v).unwrap();
-            let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
-            let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
-            let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
-            let (agree, covered) = common::agreement(&png, &svg, TOLERANCE);
-            println!("{rel} {v}: {agree:.4} of {covered} covered pixels agree");
-            if agree < MIN_AGREEMENT {
-                let dir = common::artefacts();
-                let stem = format!("agreement-{}-{}", case.name, cam.name);
-                common::diff_image(&png, &svg, TOLERANCE)
-                    .save_png(dir.join(format!("{stem}-diff.png")))
-                    .unwrap();
-                failures.push(format!("{rel} {v}: {agree:.4}"));
-            }
+            check(&case, &format!("{rel} {v}"), &cam, &mut failures);
         }
     }
     assert!(failures.is_empty(), "{failures:#?}");

@@ -3,37 +3,46 @@
 
 mod common;
 
-use clipflip_render::{render, Camera, RenderOptions};
+use clipflip_render::{render, Camera, Raster, RenderOptions};
 
 #[test]
 fn the_input_view_overlays_the_clipart_pixel_for_pixel() {
     for name in common::CASES {
         let case = common::load_case(name);
         let cam = Camera::input(&case.model.frame);
-        let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
-        let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
-        let longer = png.width().max(png.height());
-        assert_eq!(longer, 512, "{name}");
-        let clip = common::resvg_render(&case.svg, png.width(), png.height());
-        let (agree, covered) = common::agreement(&png, &clip, 40);
-        println!("{name}: {agree:.4} of {covered} covered pixels agree with the clipart");
-        if agree < 0.99 {
-            let dir = common::artefacts();
-            common::diff_image(&png, &clip, 40)
-                .save_png(dir.join(format!("fidelity-{name}-diff.png")))
-                .unwrap();
+        // Both rasters: the default fill of the visible regions and the z-buffer.
+        for raster in [Raster::Vector, Raster::ZBuffer] {
+            let options = RenderOptions {
+                raster,
+                ..RenderOptions::default()
+            };
+            let s = render(&case.model, &case.style, &cam, &options).unwrap();
+            let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+            let longer = png.width().max(png.height());
+            assert_eq!(longer, 512, "{name}");
+            let clip = common::resvg_render(&case.svg, png.width(), png.height());
+            let (agree, covered) = common::agreement(&png, &clip, 40);
+            println!(
+                "{name} {raster:?}: {agree:.4} of {covered} covered pixels agree with the clipart"
+            );
+            if agree < 0.99 {
+                let dir = common::artefacts();
+                common::diff_image(&png, &clip, 40)
+                    .save_png(dir.join(format!("fidelity-{name}-{raster:?}-diff.png")))
+                    .unwrap();
+            }
+            assert!(agree >= 0.99, "{name} {raster:?}: {agree:.4}");
+            // The vector scaffold of the input view keeps the clipart's frame exactly.
+            let vb = case.clipart.view_box;
+            let want = format!(
+                "viewBox=\"{} {} {} {}\"",
+                vb.x0,
+                vb.y0,
+                vb.width(),
+                vb.height()
+            );
+            assert!(s.svg.contains(&want), "{name}: {}", &s.svg[..200]);
         }
-        assert!(agree >= 0.99, "{name}: {agree:.4}");
-        // The vector scaffold of the input view keeps the clipart's frame exactly.
-        let vb = case.clipart.view_box;
-        let want = format!(
-            "viewBox=\"{} {} {} {}\"",
-            vb.x0,
-            vb.y0,
-            vb.width(),
-            vb.height()
-        );
-        assert!(s.svg.contains(&want), "{name}: {}", &s.svg[..200]);
     }
 }
 

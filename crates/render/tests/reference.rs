@@ -1,5 +1,6 @@
 //! Reference images: scaffolds of benchmark cases and corpus files compared with PNGs
-//! checked in under `tests/reference/`. `CLIPFLIP_BLESS=1 cargo test -p clipflip-render
+//! checked in under `tests/reference/`, for both rasters (`NAME-VIEW.png` the z-buffer,
+//! `NAME-VIEW-vector.png` the default fill of the visible regions). `CLIPFLIP_BLESS=1 cargo test -p clipflip-render
 //! --test reference` rewrites them; a failure writes the actual image and a diff next to
 //! the test binary's temp folder.
 
@@ -7,7 +8,7 @@ mod common;
 
 use std::path::PathBuf;
 
-use clipflip_render::{render_pixmap, Camera, RenderOptions};
+use clipflip_render::{render_pixmap, Camera, Raster, RenderOptions};
 
 /// Per-channel tolerance and the fraction of pixels that must be within it: the raster is
 /// deterministic, this only absorbs floating-point differences between machines.
@@ -25,7 +26,11 @@ fn check(case: &common::Case, view: &str, options: &RenderOptions) -> Result<(),
         Camera::named(view).unwrap()
     };
     let actual = render_pixmap(&case.model, &case.style, &cam, options);
-    let file = reference_dir().join(format!("{}-{}.png", case.name, cam.name));
+    let suffix = match options.raster {
+        Raster::ZBuffer => "",
+        Raster::Vector => "-vector",
+    };
+    let file = reference_dir().join(format!("{}-{}{suffix}.png", case.name, cam.name));
     if std::env::var_os("CLIPFLIP_BLESS").is_some() {
         actual.save_png(&file).unwrap();
         return Ok(());
@@ -50,7 +55,7 @@ fn check(case: &common::Case, view: &str, options: &RenderOptions) -> Result<(),
     };
     if same < MIN_SAME {
         let dir = common::artefacts();
-        let stem = format!("reference-{}-{}", case.name, cam.name);
+        let stem = format!("reference-{}-{}{suffix}", case.name, cam.name);
         actual
             .save_png(dir.join(format!("{stem}-actual.png")))
             .unwrap();
@@ -70,15 +75,18 @@ fn check(case: &common::Case, view: &str, options: &RenderOptions) -> Result<(),
 
 #[test]
 fn scaffolds_match_the_reference_images() {
-    let options = RenderOptions {
-        size: 256,
-        ..RenderOptions::default()
-    };
     let mut failures = Vec::new();
     let mut run = |case: &common::Case, views: &[&str]| {
-        for v in views {
-            if let Err(e) = check(case, v, &options) {
-                failures.push(e);
+        for raster in [Raster::ZBuffer, Raster::Vector] {
+            let options = RenderOptions {
+                size: 256,
+                raster,
+                ..RenderOptions::default()
+            };
+            for v in views {
+                if let Err(e) = check(case, v, &options) {
+                    failures.push(e);
+                }
             }
         }
     };

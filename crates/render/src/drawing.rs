@@ -1,0 +1,245 @@
+//! The scaffold as flat shapes: the exact visible region of every instance in each of its
+//! tones, the underpaints against anti-aliasing seams, the shading parts and the visible
+//! outline stretches, in drawing order. Computed once per view and written both as SVG
+//! ([`crate::svg`]) and filled as PNG ([`crate::fill`]), so the two outputs show the same
+//! geometry.
+
+use clipflip_geom::Rgba;
+use clipflip_model::{Model, Tone};
+use i_overlay::core::fill_rule::FillRule;
+use i_overlay::core::overlay_rule::OverlayRule;
+use i_overlay::float::simplify::SimplifyShape;
+use i_overlay::float::single::SingleFloatOverlay;
+use i_overlay::mesh::float::outline::offset::OutlineOffset;
+use i_overlay::mesh::float::style::OutlineStyle;
+
+use crate::scene::{tint, Contour, Scene};
+use crate::style::{RenderOptions, Style, HIGHLIGHT};
+use crate::visibility::{visible_edges, visible_faces};
+
+/// Shapes (outer ring first, then holes) filled in one colour with the non-zero rule.
+pub(crate) type Shapes = Vec<Vec<Contour>>;
+
+/// What a layer of an instance's group is.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum LayerKind {
+    /// The instance's underpaint.
+    Base,
+    Tone(Tone),
+    /// A shading part laid onto the front cap.
+    Shading,
+}
+
+#[derive(Clone, Debug)]
+pub(crate) struct Layer {
+    pub kind: LayerKind,
+    pub color: Rgba,
+    pub shapes: Shapes,
+}
+
+/// One instance's visible shapes, drawn in the order of `layers`.
+#[derive(Clone, Debug)]
+pub(crate) struct Group {
+    /// Index into `Model::instances`.
+    pub instance: usize,
+    pub layers: Vec<Layer>,
+}
+
+/// A stroke over the fills: visible outline stretches of some instances.
+#[derive(Clone, Debug)]
+pub(crate) struct Lines {
+    /// `clipflip-outlines` or `clipflip-highlight`.
+    pub id: &'static str,
+    pub color: Rgba,
+    /// Stroke width in image units; round caps and joins.
+    pub width: f64,
+    /// Per instance (index into `Model::instances`, in drawing order): segments.
+    pub paths: Vec<(usize, Vec<[[f64; 2]; 2]>)>,
+}
+
+pub(crate) struct Drawing {
+    /// The underpaint under the whole model, against seams between instances.
+    pub base: Option<(Rgba, Shapes)>,
+    /// Back to front.
+    pub groups: Vec<Group>,
+    /// The clipart's outlines, then the step highlights.
+    pub lines: Vec<Lines>,
+}
+
+impl Drawing {
+    /// `order` lists the model instances back to front.
+    pub fn new(
+        model: &Model,
+        style: &Style,
+        scene: &Scene,
+        options: &RenderOptions,
+        order: &[usize],
+    ) -> Drawing {
+        let vb = scene.viewport.view_box;
+        let visible = visible_faces(scene);
+        // Image units per CSS pixel of the SVG's own size.
+        let px = (vb.width() / scene.viewport.width).max(vb.height() / scene.viewport.height);
+        let inset = 0.6 * px;
+
+        // Visible shapes per instance and tone.
+        let n = model.instances.len();
+        let mut tones: Vec<[Shapes; 4]> = (0..n).map(|_| Default::default()).collect();
+        let mut host_visible: Vec<Shapes> = vec![Vec::new(); scene.surfaces.len()];
+        for (face, shapes) in scene.faces.iter().zip(visible) {
+            let s = scene.surfaces[face.surface as usize];
+            let slot = Tone::ALL.iter().position(|t| *t == s.tone).unwrap_or(0);
+            if s.tone == Tone::Fill && scene.decals.iter().any(|d| d.host == face.surface) {
+                host_visible[face.surface as usize] = shapes.clone();
+            }
+            tones[s.instance][slot].extend(shapes);
+        }
+        let inset_union = |contours: Vec<Contour>| -> Shapes {
+            let union = contours.simplify_shape(FillRule::NonZero);
+            union.outline(&OutlineStyle::new(-inset))
+        };
+
+        // The same underpaint under the whole model, against seams between instances.
+        let base = {
+            let opaque = model.instances.iter().all(|m| m.fill.a == 255);
+            let largest = model
+                .instances
+                .iter()
+                .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
+            let any = tones.iter().flatten().any(|s| !s.is_empty());
+            match (opaque, any, largest) {
+                (true, true, Some(m)) => {
+                    let all: Vec<Contour> = tones
+                        .iter()
+                        .flatten()
+                        .flatten()
+                        .flatten()
+                        .cloned()
+                        .collect();
+                    let shapes = inset_union(all);
+                    (!shapes.is_empty()).then(|| (model.color(m, Tone::Mid), shapes))
+                }
+                _ => None,
+            }
+        };
+
+        let mut groups = Vec::new();
+        for &mi in order {
+            let m = &model.instances[mi];
+            if tones[mi].iter().all(|g| g.is_empty()) {
+                continue;
+            }
+            let lit = |c: Rgba| if scene.highlight[mi] { tint(c) } else { c };
+            let mut layers = Vec::new();
+            // Underpaint: the instance's visible region, inset by a little over half a
+            // pixel, in its middle tone. Renderers anti-alias each path on its own, so
+            // where two tones meet, both half-covered edge pixels would let the background
+            // show through (a seam); over the underpaint they blend with it instead. The
+            // inset keeps it off the silhouette, whose edge pixels it would otherwise
+            // darken. Opaque parts only: under a translucent fill it would show.
+            let tones_present = tones[mi].iter().filter(|g| !g.is_empty()).count();
+            if tones_present > 1 && m.fill.a == 255 {
+                let all: Vec<Contour> = tones[mi].iter().flatten().flatten().cloned().collect();
+                let shapes = inset_union(all);
+                if !shapes.is_empty() {
+                    layers.push(Layer {
+                        kind: LayerKind::Base,
+                        color: lit(model.color(m, Tone::Mid)),
+                        shapes,
+                    });
+                }
+            }
+            // Darker tones first: they never overlap the others, this only settles which
+            // side of a shared edge anti-aliasing favours.
+            for tone in [Tone::Dark, Tone::Mid, Tone::Light, Tone::Fill] {
+                let slot = Tone::ALL.iter().position(|t| *t == tone).unwrap_or(0);
+                let shapes = std::mem::take(&mut tones[mi][slot]);
+                if !shapes.is_empty() {
+                    layers.push(Layer {
+                        kind: LayerKind::Tone(tone),
+                        color: lit(model.color(m, tone)),
+                        shapes,
+                    });
+                }
+            }
+            for d in scene.decals.iter().filter(|d| d.instance == mi) {
+                let host = &host_visible[d.host as usize];
+                if host.is_empty() {
+                    continue;
+                }
+                let clip: Vec<Contour> = host.iter().flatten().cloned().collect();
+                let shapes = d
+                    .contours
+                    .overlay(&clip, OverlayRule::Intersect, FillRule::NonZero);
+                if !shapes.is_empty() {
+                    layers.push(Layer {
+                        kind: LayerKind::Shading,
+                        color: d.color,
+                        shapes,
+                    });
+                }
+            }
+            groups.push(Group {
+                instance: mi,
+                layers,
+            });
+        }
+
+        // Outlines on top of every fill, as clipart draws its line layer.
+        let mut lines = Vec::new();
+        let outline = style.outline.filter(|_| options.outlines);
+        let any_highlight = scene.highlight.iter().any(|&h| h);
+        if outline.is_some() || any_highlight {
+            let stretches = visible_edges(scene);
+            let mut segments: Vec<Vec<[[f64; 2]; 2]>> = vec![Vec::new(); n];
+            for (e, st) in scene.edges.iter().zip(&stretches) {
+                for s in st {
+                    let p = |t: f64| {
+                        [
+                            e.a[0] + t * (e.b[0] - e.a[0]),
+                            e.a[1] + t * (e.b[1] - e.a[1]),
+                        ]
+                    };
+                    segments[e.instance].push([p(s[0]), p(s[1])]);
+                }
+            }
+            let mut pick = |highlighted: bool| -> Vec<(usize, Vec<[[f64; 2]; 2]>)> {
+                let mut paths = Vec::new();
+                for &mi in order {
+                    if scene.highlight[mi] == highlighted && !segments[mi].is_empty() {
+                        paths.push((mi, std::mem::take(&mut segments[mi])));
+                    }
+                }
+                paths
+            };
+            if let Some(o) = outline {
+                lines.push(Lines {
+                    id: "clipflip-outlines",
+                    color: o.color,
+                    width: o.width,
+                    paths: pick(false),
+                });
+            }
+            if any_highlight {
+                let extent = vb.width().max(vb.height());
+                lines.push(Lines {
+                    id: "clipflip-highlight",
+                    color: HIGHLIGHT,
+                    width: highlight_width(outline.map(|o| o.width), extent),
+                    paths: pick(true),
+                });
+            }
+        }
+        Drawing {
+            base,
+            groups,
+            lines,
+        }
+    }
+}
+
+/// The stroke width of step highlights: a little wider than the outlines, and visible
+/// when the clipart has none.
+pub(crate) fn highlight_width(outline: Option<f64>, extent: f64) -> f64 {
+    let min = 0.008 * extent;
+    outline.map_or(min, |w| (1.5 * w).max(min))
+}

@@ -1,0 +1,97 @@
+//! The raster scaffold from the vector one ([`crate::style::Raster::Vector`]): the
+//! drawing's exact visible shapes filled and its outline stretches stroked by tiny-skia,
+//! in the SVG's order and with its fill rule, so the PNG is what an SVG renderer shows
+//! for the SVG, without writing and parsing it. Anti-aliasing is tiny-skia's analytic
+//! coverage; the underpaints keep shared edges free of seams exactly as in the SVG.
+
+use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
+
+use crate::drawing::{Drawing, Shapes};
+use crate::scene::{signed_area, Scene};
+
+/// Fills `drawing` into a pixmap `pw × ph` framed by the scene's viewport.
+pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) -> Pixmap {
+    let (s, dx, dy) = scene.viewport.to_pixels(pw, ph);
+    // Into pixels in f64 first: tiny-skia is f32, and view boxes may sit far from 0.
+    let px = |p: &[f64; 2]| ((p[0] * s + dx) as f32, (p[1] * s + dy) as f32);
+    let mut pixmap = Pixmap::new(pw, ph).expect("a non-empty raster");
+    let mut paint = Paint {
+        anti_alias: true,
+        ..Paint::default()
+    };
+    let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes| {
+        if let Some(path) = shapes_path(shapes, &px) {
+            paint.set_color_rgba8(color.r, color.g, color.b, color.a);
+            pixmap.fill_path(
+                &path,
+                &paint,
+                FillRule::Winding,
+                Transform::identity(),
+                None,
+            );
+        }
+    };
+    if let Some((color, shapes)) = &drawing.base {
+        fill(&mut pixmap, *color, shapes);
+    }
+    for g in &drawing.groups {
+        for layer in &g.layers {
+            fill(&mut pixmap, layer.color, &layer.shapes);
+        }
+    }
+    for lines in &drawing.lines {
+        let mut paint = Paint {
+            anti_alias: true,
+            ..Paint::default()
+        };
+        let c = lines.color;
+        paint.set_color_rgba8(c.r, c.g, c.b, c.a);
+        let stroke = Stroke {
+            width: (lines.width * s) as f32,
+            line_cap: LineCap::Round,
+            line_join: LineJoin::Round,
+            ..Stroke::default()
+        };
+        for (_, segments) in &lines.paths {
+            let mut pb = PathBuilder::new();
+            for [a, b] in segments {
+                let (p, q) = (px(a), px(b));
+                pb.move_to(p.0, p.1);
+                pb.line_to(q.0, q.1);
+            }
+            if let Some(path) = pb.finish() {
+                pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);
+            }
+        }
+    }
+    pixmap
+}
+
+/// One path of shapes, outer rings one way and holes the other (as the SVG writes them),
+/// for the non-zero rule.
+fn shapes_path(shapes: &Shapes, px: &impl Fn(&[f64; 2]) -> (f32, f32)) -> Option<Path> {
+    let mut pb = PathBuilder::new();
+    for shape in shapes {
+        for (k, c) in shape.iter().enumerate() {
+            if c.len() < 3 {
+                continue;
+            }
+            let forward = (signed_area(c) > 0.0) == (k == 0);
+            let mut put = |i: usize, p: &[f64; 2]| {
+                let (x, y) = px(p);
+                if i == 0 {
+                    pb.move_to(x, y);
+                } else {
+                    pb.line_to(x, y);
+                }
+            };
+            if forward {
+                c.iter().enumerate().for_each(|(i, p)| put(i, p));
+            } else {
+                c.iter().rev().enumerate().for_each(|(i, p)| put(i, p));
+            }
+            pb.close();
+        }
+    }
+    pb.finish()
+}
