@@ -85,9 +85,15 @@ pub struct SolveOptions {
     /// (the annotation file's, else the paper's 100). See [`crate::cost`] for its units.
     pub omega: Option<f64>,
     /// ε of the order pairs "front face of a ≥ front face of b + ε", as a fraction of `L`.
-    /// Default `1e-3` (0.1 units on a 100-unit drawing): far above rounding, far below
-    /// anything a viewer can see, so the model seen from the input view paints like the
-    /// clipart.
+    /// Default `1e-4` (0.01 units on a 100-unit drawing): a hundred times the resolution
+    /// of the exported models (six decimals at `L` = 1) and far above rounding, so the
+    /// model seen from the input view paints like the clipart, and far below anything a
+    /// viewer or the benchmark's 256-pixel scores can see. Why not larger: parts that are
+    /// truly flush (a chair's posts on its back panel, both at one depth, painted in
+    /// order) must differ by ε, and when they share a depth the only way is a thickness
+    /// 2ε larger for a whole `same_thickness` group; at `1e-3` the public kitchen chair's
+    /// legs and posts came out 4.17 thick for a true 4 (novel-view IoU 0.976 with the
+    /// exact guide, 1.000 at `1e-4`).
     pub order_margin: f64,
     /// Least thickness `d_min` of an instance that is not locked, as a fraction of `L`.
     /// Default `2e-3`.
@@ -122,7 +128,7 @@ impl Default for SolveOptions {
             solver: Solver::Exact,
             attribution: Attribution::Attributed,
             omega: None,
-            order_margin: 1e-3,
+            order_margin: 1e-4,
             min_thickness: 2e-3,
             wall_tolerance: 2e-2,
             wall_normal: 0.5,

@@ -23,6 +23,15 @@ fn exact_guide_recovers_every_instance_within_two_percent() {
                 inst.z,
                 inst.d
             );
+            // Flush parts painted in order (the chair's posts on its back panel) differ
+            // by the order margin only: a same_thickness group is not thickened by a
+            // visible amount (it was 4.17 for a true 4 at ε = 1e-3 L).
+            assert!(
+                (inst.d - d).abs() <= 0.005 * size,
+                "{name} {}: d {:.3}, truth d {d:.3}",
+                inst.id,
+                inst.d
+            );
         }
     }
 }

@@ -79,18 +79,8 @@ fn the_exact_guide_in_the_world_frame_scores_on_the_benchmark() {
     }
     for (name, s) in &report {
         assert!(s.volume >= 0.97, "{name}: volume IoU {:.4}", s.volume);
-        // The floor is 0.98 everywhere. The kitchen chair's same_thickness group
-        // (legs and posts, truly 4 units) is solved 4.17 by the extrude stage, which
-        // costs 0.024 novel-view IoU; the model of the true layout scores 1.0 (test
-        // above), so the model and render stages lose nothing. Raise this floor to 0.98
-        // when the solve recovers the true thickness.
-        let floor = if name == "kitchen_chair_front" {
-            0.97
-        } else {
-            0.98
-        };
         assert!(
-            s.novel_mean >= floor,
+            s.novel_mean >= 0.98,
             "{name}: novel-view IoU {:.4}",
             s.novel_mean
         );

@@ -108,16 +108,8 @@ fn build_with_the_exact_guide_writes_everything_and_scores_on_the_benchmark() {
             "{name}: volume IoU {}",
             scores.volume
         );
-        // The floor is 0.98; the kitchen chair scores 0.976 because the extrude
-        // stage solves its same_thickness group 4.17 thick for a true 4 (the model of the
-        // true layout scores 1.0: see clipflip-pipeline's tests/benchmark.rs).
-        let floor = if name == "kitchen_chair_front" {
-            0.97
-        } else {
-            0.98
-        };
         assert!(
-            scores.novel_mean >= floor,
+            scores.novel_mean >= 0.98,
             "{name}: novel IoU {}",
             scores.novel_mean
         );
