@@ -187,15 +187,14 @@ pub struct InstanceDepth {
     pub rule: DepthRule,
 }
 
-/// The object depth prior `D` of a clipart whose silhouette has area `area` and
-/// bounding box `bbox` (see the module docs).
-pub fn object_depth(area: f64, bbox: Rect, view: View, opts: &BuiltinOptions) -> f64 {
+/// The object depth prior `D` of a clipart whose silhouette has the bounding box `bbox`
+/// (see the module docs).
+pub fn object_depth(bbox: Rect, view: View, opts: &BuiltinOptions) -> f64 {
     let k = match view {
         View::Top | View::Bottom => opts.depth_ratio_top,
         _ => opts.depth_ratio,
     };
-    let side = bbox.width().min(bbox.height()).max(0.0);
-    k * (area.max(0.0).sqrt() * side).sqrt()
+    k * bbox.width().min(bbox.height()).max(0.0)
 }
 
 /// Every instance's slab, in the order of [`Structure::instances`].
@@ -205,7 +204,7 @@ pub fn layout(
     opts: &BuiltinOptions,
 ) -> Vec<InstanceDepth> {
     let silhouette = Silhouette::new(clipart, structure);
-    let depth = object_depth(silhouette.area(), silhouette.bbox(), structure.view, opts);
+    let depth = object_depth(silhouette.bbox(), structure.view, opts);
     let half = depth / 2.0;
     let tol = 0.01 * silhouette.area().sqrt();
     let n = structure.instances.len();
@@ -262,41 +261,71 @@ pub fn layout(
         }
     }
 
-    // 3. Copies.
-    for p in &structure.parts {
-        let k = p.copies;
-        if k < 2 {
-            continue;
-        }
-        for (c, i) in p.instances().enumerate() {
-            d[i] = d[i].min(depth / (2.0 * k as f64));
-            let span = depth - d[i];
-            z[i] = half - d[i] / 2.0 - c as f64 * span / (k - 1) as f64;
-            rule[i] = DepthRule::Copy;
-        }
-    }
-
-    // 4. Support: single-copy parts touching a copied part along their side.
+    // 3. Copies, spread through the depth of the deepest part holding them (the parts
+    //    they touch that may support them), or through the object when none does.
+    let mut holds: Vec<(usize, usize)> = Vec::new();
     for (pi, p) in structure.parts.iter().enumerate() {
         let i = p.first_instance;
         if p.copies != 1 || shapes[pi].wire || rule[i] == DepthRule::Detail {
             continue;
         }
         let region = &clipart.parts[pi].region;
-        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for (qi, q) in structure.parts.iter().enumerate() {
-            if q.copies < 2 || qi == pi {
-                continue;
+            if q.copies >= 2
+                && supports(
+                    region,
+                    &shapes[pi],
+                    &clipart.parts[qi].region,
+                    tol,
+                    opts.band,
+                )
+            {
+                holds.push((pi, qi));
             }
-            let other = &clipart.parts[qi].region;
-            if supports(region, &shapes[pi], other, tol, opts.band) {
-                for i in q.instances() {
-                    lo = lo.min(z[i] - d[i] / 2.0);
-                    hi = hi.max(z[i] + d[i] / 2.0);
+        }
+    }
+    for (qi, q) in structure.parts.iter().enumerate() {
+        let k = q.copies;
+        if k < 2 {
+            continue;
+        }
+        let spread = holds
+            .iter()
+            .filter(|&&(_, q)| q == qi)
+            .map(|&(p, _)| {
+                // A plate holding copies is not thin: it will span them.
+                let h = structure.parts[p].first_instance;
+                if rule[h] == DepthRule::Plate {
+                    shapes[p].width.min(depth)
+                } else {
+                    d[h]
                 }
+            })
+            .fold(f64::NEG_INFINITY, f64::max);
+        let spread = if spread > 0.0 {
+            spread.min(depth)
+        } else {
+            depth
+        };
+        for (c, i) in q.instances().enumerate() {
+            d[i] = d[i].min(spread / (2.0 * k as f64));
+            let span = spread - d[i];
+            z[i] = spread / 2.0 - d[i] / 2.0 - c as f64 * span / (k - 1) as f64;
+            rule[i] = DepthRule::Copy;
+        }
+    }
+
+    // 4. Support: single-copy parts holding copies span them all.
+    for (pi, p) in structure.parts.iter().enumerate() {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for &(_, qi) in holds.iter().filter(|&&(h, _)| h == pi) {
+            for i in structure.parts[qi].instances() {
+                lo = lo.min(z[i] - d[i] / 2.0);
+                hi = hi.max(z[i] + d[i] / 2.0);
             }
         }
         if lo < hi {
+            let i = p.first_instance;
             z[i] = 0.5 * (lo + hi);
             d[i] = hi - lo;
             rule[i] = DepthRule::Support;
