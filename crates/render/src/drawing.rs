@@ -67,13 +67,15 @@ pub(crate) struct Drawing {
 }
 
 impl Drawing {
-    /// `order` lists the model instances back to front.
+    /// `order` lists the model instances back to front. `underpaints`: compute the
+    /// underpaints (the SVG needs them, the filled raster does not).
     pub fn new(
         model: &Model,
         style: &Style,
         scene: &Scene,
         options: &RenderOptions,
         order: &[usize],
+        underpaints: bool,
     ) -> Drawing {
         let vb = scene.viewport.view_box;
         let visible = visible_faces(scene);
@@ -106,7 +108,7 @@ impl Drawing {
                 .iter()
                 .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
             let any = tones.iter().flatten().any(|s| !s.is_empty());
-            match (opaque, any, largest) {
+            match (underpaints && opaque, any, largest) {
                 (true, true, Some(m)) => {
                     let all: Vec<Contour> = tones
                         .iter()
@@ -137,7 +139,7 @@ impl Drawing {
             // inset keeps it off the silhouette, whose edge pixels it would otherwise
             // darken. Opaque parts only: under a translucent fill it would show.
             let tones_present = tones[mi].iter().filter(|g| !g.is_empty()).count();
-            if tones_present > 1 && m.fill.a == 255 {
+            if underpaints && tones_present > 1 && m.fill.a == 255 {
                 let all: Vec<Contour> = tones[mi].iter().flatten().flatten().cloned().collect();
                 let shapes = inset_union(all);
                 if !shapes.is_empty() {

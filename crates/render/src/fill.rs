@@ -1,12 +1,16 @@
 //! The raster scaffold from the vector one ([`crate::style::Raster::Vector`]): the
-//! drawing's exact visible shapes filled and its outline stretches stroked by tiny-skia,
-//! in the SVG's order and with its fill rule, so the PNG is what an SVG renderer shows
-//! for the SVG, without writing and parsing it. Anti-aliasing is tiny-skia's analytic
-//! coverage; the underpaints keep shared edges free of seams exactly as in the SVG.
+//! drawing's exact visible shapes filled and its outline stretches stroked by tiny-skia
+//! (analytic anti-aliasing), so the PNG shows the SVG's geometry without writing and
+//! parsing it. The visible shapes tile the image without overlap, so they are added
+//! rather than composited over each other: where two meet, their coverages sum to one
+//! and no seam shows, which is what the SVG's underpaints approximate for renderers that
+//! composite every path with source-over (and what the z-buffer's supersampling gives).
 
-use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
+use tiny_skia::{
+    BlendMode, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform,
+};
 
-use crate::drawing::{Drawing, Shapes};
+use crate::drawing::{Drawing, LayerKind, Shapes};
 use crate::scene::{signed_area, Scene};
 
 /// Fills `drawing` into a pixmap `pw × ph` framed by the scene's viewport.
@@ -19,9 +23,10 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
         anti_alias: true,
         ..Paint::default()
     };
-    let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes| {
+    let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes, blend| {
         if let Some(path) = shapes_path(shapes, &px) {
             paint.set_color_rgba8(color.r, color.g, color.b, color.a);
+            paint.blend_mode = blend;
             pixmap.fill_path(
                 &path,
                 &paint,
@@ -31,12 +36,26 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
             );
         }
     };
-    if let Some((color, shapes)) = &drawing.base {
-        fill(&mut pixmap, *color, shapes);
-    }
+    // The visible regions of all faces are disjoint and tile what is seen, so adding
+    // their coverage-weighted colours is exact where they meet: no seam, and no
+    // underpaint needed (the SVG needs one because SVG renderers composite every path
+    // with source-over).
     for g in &drawing.groups {
-        for layer in &g.layers {
-            fill(&mut pixmap, layer.color, &layer.shapes);
+        for layer in g.layers.iter() {
+            if let LayerKind::Tone(_) = layer.kind {
+                fill(&mut pixmap, layer.color, &layer.shapes, BlendMode::Plus);
+            }
+        }
+    }
+    // Shading parts lie over their cap.
+    for g in &drawing.groups {
+        for layer in g.layers.iter().filter(|l| l.kind == LayerKind::Shading) {
+            fill(
+                &mut pixmap,
+                layer.color,
+                &layer.shapes,
+                BlendMode::SourceOver,
+            );
         }
     }
     for lines in &drawing.lines {

@@ -56,7 +56,7 @@ pub fn render(
     options: &RenderOptions,
 ) -> Result<Scaffold, Error> {
     let scene = scene_for(model, style, camera, options);
-    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera));
+    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera), true);
     let svg = svg::write_svg(model, &scene, &drawing, &title(camera));
     let pixmap = match options.raster {
         Raster::Vector => {
@@ -81,7 +81,7 @@ pub fn render_svg(
     options: &RenderOptions,
 ) -> String {
     let scene = scene_for(model, style, camera, options);
-    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera));
+    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera), true);
     svg::write_svg(model, &scene, &drawing, &title(camera))
 }
 
@@ -148,7 +148,7 @@ fn pixmap_of(
     let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
     match options.raster {
         Raster::Vector => {
-            let drawing = Drawing::new(model, style, scene, options, &order(model, camera));
+            let drawing = Drawing::new(model, style, scene, options, &order(model, camera), false);
             fill::fill_pixmap(&drawing, scene, pw, ph)
         }
         Raster::ZBuffer => raster::render_pixmap(style, scene, options, pw, ph),
