@@ -79,8 +79,10 @@ use crate::{Error, GuideSample, Silhouette};
 /// Parameters of the builtin guide.
 #[derive(Clone, Debug, PartialEq)]
 pub struct BuiltinOptions {
-    /// `κ` of the object depth prior for front, back, left and right views. Default 0.75.
+    /// `κ` of the object depth prior `D = κ s` for front and back views. Default 0.75.
     pub depth_ratio: f64,
+    /// `κ` for left and right views. Default 0.9.
+    pub depth_ratio_side: f64,
     /// `κ` for top and bottom views. Default 0.3.
     pub depth_ratio_top: f64,
     /// Front-face gap between a part and one it covers, as a fraction of `D`.
@@ -122,6 +124,7 @@ impl Default for BuiltinOptions {
     fn default() -> Self {
         BuiltinOptions {
             depth_ratio: 0.75,
+            depth_ratio_side: 0.9,
             depth_ratio_top: 0.3,
             gap: 0.01,
             band: 3.0,
@@ -192,6 +195,7 @@ pub struct InstanceDepth {
 pub fn object_depth(bbox: Rect, view: View, opts: &BuiltinOptions) -> f64 {
     let k = match view {
         View::Top | View::Bottom => opts.depth_ratio_top,
+        View::Left | View::Right => opts.depth_ratio_side,
         _ => opts.depth_ratio,
     };
     k * bbox.width().min(bbox.height()).max(0.0)
@@ -870,7 +874,11 @@ pub fn samples(
             reason: "the builtin guide needs at least one sample".into(),
         });
     }
-    if !(opts.depth_ratio > 0.0 && opts.depth_ratio_top > 0.0 && opts.gap >= 0.0) {
+    if !(opts.depth_ratio > 0.0
+        && opts.depth_ratio_side > 0.0
+        && opts.depth_ratio_top > 0.0
+        && opts.gap >= 0.0)
+    {
         return Err(Error::InvalidOption {
             name: "depth_ratio",
             reason: "depth ratios must be > 0 and the gap ≥ 0".into(),
