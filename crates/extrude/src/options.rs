@@ -115,9 +115,12 @@ pub struct SolveOptions {
     /// Point-cloud denoising before attribution ([`crate::denoise`]). `None` (the default):
     /// the samples are used as given, right for samples of an exact mesh and for the
     /// builtin guide, which smoothing would only blur. The pipeline (`clipflip build`,
-    /// `clipflip eval`, the server) sets [`DenoiseOptions::default`] for guides read from
-    /// point clouds (a PLY or XYZ file without faces, fused depth/normal maps) unless this
-    /// is already `Some`; `Some` with `passes: 0` keeps such a guide as it is.
+    /// `clipflip eval`, the server) denoises guides read from point clouds (a PLY or XYZ
+    /// file without faces, fused depth/normal maps) once when it makes the guide, with
+    /// these options or, when `None`, [`DenoiseOptions::default`]; `Some` with
+    /// `passes: 0` keeps such a guide as it is. (Denoising takes about 0.3–0.7 s for
+    /// 15,000 samples, so a caller that re-solves should denoise once, as the pipeline
+    /// does, rather than set this on every solve.)
     #[serde(default)]
     pub denoise: Option<DenoiseOptions>,
 }

@@ -105,7 +105,8 @@ fn attribution_beats_the_papers_point_sets_on_volume_iou() {
 
 /// Denoising the noisy point clouds (what the pipeline does for point-cloud guides) lifts
 /// the mean volume IoU on the public cases and on our own; the floors sit just under the
-/// measured means (public 0.827, own 0.920 with the default attribution and solver).
+/// measured means (public 0.866, own 0.935 with the default attribution and solver; raw
+/// 0.618 and 0.766).
 #[test]
 fn denoising_the_noisy_guides_lifts_the_volume_iou() {
     use clipflip_extrude::denoise::DenoiseOptions;
@@ -148,8 +149,8 @@ fn denoising_the_noisy_guides_lifts_the_volume_iou() {
         public[0], public[1], ours[0], ours[1]
     );
     println!("{report}");
-    assert!(public[1] >= 0.82, "{report}");
-    assert!(ours[1] >= 0.91, "{report}");
+    assert!(public[1] >= 0.85, "{report}");
+    assert!(ours[1] >= 0.925, "{report}");
     assert!(
         public[1] >= public[0] + 0.1 && ours[1] >= ours[0] + 0.1,
         "{report}"

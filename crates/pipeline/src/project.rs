@@ -200,8 +200,9 @@ impl Project {
         if let Some(guide) = guide {
             let t = Instant::now();
             let mut solve = self.options.solve;
-            if solve.denoise.is_none() && self.guide_is_point_cloud() {
-                solve.denoise = Some(clipflip_extrude::denoise::DenoiseOptions::default());
+            if self.guide_is_point_cloud() {
+                // Denoised once in `make_guide`, and kept for every re-solve.
+                solve.denoise = None;
             }
             let layout = clipflip_extrude::solve(&self.clipart, &self.structure, &guide, &solve)?;
             self.timings.solve = t.elapsed();
@@ -221,9 +222,11 @@ impl Project {
     }
 
     /// The guide is a point cloud (a file without faces, fused maps), whose jitter and
-    /// outliers the solve smooths out unless the options say otherwise (see
-    /// [`SolveOptions::denoise`](clipflip_extrude::SolveOptions::denoise)); exactly
-    /// sampled meshes and the builtin guide are used as they are.
+    /// outliers are smoothed out once when the guide is made (with
+    /// [`SolveOptions::denoise`](clipflip_extrude::SolveOptions::denoise), default
+    /// [`DenoiseOptions::default`](clipflip_extrude::denoise::DenoiseOptions)), so that
+    /// re-solves after an annotation reuse the cleaned samples; exactly sampled meshes and
+    /// the builtin guide are used as they are.
     fn guide_is_point_cloud(&self) -> bool {
         matches!(
             self.guide_cache,
@@ -266,7 +269,14 @@ impl Project {
                     &opts.guide,
                 );
                 let tolerance = opts.guide.mask.then_some(opts.guide.mask_tolerance);
-                let g = clipflip_guide::mask(samples, &silhouette, tolerance)?;
+                let mut g = clipflip_guide::mask(samples, &silhouette, tolerance)?;
+                if matches!(shape, Shape::Points(_)) {
+                    let o = opts.solve.denoise.unwrap_or_default();
+                    if o.passes > 0 {
+                        let size = clipflip_extrude::drawing_size(clipart, structure);
+                        g.samples = clipflip_extrude::denoise::denoise(&g.samples, &o, size);
+                    }
+                }
                 *last = Some((key, g.clone()));
                 Ok(Some(g))
             }
