@@ -7,9 +7,9 @@ use serde::Serialize;
 use crate::assembly::{Aabb, Assembly};
 use crate::camera::{view_axis, ScoreView};
 use crate::inside::InsideTest;
-use crate::rng::Rng;
 use crate::silhouette::{project, silhouette, Window};
 use crate::Error;
+use clipflip_geom::Rng;
 
 /// How the scores are taken. The defaults are the benchmark's rules.
 #[derive(Clone, Copy, Debug, PartialEq)]

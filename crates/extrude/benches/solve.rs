@@ -16,7 +16,7 @@ fn setup() -> (
     clipflip_structure::Structure,
     clipflip_guide::Guide,
 ) {
-    let mut rng = synth::Rng(42);
+    let mut rng = synth::Rng::new(42);
     let mut rects = Vec::new();
     let mut boxes = Vec::new();
     for i in 0..50 {
@@ -129,7 +129,7 @@ fn point_sets(c: &mut Criterion) {
     svg += "</svg>";
     let clipart = clipflip_clipart::Clipart::from_svg(svg.as_bytes(), &Default::default()).unwrap();
     let structure = clipflip_structure::Structure::defaults(&clipart);
-    let mut rng = synth::Rng(3);
+    let mut rng = synth::Rng::new(3);
     let samples = (0..100_000)
         .map(|_| clipflip_guide::GuideSample {
             p: clipflip_geom::P3::new(rng.range(0.0, 100.0), -rng.range(0.0, 100.0), rng.unit()),

@@ -7,32 +7,10 @@
 //! per copy, or two cluster centres lie within `coincide` of each other, there is no split
 //! to trust and the caller spreads the copies instead.
 
-use clipflip_geom::P3;
+use clipflip_geom::{Rng, P3};
 
 /// Fewer samples per copy than this and the clusters are not trusted.
 pub const MIN_SAMPLES_PER_COPY: usize = 8;
-
-/// SplitMix64: a small, fast, well-mixed generator, plenty for seeding k-means.
-pub(crate) struct Rng(u64);
-
-impl Rng {
-    pub fn new(seed: u64) -> Rng {
-        Rng(seed)
-    }
-
-    pub fn next_u64(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-
-    /// Uniform in `[0, 1)`.
-    pub fn unit(&mut self) -> f64 {
-        (self.next_u64() >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// Splits `points` into `k` clusters, front to back; `None` when the split is not to be
 /// trusted (too few points, or coinciding centres).

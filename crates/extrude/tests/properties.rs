@@ -22,7 +22,7 @@ pub struct Scene {
 /// `groups`: whether the random constraints may be groups (which the hidden layout does
 /// not obey) or only in-front pairs (which it does).
 pub fn scene(seed: u64, parts: usize, constraints: usize, locks: bool, groups: bool) -> Scene {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut rects = Vec::new();
     let mut boxes = Vec::new();
     for _ in 0..parts {
@@ -41,8 +41,8 @@ pub fn scene(seed: u64, parts: usize, constraints: usize, locks: bool, groups: b
     let mut same_thickness = Vec::new();
     let mut in_front = Vec::new();
     let mut parts_json = Vec::new();
-    let pick = |rng: &mut Rng| (rng.next() % parts as u64) as usize;
-    let copied = rng.next().is_multiple_of(2).then(|| pick(&mut rng));
+    let pick = |rng: &mut Rng| (rng.next_u64() % parts as u64) as usize;
+    let copied = rng.next_u64().is_multiple_of(2).then(|| pick(&mut rng));
     if let Some(q) = copied {
         // A part with two copies (two of the same object): the hidden layout has a second
         // box as thick as the first, behind it.
@@ -55,7 +55,7 @@ pub fn scene(seed: u64, parts: usize, constraints: usize, locks: bool, groups: b
         if a == b {
             continue;
         }
-        match if groups { rng.next() % 3 } else { 2 } {
+        match if groups { rng.next_u64() % 3 } else { 2 } {
             0 => same_depth.push(format!(r#"["p{a}", "p{b}"]"#)),
             1 => same_thickness.push(format!(r#"["p{a}", "p{b}"]"#)),
             // Explicit pairs follow the paint order, so no cycle can form, and leave out

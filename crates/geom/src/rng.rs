@@ -48,6 +48,15 @@ impl Rng {
         let u2 = self.unit();
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
     }
+
+    /// A unit vector uniform on the sphere (Archimedes: z uniform in [−1, 1], then an
+    /// angle uniform around the axis).
+    pub fn unit_vector(&mut self) -> [f64; 3] {
+        let z = self.range(-1.0, 1.0);
+        let a = self.range(0.0, std::f64::consts::TAU);
+        let r = (1.0 - z * z).max(0.0).sqrt();
+        [r * a.cos(), r * a.sin(), z]
+    }
 }
 
 #[cfg(test)]

@@ -1,43 +1,18 @@
 //! Exports of real models: every mesh closed, and the files read back by the readers of
 //! the field (gltf, tobj, ply-rs) with one object per instance, named by its id.
 
+mod slabs;
+
 use std::path::PathBuf;
 
+use slabs::slabs;
+
 use clipflip_clipart::{Clipart, ParseOptions};
-use clipflip_extrude::{InstanceLayout, Layout, LayoutSource};
 use clipflip_model::{to_glb, to_mtl, to_obj, to_ply, BuildOptions, FaceKind, Model};
 use clipflip_structure::{Annotations, Structure};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
-}
-
-/// Slabs: every instance 10% of the drawing thick, later instances further in front.
-fn slabs(clipart: &Clipart, structure: &Structure) -> Layout {
-    let size = clipart.view_box.width().max(clipart.view_box.height());
-    let n = structure.instances.len().max(1) as f64;
-    Layout {
-        solver: "slabs".into(),
-        attribution: "none".into(),
-        omega: 0.0,
-        cost: Default::default(),
-        instances: structure
-            .instances
-            .iter()
-            .enumerate()
-            .map(|(k, i)| InstanceLayout {
-                id: i.id.clone(),
-                part: clipart.parts[i.part].id.to_string(),
-                z: 0.3 * size * (k as f64 / n - 0.5),
-                d: 0.1 * size,
-                samples: 0,
-                source: LayoutSource::Shape,
-            })
-            .collect(),
-        constraints: Vec::new(),
-        unattributed: 0,
-        rounds: 0,
-    }
 }
 
 /// Every fixture clipart: the benchmark's (with their annotations) and the corpus.

@@ -10,7 +10,7 @@
 use std::fmt::Write as _;
 
 use crate::assembly::{Assembly, Vec3};
-use crate::rng::Rng;
+use clipflip_geom::Rng;
 
 /// How a noisy guide is made; sizes are fractions of the truth's largest side.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -78,7 +78,7 @@ pub fn noisy_guide(truth: &Assembly, o: &NoisyGuideOptions, seed: u64) -> String
         points.push((p, n));
     }
     let centres: Vec<Vec3> = (0..o.blobs)
-        .map(|_| points[rng.below(points.len())].0)
+        .map(|_| points[index(&mut rng, points.len())].0)
         .collect();
     let radius = o.blob_radius * size;
     points.retain(|(p, _)| centres.iter().all(|c| dist2(*p, *c) > radius * radius));
@@ -89,7 +89,7 @@ pub fn noisy_guide(truth: &Assembly, o: &NoisyGuideOptions, seed: u64) -> String
     }
     // Shuffle (Fisher–Yates) so that outliers are not all at the end.
     for i in (1..points.len()).rev() {
-        let j = rng.below(i + 1);
+        let j = index(&mut rng, i + 1);
         points.swap(i, j);
     }
     let mut s = format!(
@@ -137,4 +137,11 @@ fn normal(t: &[Vec3; 3]) -> Vec3 {
 fn dist2(a: Vec3, b: Vec3) -> f64 {
     let d = sub(a, b);
     d[0] * d[0] + d[1] * d[1] + d[2] * d[2]
+}
+
+/// A uniform index in `0..n` (`n > 0`) drawn as `⌊unit · n⌋`, not by
+/// [`Rng::below`]'s multiply-shift: the checked-in noisy guides were generated this way,
+/// and regenerating them must give the same files.
+fn index(rng: &mut Rng, n: usize) -> usize {
+    (rng.unit() * n as f64) as usize % n.max(1)
 }

@@ -3,27 +3,10 @@
 #![allow(dead_code)]
 
 use clipflip_clipart::{Clipart, ParseOptions};
+pub use clipflip_geom::Rng;
 use clipflip_geom::{P3, V3};
 use clipflip_guide::{Guide, GuideSample};
 use clipflip_structure::{Annotations, Structure};
-
-pub struct Rng(pub u64);
-
-impl Rng {
-    pub fn next(&mut self) -> u64 {
-        self.0 = self.0.wrapping_add(0x9e37_79b9_7f4a_7c15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
-        z ^ (z >> 31)
-    }
-    pub fn unit(&mut self) -> f64 {
-        (self.next() >> 11) as f64 / (1u64 << 53) as f64
-    }
-    pub fn range(&mut self, a: f64, b: f64) -> f64 {
-        a + (b - a) * self.unit()
-    }
-}
 
 /// `(x, y, w, h)` rectangles in SVG units.
 pub type Rects = Vec<(f64, f64, f64, f64)>;
@@ -57,7 +40,7 @@ pub fn structure(clipart: &Clipart, annotations: &str) -> Option<Structure> {
 /// Samples of instance boxes `(rect, z, d)` (SVG units), `per_unit_area` samples per unit
 /// of surface area, caps and walls with outward normals, scaled by `scale`.
 pub fn guide(boxes: &[Box3], per_area: f64, seed: u64, scale: f64) -> Guide {
-    let mut rng = Rng(seed);
+    let mut rng = Rng::new(seed);
     let mut samples = Vec::new();
     for &((x, y, w, h), z, d) in boxes {
         let faces: [(f64, u8); 6] = [
