@@ -1,15 +1,15 @@
 //! The raster scaffold from the vector one ([`crate::style::Raster::Vector`]): the
-//! drawing's exact visible shapes filled and its outline stretches stroked by tiny-skia
-//! (analytic anti-aliasing), so the PNG shows the SVG's geometry without writing and
-//! parsing it. The visible shapes tile the image without overlap, so they are added
-//! rather than composited over each other: where two meet, their coverages sum to one
-//! and no seam shows, which is what the SVG's underpaints approximate for renderers that
-//! composite every path with source-over (and what the z-buffer's supersampling gives).
+//! drawing's exact visible shapes filled with exact-area anti-aliasing, then its shading
+//! parts and outline stretches drawn over them by tiny-skia, so the PNG shows the SVG's
+//! geometry without writing and parsing it. The visible shapes tile the image without
+//! overlap, so they are accumulated rather than composited over each other (see
+//! [`crate::coverage`]): where two meet, their coverages sum to one and no seam shows,
+//! which is what the SVG's underpaints approximate for renderers that composite every
+//! path with source-over (and what the z-buffer's supersampling gives).
 
-use tiny_skia::{
-    BlendMode, FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform,
-};
+use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
 
+use crate::coverage::Accumulator;
 use crate::drawing::{Drawing, LayerKind, Shapes};
 use crate::scene::{signed_area, Scene};
 
@@ -23,10 +23,38 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
         anti_alias: true,
         ..Paint::default()
     };
-    let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes, blend| {
+    // The visible regions of all faces are disjoint and tile what is seen, so adding
+    // their coverage-weighted colours is exact where they meet: no seam, and no
+    // underpaint needed (the SVG needs one because SVG renderers composite every path
+    // with source-over).
+    let mut acc = Accumulator::new(pw, ph);
+    let mut ring = Vec::new();
+    for g in &drawing.groups {
+        for layer in g.layers.iter() {
+            if let LayerKind::Tone(_) = layer.kind {
+                let c = premultiplied(layer.color);
+                for shape in &layer.shapes {
+                    for (k, r) in shape.iter().enumerate() {
+                        if r.len() < 3 {
+                            continue;
+                        }
+                        ring.clear();
+                        ring.extend(r.iter().map(|p| [p[0] * s + dx, p[1] * s + dy]));
+                        // Outer rings positive, holes negative (pixels keep the image's
+                        // orientation: the map is a positive scale and a shift).
+                        if (signed_area(&ring) > 0.0) != (k == 0) {
+                            ring.reverse();
+                        }
+                        acc.ring(&ring, c);
+                    }
+                }
+            }
+        }
+    }
+    acc.write_rgba8(pixmap.data_mut());
+    let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes| {
         if let Some(path) = shapes_path(shapes, &px) {
             paint.set_color_rgba8(color.r, color.g, color.b, color.a);
-            paint.blend_mode = blend;
             pixmap.fill_path(
                 &path,
                 &paint,
@@ -36,26 +64,10 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
             );
         }
     };
-    // The visible regions of all faces are disjoint and tile what is seen, so adding
-    // their coverage-weighted colours is exact where they meet: no seam, and no
-    // underpaint needed (the SVG needs one because SVG renderers composite every path
-    // with source-over).
-    for g in &drawing.groups {
-        for layer in g.layers.iter() {
-            if let LayerKind::Tone(_) = layer.kind {
-                fill(&mut pixmap, layer.color, &layer.shapes, BlendMode::Plus);
-            }
-        }
-    }
     // Shading parts lie over their cap.
     for g in &drawing.groups {
         for layer in g.layers.iter().filter(|l| l.kind == LayerKind::Shading) {
-            fill(
-                &mut pixmap,
-                layer.color,
-                &layer.shapes,
-                BlendMode::SourceOver,
-            );
+            fill(&mut pixmap, layer.color, &layer.shapes);
         }
     }
     for lines in &drawing.lines {
@@ -113,4 +125,15 @@ fn shapes_path(shapes: &Shapes, px: &impl Fn(&[f64; 2]) -> (f32, f32)) -> Option
         }
     }
     pb.finish()
+}
+
+/// Premultiplied channels in 0–1.
+fn premultiplied(c: clipflip_geom::Rgba) -> [f32; 4] {
+    let a = f32::from(c.a) / 255.0;
+    [
+        f32::from(c.r) / 255.0 * a,
+        f32::from(c.g) / 255.0 * a,
+        f32::from(c.b) / 255.0 * a,
+        a,
+    ]
 }

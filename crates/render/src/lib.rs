@@ -15,6 +15,7 @@
 //!   for a step view.
 
 mod camera;
+mod coverage;
 mod drawing;
 mod error;
 mod fill;

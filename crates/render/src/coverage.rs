@@ -1,0 +1,197 @@
+//! Exact-area anti-aliased filling of many disjoint coloured polygons at once, by signed
+//! area accumulation (the method of font rasterisers such as font-rs and stb_truetype,
+//! after Levien, "Inside the fastest font renderer in the world", 2016).
+//!
+//! Every polygon edge adds, to the cells it crosses, its signed area contribution times
+//! the polygon's premultiplied colour; a running sum along each row then yields, per
+//! pixel, Σ coverage × colour over all polygons. For polygons that do not overlap (the
+//! visible regions of a scaffold tile the image) that is exactly their coverage-weighted
+//! composite, seam-free where they meet, at the cost of one pass over the edges and one
+//! over the image, whatever the number of polygons.
+
+/// An accumulation buffer of `w × h` pixels, four premultiplied channels each.
+pub(crate) struct Accumulator {
+    w: usize,
+    h: usize,
+    /// Row stride `w + 2`: contributions right of the image land in the padding.
+    acc: Vec<[f32; 4]>,
+    /// Per row, the first and one past the last cell touched: the running sum is zero
+    /// outside (every ring is closed).
+    span: Vec<(usize, usize)>,
+}
+
+impl Accumulator {
+    pub fn new(w: u32, h: u32) -> Accumulator {
+        let (w, h) = (w as usize, h as usize);
+        Accumulator {
+            w,
+            h,
+            acc: vec![[0.0; 4]; (w + 2) * h],
+            span: vec![(usize::MAX, 0); h],
+        }
+    }
+
+    /// Adds a closed ring (pixel coordinates, y down) filled with premultiplied colour `c`
+    /// (channels 0–1): outer rings with positive shoelace area, holes negative.
+    pub fn ring(&mut self, pts: &[[f64; 2]], c: [f32; 4]) {
+        // In 8-bit units, and negated: positive rings accumulate negative sums (downward
+        // edges add on their right).
+        let c = c.map(|v| -255.0 * v);
+        let n = pts.len();
+        for i in 0..n {
+            self.line(pts[i], pts[(i + 1) % n], c);
+        }
+    }
+
+    fn line(&mut self, p0: [f64; 2], p1: [f64; 2], c: [f32; 4]) {
+        if p0[1] == p1[1] || !(p0[1].is_finite() && p1[1].is_finite()) {
+            return;
+        }
+        let (dir, p0, p1) = if p0[1] < p1[1] {
+            (1.0, p0, p1)
+        } else {
+            (-1.0, p1, p0)
+        };
+        let hf = self.h as f64;
+        if p1[1] <= 0.0 || p0[1] >= hf {
+            return;
+        }
+        let wf = self.w as f64;
+        let stride = self.w + 2;
+        let dxdy = (p1[0] - p0[0]) / (p1[1] - p0[1]);
+        let y_start = p0[1].max(0.0);
+        let y_end = p1[1].min(hf);
+        let mut x = p0[0] + (y_start - p0[1]) * dxdy;
+        let mut y = y_start;
+        // Left of the image, an edge still covers every pixel to its right: clamping x to
+        // [0, w] keeps the coverage of the pixels inside exact.
+        let clamp = |x: f64| x.clamp(0.0, wf);
+        while y < y_end {
+            let row = y.floor();
+            let y_next = (row + 1.0).min(y_end);
+            let dy = y_next - y;
+            let x_next = x + dxdy * dy;
+            let d = dy * dir;
+            let base = row as usize * stride;
+            let span = &mut self.span[row as usize];
+            let (xa, xb) = if x < x_next {
+                (clamp(x), clamp(x_next))
+            } else {
+                (clamp(x_next), clamp(x))
+            };
+            let xa_floor = xa.floor();
+            let xa_i = xa_floor as usize;
+            let xb_ceil = xb.ceil();
+            let xb_i = xb_ceil as usize;
+            *span = (span.0.min(xa_i), span.1.max(xb_i + 2));
+            if xb_i <= xa_i + 1 {
+                // Within one cell: split d between it and the next by the mean x.
+                let xm = 0.5 * (xa + xb) - xa_floor;
+                self.add(base + xa_i, d * (1.0 - xm), c);
+                self.add(base + xa_i + 1, d * xm, c);
+            } else {
+                // Across cells: the trapezoid's area in each, as fractions of d.
+                let s = 1.0 / (xb - xa);
+                let xa_f = xa - xa_floor;
+                let a0 = 0.5 * s * (1.0 - xa_f) * (1.0 - xa_f);
+                let xb_f = xb - xb_ceil + 1.0;
+                let am = 0.5 * s * xb_f * xb_f;
+                self.add(base + xa_i, d * a0, c);
+                if xb_i == xa_i + 2 {
+                    self.add(base + xa_i + 1, d * (1.0 - a0 - am), c);
+                } else {
+                    let a1 = s * (1.5 - xa_f);
+                    self.add(base + xa_i + 1, d * (a1 - a0), c);
+                    for xi in xa_i + 2..xb_i - 1 {
+                        self.add(base + xi, d * s, c);
+                    }
+                    let a2 = a1 + (xb_i - xa_i - 3) as f64 * s;
+                    self.add(base + xb_i - 1, d * (1.0 - a2 - am), c);
+                }
+                self.add(base + xb_i, d * am, c);
+            }
+            x = x_next;
+            y = y_next;
+        }
+    }
+
+    #[inline(always)]
+    fn add(&mut self, i: usize, a: f64, c: [f32; 4]) {
+        let a = a as f32;
+        let cell = &mut self.acc[i];
+        for k in 0..4 {
+            cell[k] += a * c[k];
+        }
+    }
+
+    /// The accumulated image as premultiplied RGBA8 (`w × h × 4` bytes, row-major, all
+    /// zero on entry).
+    pub fn write_rgba8(&self, out: &mut [u8]) {
+        let stride = self.w + 2;
+        for (y, &(x0, x1)) in self.span.iter().enumerate() {
+            let x1 = x1.min(self.w);
+            if x0 >= x1 {
+                continue;
+            }
+            let row = &self.acc[y * stride + x0..y * stride + x1];
+            let px = &mut out[(y * self.w + x0) * 4..(y * self.w + x1) * 4];
+            let mut sum = [0.0f32; 4];
+            for (cell, o) in row.iter().zip(px.chunks_exact_mut(4)) {
+                for k in 0..4 {
+                    sum[k] += cell[k];
+                }
+                // `as u8` saturates; premultiplied, so no channel above alpha.
+                let a = sum[3].clamp(0.0, 255.0);
+                o[3] = (a + 0.5) as u8;
+                for k in 0..3 {
+                    o[k] = (sum[k].max(0.0).min(a) + 0.5) as u8;
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Accumulator;
+
+    fn render(rings: &[Vec<[f64; 2]>], w: u32, h: u32) -> Vec<u8> {
+        let mut acc = Accumulator::new(w, h);
+        for r in rings {
+            acc.ring(r, [1.0, 1.0, 1.0, 1.0]);
+        }
+        let mut out = vec![0; (w * h * 4) as usize];
+        acc.write_rgba8(&mut out);
+        out.chunks_exact(4).map(|p| p[3]).collect()
+    }
+
+    /// Coverage is the exact area of the polygon in each pixel.
+    #[test]
+    fn coverage_is_area() {
+        // A square from (0.5, 0.5) to (2.5, 2.5).
+        let sq = vec![[0.5, 0.5], [2.5, 0.5], [2.5, 2.5], [0.5, 2.5]];
+        let a = render(&[sq], 3, 3);
+        assert_eq!(a, vec![64, 128, 64, 128, 255, 128, 64, 128, 64]);
+        // A triangle covering the lower-left half of a 2 × 2 image.
+        let tri = vec![[0.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
+        let a = render(&[tri], 2, 2);
+        assert_eq!(a, vec![128, 0, 255, 128]);
+    }
+
+    /// Two polygons sharing an edge add up to full coverage along it: no seam.
+    #[test]
+    fn shared_edges_leave_no_seam() {
+        let left = vec![[0.0, 0.0], [1.3, 0.0], [1.7, 3.0], [0.0, 3.0]];
+        let right = vec![[1.3, 0.0], [3.0, 0.0], [3.0, 3.0], [1.7, 3.0]];
+        assert!(render(&[left, right], 3, 3).iter().all(|&a| a == 255));
+    }
+
+    /// Parts outside the image (any side) and holes are handled.
+    #[test]
+    fn clipping_and_holes() {
+        let big = vec![[-5.0, -5.0], [8.0, -5.0], [8.0, 8.0], [-5.0, 8.0]];
+        let hole = vec![[1.0, 1.0], [1.0, 2.0], [2.0, 2.0], [2.0, 1.0]];
+        let a = render(&[big, hole], 3, 3);
+        assert_eq!(a, vec![255, 255, 255, 255, 0, 255, 255, 255, 255]);
+    }
+}
