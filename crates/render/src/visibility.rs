@@ -10,7 +10,8 @@
 
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
-use i_overlay::float::single::SingleFloatOverlay;
+use i_overlay::core::solver::Solver;
+use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 
 use crate::scene::{Contour, Edge, Face, Scene};
 
@@ -134,6 +135,9 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
     order.sort_by(|&a, &b| faces[a].bbox[0].total_cmp(&faces[b].bbox[0]));
     let mut result = vec![Vec::new(); faces.len()];
     let mut clip: Vec<Contour> = Vec::new();
+    // One overlay for every face: it keeps its buffers between them.
+    let mut overlay: FloatOverlay<[f64; 2]> =
+        FloatOverlay::new_empty(OverlayOptions::default(), Solver::default(), 256);
     for (fi, f) in faces.iter().enumerate() {
         clip.clear();
         for &gi in &order {
@@ -149,8 +153,8 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
         result[fi] = if clip.is_empty() {
             vec![f.contours.clone()]
         } else {
-            f.contours
-                .overlay(&clip, OverlayRule::Difference, FillRule::NonZero)
+            overlay.reinit_with_subj_and_clip(&f.contours, &clip);
+            overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
         };
     }
     result
