@@ -48,6 +48,9 @@
 //!      seat, the back panel of a shelf, a wing under a fuselage) is `min(w, 0.1 D)`
 //!      thick ([`BuiltinOptions::plate`]) and sits at the back of those planks (seen from
 //!      above: at their middle).
+//!    - The object's *main body* (a broad part covering at least 40 % of the
+//!      silhouette, [`BuiltinOptions::body`]: a fridge's cabinet, a barn's walls) is what
+//!      the prior `D` describes: it spans `D`.
 //!    - Everything else is inflated, as deep as it is wide, `d = min(w, D)` (a stroke
 //!      becomes a rod, a wire keeps its stroke as a round cross-section, a broad part
 //!      becomes a body), centred on the clipart plane; a joined part then takes the slab
@@ -83,9 +86,9 @@
 //! (what their truth looks like: details are thin reliefs on the front face, boards span
 //! the object, back panels are thin) and checked on the 4 public cases of
 //! `fixtures/benchmark` as held out. Through the exact solver (`clipflip eval DIR
-//! --guide builtin`) the builtin guide scores a mean novel-view IoU of 0.75 (volume IoU
-//! 0.65) on the generated cases, against 0.36 / 0.50 / 0.63 (0.24 / 0.37 / 0.50) for the
-//! flat baseline at 10 / 20 / 30 % depth, and 0.75 (0.63) on the public cases, against
+//! --guide builtin`) the builtin guide scores a mean novel-view IoU of 0.76 (volume IoU
+//! 0.66) on the generated cases, against 0.36 / 0.50 / 0.63 (0.24 / 0.37 / 0.50) for the
+//! flat baseline at 10 / 20 / 30 % depth, and 0.76 (0.64) on the public cases, against
 //! 0.41 / 0.48 / 0.58 (0.26 / 0.27 / 0.34).
 //!
 //! The layout of every instance is available on its own as [`layout`], with the rule
@@ -147,6 +150,9 @@ pub struct BuiltinOptions {
     /// Thickness of a plate (a broad part crossed by a bar) as a fraction of `D`, at
     /// most its inflation thickness. Default 0.1.
     pub plate: f64,
+    /// A broad part covering at least this fraction of the silhouette area is the
+    /// object's main body and spans the object depth. Default 0.4.
+    pub body: f64,
     /// A broad part joins an earlier broad part it overlaps and reaches out of when its
     /// area is at least this fraction of that part's. Default 0.25.
     pub join: f64,
@@ -170,6 +176,7 @@ impl Default for BuiltinOptions {
             relief: 0.05,
             stand: 0.5,
             plate: 0.1,
+            body: 0.4,
             join: 0.25,
             samples: 20_000,
         }
@@ -195,6 +202,9 @@ pub enum DepthRule {
     /// Drawn on a larger part: a relief on its front face (seen from above: standing on
     /// it).
     Detail,
+    /// The object's main body (a broad part covering much of the silhouette): spans the
+    /// object depth.
+    Body,
     /// A broad part crossed by a bar (a backrest behind a seat): a thin plate.
     Plate,
     /// A broad part reaching out of a comparable earlier one (a roof on its walls):
@@ -291,6 +301,12 @@ pub fn layout(
             } else if rel.plate[pi] {
                 d[i] = own.min(opts.plate * depth);
                 rule[i] = DepthRule::Plate;
+            } else if !shapes[pi].band
+                && !shapes[pi].wire
+                && shapes[pi].area >= opts.body * silhouette.area()
+            {
+                d[i] = depth;
+                rule[i] = DepthRule::Body;
             }
         }
         d[i] = d[i].max(1e-6 * depth.max(1e-9));
@@ -392,7 +408,7 @@ pub fn layout(
                     lo + d[i] / 2.0
                 };
             }
-        } else if rule[i] == DepthRule::Shape {
+        } else if matches!(rule[i], DepthRule::Shape | DepthRule::Body) {
             if let Some(b) = rel.joined[pi] {
                 if d[b] > d[i] {
                     z[i] = z[b];

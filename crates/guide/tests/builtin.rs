@@ -74,11 +74,9 @@ fn details_are_reliefs_resting_on_what_they_are_drawn_on_and_a_roof_spans_its_wa
     let walls = get(&l, "walls");
     let window = get(&l, "window");
     let pane = get(&l, "pane");
-    assert_eq!(walls.rule, DepthRule::Shape);
-    assert!(
-        (walls.d - 46.0f64.min(depth)).abs() < 0.5,
-        "inflated: {walls:?}"
-    );
+    // Most of the silhouette: the main body, as deep as the object.
+    assert_eq!(walls.rule, DepthRule::Body);
+    assert!((walls.d - depth).abs() < 1e-9, "{walls:?}");
     for (detail, on) in [(window, walls), (pane, window)] {
         assert_eq!(detail.rule, DepthRule::Detail, "{detail:?}");
         assert!(detail.d <= 0.05 * depth + 1e-9, "thin: {detail:?}");
@@ -196,7 +194,11 @@ fn benchmark_layouts_are_finite_and_consistent_with_the_paint_order() {
                 let (f, b) = (&l[p.front], &l[p.back]);
                 if matches!(
                     f.rule,
-                    DepthRule::Shape | DepthRule::Detail | DepthRule::Joined | DepthRule::Plate
+                    DepthRule::Shape
+                        | DepthRule::Body
+                        | DepthRule::Detail
+                        | DepthRule::Joined
+                        | DepthRule::Plate
                 ) {
                     assert!(front(f) >= front(b) - 1e-9, "{path:?}: {f:?} behind {b:?}");
                 }
