@@ -22,9 +22,12 @@
 //! outline is the part's (they span its depth exactly when the guide is right), or, for a part with too few walls, from every cap
 //! sample in its column; copies are split by k-means ([`crate::copies`]). Each later round
 //! attributes every sample for the current layout and solves again, until no sample changes
-//! instance. From round 1 on each step can only lower the cost: the attribution picks, for
-//! the fixed layout, each sample's cheapest instance, and the solve the best layout for the
-//! fixed attribution.
+//! instance; then it goes on with samples farther than [`SolveOptions::outlier_distance`]
+//! from every candidate's volume counting for none (a stray point of a learned guide),
+//! until no sample moves again. Each step
+//! can only lower the cost `Σ min(distance, outlier_distance)` + thickness term: the
+//! attribution picks, for the fixed layout, each sample's cheapest choice, and the solve
+//! the best layout for the fixed attribution.
 
 use clipflip_geom::{Point, P3, V3};
 
@@ -193,13 +196,15 @@ pub(crate) fn paper_sets(facts: &SampleFacts, parts: usize) -> Vec<Vec<usize>> {
 }
 
 /// One round of attribution: every sample to its best candidate instance for the layout
-/// `(z, d)` (view frame). `instances_of[part]` lists the part's attributable instances.
-/// Returns the instance of every sample (`usize::MAX`: none).
+/// `(z, d)` (view frame), or to none when even the best is farther than `reach` from the
+/// sample ([`SolveOptions::outlier_distance`]). `instances_of[part]` lists the part's
+/// attributable instances. Returns the instance of every sample (`usize::MAX`: none).
 pub(crate) fn attribute(
     facts: &SampleFacts,
     instances_of: &[Vec<usize>],
     z: &[f64],
     d: &[f64],
+    reach: f64,
 ) -> Vec<usize> {
     (0..facts.len())
         .map(|s| {
@@ -221,6 +226,9 @@ pub(crate) fn attribute(
                         best = i;
                     }
                 }
+            }
+            if key.0 > reach {
+                return usize::MAX;
             }
             best
         })

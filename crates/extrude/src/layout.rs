@@ -17,7 +17,9 @@ pub struct Layout {
     #[serde(default)]
     pub constraints: Vec<Constraint>,
     /// Guide samples that counted for no instance (their projection is in no geometry
-    /// part, and they lie on no part's outline).
+    /// part and they lie on no part's outline, or they lie farther than
+    /// [`SolveOptions::outlier_distance`](crate::SolveOptions::outlier_distance) from every
+    /// volume they could count for).
     #[serde(default)]
     pub unattributed: usize,
     /// Attribution / solve rounds run (1 for the paper's attribution).

@@ -107,6 +107,17 @@ pub struct SolveOptions {
     /// A sample is a wall sample when its unit normal's component along the view axis is
     /// at most this (the normal is within asin(0.5) = 30° of the clipart plane). Default 0.5.
     pub wall_normal: f64,
+    /// Once the alternation of [`Attribution::Attributed`] has settled, a sample farther
+    /// than this (along the view axis) from the volume of every instance it could count
+    /// for counts for none, and the alternation goes on until it settles again: a stray
+    /// point of a learned guide in front of a back panel would otherwise pull the panel's
+    /// front face out to it. The second phase minimises
+    /// `Σ min(distance, this)` over the samples plus the thickness term, and still never
+    /// raises it. As a fraction of `L`; default 0.1 (`f64::INFINITY`: every sample
+    /// counts). Measured (eval, mean volume IoU, noisy guide): public cases 0.856 without,
+    /// 0.899 at 0.1 and at 0.05; our cases 0.937 without, 0.938 at 0.1, 0.896 at 0.03;
+    /// exact guides unchanged.
+    pub outlier_distance: f64,
     /// Most attribution / solve rounds of [`Attribution::Attributed`]; the alternation
     /// stops earlier when no sample changes instance. Default 20.
     pub max_rounds: usize,
@@ -135,6 +146,7 @@ impl Default for SolveOptions {
             min_thickness: 2e-3,
             wall_tolerance: 2e-2,
             wall_normal: 0.5,
+            outlier_distance: 0.1,
             max_rounds: 20,
             seed: 0x5eed,
             denoise: None,
@@ -169,6 +181,12 @@ impl SolveOptions {
             return Err(Error::Option {
                 key: "wall_normal",
                 message: format!("must lie in [0, 1], got {}", self.wall_normal),
+            });
+        }
+        if self.outlier_distance.is_nan() || self.outlier_distance <= 0.0 {
+            return Err(Error::Option {
+                key: "outlier_distance",
+                message: format!("must be a number > 0, got {}", self.outlier_distance),
             });
         }
         if let Some(d) = &self.denoise {

@@ -115,10 +115,18 @@ pub fn solve(
                 .collect();
             let mut assign: Vec<usize> = Vec::new();
             let mut rounds = 1;
+            // Strays are judged only once every sample has settled: before that a copy's
+            // or a deep part's own samples may still lie far from its first volume.
+            let mut reach = f64::INFINITY;
             while rounds < options.max_rounds {
-                let a = attribute::attribute(&facts, &instances_of, &sol.z, &sol.d);
+                let a = attribute::attribute(&facts, &instances_of, &sol.z, &sol.d, reach);
                 if a == assign {
-                    break;
+                    let far = options.outlier_distance * length;
+                    if reach == far {
+                        break;
+                    }
+                    reach = far;
+                    continue;
                 }
                 assign = a;
                 lists = vec![Vec::new(); structure.instances.len()];

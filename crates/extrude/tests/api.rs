@@ -68,6 +68,50 @@ fn one_part_with_uniform_depths_gets_the_closed_form() {
     }
 }
 
+/// A few stray samples far in front of a board (a learned guide's outliers) count for
+/// nothing once the board's volume is known; with `outlier_distance` infinite they pull
+/// its front face out towards them.
+#[test]
+fn stray_samples_far_from_every_volume_count_for_none() {
+    let clipart = synth::svg(&vec![(10.0, 20.0, 80.0, 40.0)], 1.0);
+    let structure = clipflip_structure::Structure::defaults(&clipart);
+    // A 4-deep board, caps only: 2000 samples on each face w = ±2 (normals ±w).
+    let mut guide = uniform_guide((10.0, 90.0), (20.0, 60.0), (0.0, 0.0), 4000);
+    for (k, s) in guide.samples.iter_mut().enumerate() {
+        let w = if k % 2 == 0 { 2.0 } else { -2.0 };
+        s.p.z = w;
+        s.n = Some(V3::new(0.0, 0.0, w / 2.0));
+    }
+    // 10 strays 30 units in front of it, facing backwards: enough to pull the front face
+    // several units out while they count.
+    for k in 0..10 {
+        guide.samples.push(GuideSample {
+            p: P3::new(12.0 + 6.0 * k as f64, -30.0, 32.0),
+            n: Some(V3::new(0.0, 0.0, -1.0)),
+        });
+    }
+    let robust = solve(&clipart, &structure, &guide, &SolveOptions::default()).unwrap();
+    let i = &robust.instances[0];
+    assert!(
+        (i.z - 0.0).abs() < 0.05 && (i.d - 4.0).abs() < 0.1,
+        "z {} d {}",
+        i.z,
+        i.d
+    );
+    assert_eq!(robust.unattributed, 10);
+    let all = SolveOptions {
+        outlier_distance: f64::INFINITY,
+        ..SolveOptions::default()
+    };
+    let pulled = solve(&clipart, &structure, &guide, &all).unwrap();
+    assert!(
+        pulled.instances[0].front() > 3.0,
+        "{:?}",
+        pulled.instances[0]
+    );
+    assert_eq!(pulled.unattributed, 0);
+}
+
 fn two_overlapping() -> clipflip_clipart::Clipart {
     // `front` is painted after `back` and overlaps it: a default order pair.
     let svg = r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">

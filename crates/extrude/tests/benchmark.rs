@@ -105,8 +105,8 @@ fn attribution_beats_the_papers_point_sets_on_volume_iou() {
 
 /// Denoising the noisy point clouds (what the pipeline does for point-cloud guides) lifts
 /// the mean volume IoU on the public cases and on our own; the floors sit just under the
-/// measured means (public 0.866, own 0.935 with the default attribution and solver; raw
-/// 0.618 and 0.766).
+/// measured means (public 0.900, own 0.936 with the default attribution and solver; raw
+/// 0.661 and 0.774).
 #[test]
 fn denoising_the_noisy_guides_lifts_the_volume_iou() {
     use clipflip_extrude::denoise::DenoiseOptions;
@@ -149,7 +149,7 @@ fn denoising_the_noisy_guides_lifts_the_volume_iou() {
         public[0], public[1], ours[0], ours[1]
     );
     println!("{report}");
-    assert!(public[1] >= 0.85, "{report}");
+    assert!(public[1] >= 0.88, "{report}");
     assert!(ours[1] >= 0.925, "{report}");
     assert!(
         public[1] >= public[0] + 0.1 && ours[1] >= ours[0] + 0.1,

@@ -169,6 +169,6 @@ fn point_cloud_guides_are_denoised() {
         "mean volume IoU: denoised {:.4}, raw {:.4}",
         mean[0], mean[1]
     );
-    assert!(mean[0] >= 0.85, "denoised {:.4}", mean[0]);
+    assert!(mean[0] >= 0.88, "denoised {:.4}", mean[0]);
     assert!(mean[0] >= mean[1] + 0.2, "{mean:?}");
 }
