@@ -37,4 +37,4 @@ pub use project::{Output, Project, Timings};
 
 pub use clipflip_extrude::{Attribution, Layout, SolveOptions, Solver};
 pub use clipflip_guide::{GuideFrame, GuideOptions};
-pub use clipflip_render::{Camera, RenderOptions, Scaffold};
+pub use clipflip_render::{Camera, Raster, RenderOptions, Scaffold};

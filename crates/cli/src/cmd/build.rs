@@ -13,7 +13,7 @@ use std::process::ExitCode;
 use anyhow::{bail, Context, Result};
 use clipflip_pipeline::{
     files, Attribution, BuildOptions, Error as BuildError, GuideFrame, GuideInput, Input, Project,
-    Solver,
+    Raster, Solver,
 };
 
 #[derive(clap::Args)]
@@ -54,6 +54,11 @@ pub struct Args {
     /// Print the layout (every instance's z and d), the cost and the stage timings.
     #[arg(long)]
     pub report: bool,
+    /// How the PNG scaffolds are made: `vector` fills the SVG's exact visible regions
+    /// (the PNG shows exactly what the SVG shows); `zbuffer` renders the meshes with an
+    /// adaptively supersampled z-buffer, independently of the vector visibility.
+    #[arg(long, default_value = "vector", value_parser = ["vector", "zbuffer"])]
+    pub raster: String,
     /// Lay shading parts onto their caps (`--shading false` to leave them out).
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
     pub shading: bool,
@@ -169,6 +174,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
     };
     options.render.size = args.size;
     options.render.shading = args.shading;
+    options.render.raster = if args.raster == "zbuffer" {
+        Raster::ZBuffer
+    } else {
+        Raster::Vector
+    };
     options.steps = args.steps;
     options.views = args.views.as_deref().map(split_views);
 

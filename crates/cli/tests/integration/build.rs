@@ -234,3 +234,67 @@ fn build_rejects_bad_input_with_a_named_culprit() {
     let _ = std::fs::remove_dir_all(&out);
     let _ = std::fs::remove_dir_all(&dir);
 }
+
+/// RGBA bytes of an 8-bit RGBA PNG.
+fn rgba(path: &std::path::Path) -> Vec<u8> {
+    let data = std::fs::read(path).unwrap();
+    let mut r = png::Decoder::new(std::io::Cursor::new(data))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; r.output_buffer_size().unwrap()];
+    let info = r.next_frame(&mut buf).unwrap();
+    assert_eq!(info.color_type, png::ColorType::Rgba);
+    buf.truncate(info.buffer_size());
+    buf
+}
+
+/// `--raster zbuffer` renders the PNGs by the independent z-buffer: not the same bytes as
+/// the default fill of the exact visible regions, yet the same picture on nearly every
+/// covered pixel, and the SVGs do not change.
+#[test]
+fn raster_zbuffer_draws_the_same_scaffold_by_another_method() {
+    let svg = fixture("corpus/twemoji/1fa91.svg");
+    let mut png = Vec::new();
+    let mut svgs = Vec::new();
+    for raster in ["vector", "zbuffer"] {
+        let out = temp_dir(&format!("build-raster-{raster}"));
+        let o = clipflip(&[
+            "build",
+            svg.to_str().unwrap(),
+            "--views",
+            "upper45",
+            "--raster",
+            raster,
+            "-o",
+            out.to_str().unwrap(),
+        ]);
+        assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+        png.push(rgba(&out.join("scaffold-upper45.png")));
+        svgs.push(std::fs::read_to_string(out.join("scaffold-upper45.svg")).unwrap());
+    }
+    assert_eq!(svgs[0], svgs[1]);
+    assert_eq!(png[0].len(), png[1].len());
+    assert_ne!(png[0], png[1], "--raster zbuffer changed nothing");
+    let (mut covered, mut agree) = (0usize, 0usize);
+    for (a, b) in png[0].chunks(4).zip(png[1].chunks(4)) {
+        if a[3] == 0 && b[3] == 0 {
+            continue;
+        }
+        covered += 1;
+        if a.iter().zip(b).all(|(x, y)| x.abs_diff(*y) <= 32) {
+            agree += 1;
+        }
+    }
+    let share = agree as f64 / covered as f64;
+    assert!(covered > 10_000 && share >= 0.99, "{agree} of {covered}");
+    let o = clipflip(&[
+        "build",
+        svg.to_str().unwrap(),
+        "--raster",
+        "scanline",
+        "-o",
+        "x",
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    assert!(stderr(&o).contains("'--raster"), "{}", stderr(&o));
+}
