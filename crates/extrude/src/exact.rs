@@ -75,11 +75,19 @@ pub(crate) fn solve(p: &Problem) -> Result<(Vec<f64>, Vec<f64>), Error> {
     loop {
         match relaxation(p, &working, &shape_fixed, &start, &mut cache)? {
             Ok((z, d)) => {
-                let v = p.violated(&z, &d, 1e-9);
-                if v.is_empty() {
+                // Only pairs not yet in the working set count: a working pair is met up
+                // to Clarabel's tolerance (1e-8), which may exceed the 1e-9 test, and
+                // adding it again would change nothing and loop forever (found by the
+                // property tests: a scene whose solve never returned).
+                let fresh: Vec<usize> = p
+                    .violated(&z, &d, 1e-9)
+                    .into_iter()
+                    .filter(|&k| !working[k])
+                    .collect();
+                if fresh.is_empty() {
                     return Ok((z, d));
                 }
-                for k in v {
+                for k in fresh {
                     working[k] = true;
                 }
             }

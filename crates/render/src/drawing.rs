@@ -57,6 +57,9 @@ pub(crate) struct Lines {
     pub paths: Vec<(usize, Vec<[[f64; 2]; 2]>)>,
 }
 
+/// The most vertices an underpaint is inset with (see `Drawing::new`).
+const MAX_INSET_VERTICES: usize = 2_500;
+
 pub(crate) struct Drawing {
     /// The underpaint under the whole model, against seams between instances.
     pub base: Option<(Rgba, Shapes)>,
@@ -97,6 +100,15 @@ impl Drawing {
         }
         let inset_union = |contours: Vec<Contour>| -> Shapes {
             let union = contours.simplify_shape(FillRule::NonZero);
+            // i_overlay's outline splits every self-crossing of the offset contours, which
+            // grows far faster than linearly on unions of thousands of vertices (31 s for
+            // one 64 px view of a fuzzed Twemoji with a 9,271-vertex union). Above the cap
+            // the underpaint is the union itself: it then also covers the silhouette's
+            // edge pixels, a faint darkening of the anti-aliased edge, not a seam.
+            let vertices: usize = union.iter().flatten().map(Vec::len).sum();
+            if vertices > MAX_INSET_VERTICES {
+                return union;
+            }
             union.outline(&OutlineStyle::new(-inset))
         };
 
