@@ -235,19 +235,6 @@ fn build_rejects_bad_input_with_a_named_culprit() {
     let _ = std::fs::remove_dir_all(&dir);
 }
 
-/// RGBA bytes of an 8-bit RGBA PNG.
-fn rgba(path: &std::path::Path) -> Vec<u8> {
-    let data = std::fs::read(path).unwrap();
-    let mut r = png::Decoder::new(std::io::Cursor::new(data))
-        .read_info()
-        .unwrap();
-    let mut buf = vec![0; r.output_buffer_size().unwrap()];
-    let info = r.next_frame(&mut buf).unwrap();
-    assert_eq!(info.color_type, png::ColorType::Rgba);
-    buf.truncate(info.buffer_size());
-    buf
-}
-
 /// `--raster zbuffer` renders the PNGs by the independent z-buffer: not the same bytes as
 /// the default fill of the exact visible regions, yet the same picture on nearly every
 /// covered pixel, and the SVGs do not change.
@@ -269,7 +256,7 @@ fn raster_zbuffer_draws_the_same_scaffold_by_another_method() {
             out.to_str().unwrap(),
         ]);
         assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
-        png.push(rgba(&out.join("scaffold-upper45.png")));
+        png.push(read_rgba(&out.join("scaffold-upper45.png")).2);
         svgs.push(std::fs::read_to_string(out.join("scaffold-upper45.svg")).unwrap());
     }
     assert_eq!(svgs[0], svgs[1]);

@@ -6,18 +6,12 @@ use crate::util::*;
 
 /// `(width, height, grey values)` of an 8-bit RGBA PNG.
 fn grey(path: &Path) -> (u32, u32, Vec<u8>) {
-    let data = std::fs::read(path).unwrap();
-    let mut r = png::Decoder::new(std::io::Cursor::new(data))
-        .read_info()
-        .unwrap();
-    let mut buf = vec![0; r.output_buffer_size().unwrap()];
-    let info = r.next_frame(&mut buf).unwrap();
-    assert_eq!(info.color_type, png::ColorType::Rgba);
-    let px = buf[..info.buffer_size()]
+    let (w, h, buf) = read_rgba(path);
+    let px = buf
         .chunks(4)
         .map(|c| ((c[0] as u32 + c[1] as u32 + c[2] as u32) / 3) as u8)
         .collect();
-    (info.width, info.height, px)
+    (w, h, px)
 }
 
 #[test]

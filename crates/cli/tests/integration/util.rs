@@ -54,3 +54,16 @@ pub fn assert_bad_input(o: &Output, culprit: &str) {
     );
     assert!(!err.contains("panicked"), "{err}");
 }
+
+/// `(width, height, RGBA bytes)` of an 8-bit RGBA PNG.
+pub fn read_rgba(path: &std::path::Path) -> (u32, u32, Vec<u8>) {
+    let data = std::fs::read(path).unwrap();
+    let mut r = png::Decoder::new(std::io::Cursor::new(data))
+        .read_info()
+        .unwrap();
+    let mut buf = vec![0; r.output_buffer_size().unwrap()];
+    let info = r.next_frame(&mut buf).unwrap();
+    assert_eq!(info.color_type, png::ColorType::Rgba, "{}", path.display());
+    buf.truncate(info.buffer_size());
+    (info.width, info.height, buf)
+}
