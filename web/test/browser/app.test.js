@@ -158,18 +158,22 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
   });
 
   await t.test('dragging a band in the side view locks its depth and re-solves', { skip: !pipeline && 'this build has no scaffold renderer' }, async () => {
-    const band = page.locator('#sideview g[data-instance="path1"] rect.inst');
-    const before = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path1').z);
-    // A point of the band that no band in front of it covers.
-    const [x, y] = await band.evaluate((el) => {
-      const r = el.getBoundingClientRect();
-      for (let j = 1; j < 20; j++) for (let i = 1; i < 20; i++) {
-        const x = r.left + (r.width * i) / 20, y = r.top + (r.height * j) / 20;
-        if (document.elementFromPoint(x, y) === el) return [x, y];
+    // The first band (of a part without copies) with a point no band in front of it
+    // covers: which one depends on the builtin guide's layout, so it is looked up.
+    const { id, x, y } = await page.evaluate(() => {
+      for (const el of document.querySelectorAll('#sideview g[data-instance] rect.inst')) {
+        const id = el.closest('g').dataset.instance;
+        if (id.includes('@')) continue;
+        const r = el.getBoundingClientRect();
+        for (let j = 1; j < 20; j++) for (let i = 1; i < 20; i++) {
+          const x = r.left + (r.width * i) / 20, y = r.top + (r.height * j) / 20;
+          if (document.elementFromPoint(x, y) === el) return { id, x, y };
+        }
       }
-      return [null, null];
+      return { id: null, x: null, y: null };
     });
-    assert.ok(x !== null, 'the band can be grabbed');
+    assert.ok(id !== null, 'some band can be grabbed');
+    const before = await page.evaluate((id) => window.clipflip.layout.instances.find((i) => i.id === id).z, id);
     const solved = page.waitForResponse((r) => r.url().includes('/api/build'));
     await page.mouse.move(x, y);
     await page.mouse.down();
@@ -177,15 +181,15 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     await page.mouse.up();
     await solved;
     await page.waitForFunction(() => window.clipflip.annotationQueue.idle() && window.clipflip.buildQueue.idle());
-    const locked = annotationsOnDisk().parts.path1.depth;
+    const locked = annotationsOnDisk().parts[id].depth;
     assert.ok(locked > before, `dragged to the front (left): ${before} → ${locked}`);
-    const after = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path1').z);
+    const after = await page.evaluate((id) => window.clipflip.layout.instances.find((i) => i.id === id).z, id);
     assert.ok(Math.abs(after - locked) < 1e-6, `the solve honours the lock: ${after} vs ${locked}`);
     // One undo step for the whole drag.
     const put = waitForPut('/api/annotations');
     await page.keyboard.press('Control+z');
     await put;
-    assert.equal(annotationsOnDisk().parts.path1, undefined);
+    assert.equal(annotationsOnDisk().parts[id], undefined);
   });
 
   const kinds = ['line', 'arc', 'path', 'rect', 'ellipse', 'roundrect'];
