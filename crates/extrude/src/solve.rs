@@ -38,15 +38,7 @@ pub fn solve(
         });
     }
     let length = drawing_size(clipart, structure);
-    let index = RegionIndex::new(
-        structure
-            .parts
-            .iter()
-            .enumerate()
-            .filter(|(_, p)| p.copies > 0)
-            .map(|(i, _)| (i, &clipart.parts[i].region)),
-        options.wall_tolerance * length,
-    );
+    let index = geometry_index(clipart, structure, options.wall_tolerance * length);
     let finite: Vec<GuideSample> = guide
         .samples
         .iter()
@@ -156,20 +148,26 @@ pub fn solve(
     Ok(run.layout(&lists, &sol, rounds, counted))
 }
 
-/// The paper's point sets `P_i`: for every part of the clipart (in paint order), the
-/// indices into `guide.samples` of the samples whose projection lies in its region (holes
-/// excluded). Parts that are not geometry get none. Found through a spatial index of the
-/// regions: 100,000 samples against 100 parts take milliseconds.
-pub fn point_sets(clipart: &Clipart, structure: &Structure, guide: &Guide) -> Vec<Vec<usize>> {
-    let index = RegionIndex::new(
+/// A spatial index of the regions of the parts that have instances (geometry parts),
+/// grown by `tolerance` for the wall samples on their outlines.
+fn geometry_index(clipart: &Clipart, structure: &Structure, tolerance: f64) -> RegionIndex {
+    RegionIndex::new(
         structure
             .parts
             .iter()
             .enumerate()
             .filter(|(_, p)| p.copies > 0)
             .map(|(i, _)| (i, &clipart.parts[i].region)),
-        0.0,
-    );
+        tolerance,
+    )
+}
+
+/// The paper's point sets `P_i`: for every part of the clipart (in paint order), the
+/// indices into `guide.samples` of the samples whose projection lies in its region (holes
+/// excluded). Parts that are not geometry get none. Found through a spatial index of the
+/// regions: 100,000 samples against 100 parts take milliseconds.
+pub fn point_sets(clipart: &Clipart, structure: &Structure, guide: &Guide) -> Vec<Vec<usize>> {
+    let index = geometry_index(clipart, structure, 0.0);
     let mut sets = vec![Vec::new(); clipart.parts.len()];
     let mut inside = Vec::new();
     for (s, sample) in guide.samples.iter().enumerate() {

@@ -387,16 +387,7 @@ pub(crate) fn render_pixmap(
             }
         }
     }
-    let mut cls: Vec<u32> = id
-        .iter()
-        .map(|&k| {
-            if k == EMPTY {
-                EMPTY
-            } else {
-                surface_class[k as usize]
-            }
-        })
-        .collect();
+    let mut cls = classes(&id, &surface_class);
     for (host, k, ts) in &decal_tris {
         for p in ts {
             let Some(st) = Setup::new(&decal_at(ts1, p), pwu, phu) else {
@@ -444,16 +435,7 @@ pub(crate) fn render_pixmap(
                 }
             });
         }
-        let mut scls: Vec<u32> = sid
-            .iter()
-            .map(|&k| {
-                if k == EMPTY {
-                    EMPTY
-                } else {
-                    surface_class[k as usize]
-                }
-            })
-            .collect();
+        let mut scls = classes(&sid, &surface_class);
         for (host, k, ts) in &decal_tris {
             for p in ts {
                 let Some(st) = Setup::new(&decal_at(tsn, p), ws, hs) else {
@@ -572,4 +554,18 @@ fn premul(c: clipflip_geom::Rgba) -> [f32; 4] {
 /// The pixel size of a raster of `size` pixels on the longer side for this viewport.
 pub(crate) fn raster_size(viewport: &Viewport, size: u32) -> (u32, u32) {
     viewport.pixel_size(size)
+}
+
+/// The colour class of every sample's surface (`EMPTY` stays empty): what edge detection
+/// and the final colours compare.
+fn classes(ids: &[u32], surface_class: &[u32]) -> Vec<u32> {
+    ids.iter()
+        .map(|&k| {
+            if k == EMPTY {
+                EMPTY
+            } else {
+                surface_class[k as usize]
+            }
+        })
+        .collect()
 }
