@@ -336,28 +336,15 @@ pub fn render_map(mesh: &Mesh, eye: P3, size: usize, opts: &MapOptions) -> Vec<u
                 ((x + 1.0) * n / 2.0 - 0.5, (1.0 - y) * n / 2.0 - 0.5, z)
             })
             .collect();
-        let (c0, c1) = (
-            q.iter()
-                .map(|v| v.0)
-                .fold(f64::INFINITY, f64::min)
-                .ceil()
-                .max(0.0) as usize,
-            q.iter()
-                .map(|v| v.0)
-                .fold(f64::NEG_INFINITY, f64::max)
-                .floor(),
-        );
-        let (r0, r1) = (
-            q.iter()
-                .map(|v| v.1)
-                .fold(f64::INFINITY, f64::min)
-                .ceil()
-                .max(0.0) as usize,
-            q.iter()
-                .map(|v| v.1)
-                .fold(f64::NEG_INFINITY, f64::max)
-                .floor(),
-        );
+        // The first pixel centre at or after the smallest coordinate (clamped to 0) and
+        // the last at or before the largest, along one axis.
+        let span = |axis: fn(&(f64, f64, f64)) -> f64| {
+            let lo = q.iter().map(axis).fold(f64::INFINITY, f64::min);
+            let hi = q.iter().map(axis).fold(f64::NEG_INFINITY, f64::max);
+            (lo.ceil().max(0.0) as usize, hi.floor())
+        };
+        let (c0, c1) = span(|v| v.0);
+        let (r0, r1) = span(|v| v.1);
         if c1 < 0.0 || r1 < 0.0 {
             continue;
         }
