@@ -96,10 +96,36 @@ impl Ring {
 }
 
 /// A connected filled region: one outer ring and the holes inside it, in SVG user units.
+/// Its bounding box is kept (point tests reject by it first, in the hot loops of the
+/// guide and the solver); the serialised form is the rings alone.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(from = "RegionRings", into = "RegionRings")]
 pub struct Region {
     outer: Ring,
     holes: Vec<Ring>,
+    bbox: Rect,
+}
+
+/// How a [`Region`] is written: its rings.
+#[derive(Serialize, Deserialize)]
+struct RegionRings {
+    outer: Ring,
+    holes: Vec<Ring>,
+}
+
+impl From<RegionRings> for Region {
+    fn from(r: RegionRings) -> Region {
+        Region::new(r.outer, r.holes)
+    }
+}
+
+impl From<Region> for RegionRings {
+    fn from(r: Region) -> RegionRings {
+        RegionRings {
+            outer: r.outer,
+            holes: r.holes,
+        }
+    }
 }
 
 impl Region {
@@ -122,7 +148,8 @@ impl Region {
                 }
             })
             .collect();
-        Region { outer, holes }
+        let bbox = outer.bbox();
+        Region { outer, holes, bbox }
     }
 
     /// An axis-aligned rectangle, handy in tests.
@@ -156,7 +183,7 @@ impl Region {
     }
 
     pub fn bbox(&self) -> Rect {
-        self.outer.bbox()
+        self.bbox
     }
 
     /// Total length of every ring.
@@ -166,7 +193,7 @@ impl Region {
 
     /// Whether `p` lies in the filled area (inside the outer ring, outside every hole).
     pub fn contains(&self, p: Point) -> bool {
-        let b = self.bbox();
+        let b = self.bbox;
         if p.x < b.x0 || p.x > b.x1 || p.y < b.y0 || p.y > b.y1 {
             return false;
         }
@@ -178,6 +205,24 @@ impl Region {
         self.rings()
             .map(|r| r.distance_to_outline(p))
             .fold(f64::INFINITY, f64::min)
+    }
+
+    /// Whether some ring passes within `tol` of `p`: [`Region::distance_to_outline`]
+    /// `≤ tol`, without visiting every edge when one is near or the region is far.
+    pub fn outline_within(&self, p: Point, tol: f64) -> bool {
+        let b = self.bbox;
+        if p.x < b.x0 - tol || p.x > b.x1 + tol || p.y < b.y0 - tol || p.y > b.y1 + tol {
+            return false;
+        }
+        self.rings().any(|r| {
+            r.edges().any(|(a, q)| {
+                let far = (p.x < a.x.min(q.x) - tol)
+                    || (p.x > a.x.max(q.x) + tol)
+                    || (p.y < a.y.min(q.y) - tol)
+                    || (p.y > a.y.max(q.y) + tol);
+                !far && segment_distance(p, a, q) <= tol
+            })
+        })
     }
 
     /// The region with every point mapped by `f` (an affine map in practice);
@@ -253,5 +298,30 @@ mod tests {
         assert!(!region.contains(Point::new(11.0, 3.0)));
         assert!((region.distance_to_outline(Point::new(3.0, 5.0)) - 1.0).abs() < 1e-12);
         assert!((region.perimeter() - 48.0).abs() < 1e-12);
+    }
+
+    #[test]
+    fn outline_within_agrees_with_the_distance() {
+        let region = Region::new(square(0.0, 0.0, 10.0), vec![square(2.0, 2.0, 3.0)]);
+        let mut rng = crate::Rng::new(7);
+        for _ in 0..5_000 {
+            let p = Point::new(rng.unit() * 16.0 - 3.0, rng.unit() * 16.0 - 3.0);
+            let tol = rng.unit() * 2.0;
+            assert_eq!(
+                region.outline_within(p, tol),
+                region.distance_to_outline(p) <= tol,
+                "{p:?} {tol}"
+            );
+        }
+    }
+
+    #[test]
+    fn the_bounding_box_survives_serialisation() {
+        let region = Region::new(square(1.0, 2.0, 3.0), vec![]);
+        let json = serde_json::to_string(&region).unwrap();
+        assert!(!json.contains("bbox"), "{json}");
+        let back: Region = serde_json::from_str(&json).unwrap();
+        assert_eq!(back, region);
+        assert_eq!(back.bbox(), region.bbox());
     }
 }

@@ -252,7 +252,21 @@ pub fn layout(
     structure: &Structure,
     opts: &BuiltinOptions,
 ) -> Vec<InstanceDepth> {
-    let silhouette = Silhouette::new(clipart, structure);
+    layout_in(
+        clipart,
+        structure,
+        &Silhouette::new(clipart, structure),
+        opts,
+    )
+}
+
+/// [`layout`] with the clipart's silhouette already made.
+fn layout_in(
+    clipart: &Clipart,
+    structure: &Structure,
+    silhouette: &Silhouette,
+    opts: &BuiltinOptions,
+) -> Vec<InstanceDepth> {
     let depth = object_depth(silhouette.bbox(), structure.view, opts);
     let half = depth / 2.0;
     let tol = 0.01 * silhouette.area().sqrt();
@@ -919,6 +933,23 @@ pub fn samples(
     opts: &BuiltinOptions,
     seed: u64,
 ) -> Result<Vec<GuideSample>, Error> {
+    samples_in(
+        clipart,
+        structure,
+        &Silhouette::new(clipart, structure),
+        opts,
+        seed,
+    )
+}
+
+/// [`samples`] with the clipart's silhouette already made (the guide masks by it too).
+pub(crate) fn samples_in(
+    clipart: &Clipart,
+    structure: &Structure,
+    silhouette: &Silhouette,
+    opts: &BuiltinOptions,
+    seed: u64,
+) -> Result<Vec<GuideSample>, Error> {
     if opts.samples == 0 {
         return Err(Error::InvalidOption {
             name: "samples",
@@ -935,7 +966,7 @@ pub fn samples(
             reason: "depth ratios must be > 0 and the gap ≥ 0".into(),
         });
     }
-    let slabs = layout(clipart, structure, opts);
+    let slabs = layout_in(clipart, structure, silhouette, opts);
     let area: Vec<f64> = structure
         .instances
         .iter()

@@ -191,7 +191,9 @@ pub fn guide(
     }
     let frame = structure.frame();
     let samples = match source {
-        GuideSource::Builtin(b) => builtin::samples(clipart, structure, b, opts.seed)?,
+        GuideSource::Builtin(b) => {
+            builtin::samples_in(clipart, structure, &silhouette, b, opts.seed)?
+        }
         GuideSource::File {
             name,
             bytes,

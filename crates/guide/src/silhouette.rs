@@ -152,7 +152,7 @@ impl PartIndex {
             }
             self.cells[j as usize * self.nx + i as usize]
                 .iter()
-                .any(|&(r, whole)| !whole && self.regions[r as usize].distance_to_outline(p) <= tol)
+                .any(|&(r, whole)| !whole && self.regions[r as usize].outline_within(p, tol))
         };
         // The point's own cell first: a sample on an outline almost always lies in a cell
         // that outline crosses.
@@ -185,27 +185,39 @@ impl PartIndex {
         const SUB: usize = 8;
         let lines = self.ny * SUB;
         let dy = self.bbox.height() / lines as f64;
-        let mut area = 0.0;
-        let mut spans: Vec<(f64, f64)> = Vec::new();
-        let mut xs: Vec<f64> = Vec::new();
-        for l in 0..lines {
-            let y = self.bbox.y0 + (l as f64 + 0.5) * dy;
-            spans.clear();
-            for region in &self.regions {
-                let b = region.bbox();
-                if y < b.y0 || y > b.y1 {
-                    continue;
-                }
-                xs.clear();
-                for ring in region.rings() {
-                    for (p, q) in ring.edges() {
+        if lines == 0 || dy.is_nan() || dy <= 0.0 {
+            return 0.0;
+        }
+        // Every edge's crossings with the scanlines it spans, bucketed by line: each
+        // edge is visited once rather than once per line.
+        let mut crossings: Vec<Vec<(u32, f64)>> = vec![Vec::new(); lines];
+        let line_of = |y: f64| (y - self.bbox.y0) / dy - 0.5;
+        for (r, region) in self.regions.iter().enumerate() {
+            for ring in region.rings() {
+                for (p, q) in ring.edges() {
+                    let (lo, hi) = if p.y < q.y { (p.y, q.y) } else { (q.y, p.y) };
+                    // The lines near [lo, hi]; the crossing rule below decides exactly.
+                    let first = (line_of(lo).floor() as i64).max(0);
+                    let last = (line_of(hi).ceil() as i64).min(lines as i64 - 1);
+                    for l in first..=last {
+                        let y = self.bbox.y0 + (l as f64 + 0.5) * dy;
                         if (p.y > y) != (q.y > y) {
-                            xs.push(p.x + (y - p.y) / (q.y - p.y) * (q.x - p.x));
+                            let x = p.x + (y - p.y) / (q.y - p.y) * (q.x - p.x);
+                            crossings[l as usize].push((r as u32, x));
                         }
                     }
                 }
-                xs.sort_by(f64::total_cmp);
-                spans.extend(xs.chunks_exact(2).map(|c| (c[0], c[1])));
+            }
+        }
+        let mut area = 0.0;
+        let mut spans: Vec<(f64, f64)> = Vec::new();
+        for xs in &mut crossings {
+            // Inside intervals of each region (crossing number over its rings), then
+            // their union on the line.
+            xs.sort_by(|a, b| a.0.cmp(&b.0).then(a.1.total_cmp(&b.1)));
+            spans.clear();
+            for run in xs.chunk_by(|a, b| a.0 == b.0) {
+                spans.extend(run.chunks_exact(2).map(|c| (c[0].1, c[1].1)));
             }
             spans.sort_by(|a, b| a.0.total_cmp(&b.0));
             let mut end = f64::NEG_INFINITY;
