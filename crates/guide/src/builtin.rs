@@ -156,8 +156,10 @@ pub struct BuiltinOptions {
     /// A broad part joins an earlier broad part it overlaps and reaches out of when its
     /// area is at least this fraction of that part's. Default 0.25.
     pub join: f64,
-    /// Total number of samples, spread over the instances by surface area. Default
-    /// 20 000.
+    /// Total number of samples, spread over the instances by surface area (at least 16
+    /// each). Default 6 000: the solve recovers the slabs as well from 5 000 as from
+    /// 20 000 on the benchmark (volume IoU 0.640 public, 0.665 own cases either way) at
+    /// a third of the cost of guide and solve.
     pub samples: usize,
 }
 
@@ -178,7 +180,7 @@ impl Default for BuiltinOptions {
             plate: 0.1,
             body: 0.4,
             join: 0.25,
-            samples: 20_000,
+            samples: 6_000,
         }
     }
 }
@@ -985,10 +987,21 @@ pub(crate) fn samples_in(
         }
         let count = ((opts.samples as f64) * a / total).round() as usize;
         let region = &clipart.parts[inst.part].region;
-        slab_samples(region, s.z, s.d, count.max(1), &mut rng, &mut out);
+        slab_samples(
+            region,
+            s.z,
+            s.d,
+            count.max(MIN_INSTANCE_SAMPLES),
+            &mut rng,
+            &mut out,
+        );
     }
     Ok(out)
 }
+
+/// The fewest samples an instance gets, however small: enough for its front, back and
+/// walls to each be seen by the solver.
+const MIN_INSTANCE_SAMPLES: usize = 16;
 
 /// About `count` samples on the surface of `region × [z − d/2, z + d/2]`.
 fn slab_samples(
