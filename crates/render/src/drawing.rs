@@ -23,8 +23,6 @@ pub(crate) type Shapes = Vec<Vec<Contour>>;
 /// What a layer of an instance's group is.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum LayerKind {
-    /// The instance's underpaint.
-    Base,
     Tone(Tone),
     /// A shading part laid onto the front cap.
     Shading,
@@ -60,9 +58,21 @@ pub(crate) struct Lines {
 /// The most vertices an underpaint is inset with (see `Drawing::new`).
 const MAX_INSET_VERTICES: usize = 2_500;
 
+/// What the SVG draws under every instance against anti-aliasing seams (see
+/// `Drawing::new`).
+pub(crate) struct Underpaint {
+    /// The model's visible silhouette inset by a little over half a pixel: every
+    /// underpaint is clipped to it.
+    pub inset: Shapes,
+    /// The inset itself is filled in this colour when every part is opaque.
+    pub base: Option<Rgba>,
+    /// Per instance (index into `Model::instances`) with several tones: its middle tone
+    /// and its visible shapes, all tones together.
+    pub instances: Vec<(usize, Rgba, Shapes)>,
+}
+
 pub(crate) struct Drawing {
-    /// The underpaint under the whole model, against seams between instances.
-    pub base: Option<(Rgba, Shapes)>,
+    pub underpaint: Option<Underpaint>,
     /// Back to front.
     pub groups: Vec<Group>,
     /// The clipart's outlines, then the step highlights.
@@ -98,42 +108,69 @@ impl Drawing {
             }
             tones[s.instance][slot].extend(shapes);
         }
-        let inset_union = |contours: Vec<Contour>| -> Shapes {
-            let union = contours.simplify_shape(FillRule::NonZero);
-            // i_overlay's outline splits every self-crossing of the offset contours, which
-            // grows far faster than linearly on unions of thousands of vertices (31 s for
-            // one 64 px view of a fuzzed Twemoji with a 9,271-vertex union). Above the cap
-            // the underpaint is the union itself: it then also covers the silhouette's
-            // edge pixels, a faint darkening of the anti-aliased edge, not a seam.
-            let vertices: usize = union.iter().flatten().map(Vec::len).sum();
-            if vertices > MAX_INSET_VERTICES {
-                return union;
-            }
-            union.outline(&OutlineStyle::new(-inset))
-        };
-
-        // The same underpaint under the whole model, against seams between instances.
-        let base = {
+        // Underpaints, SVG only. Renderers anti-alias each path on its own, so where two
+        // visible shapes meet, both half-covered edge pixels let the background show
+        // through (a seam). Under everything lies the model's visible silhouette inset by
+        // a little over half a pixel (the inset keeps it off the silhouette's edge pixels,
+        // which it would darken), in one colour: seams between instances blend with it.
+        // Over that, every opaque instance with several tones gets its own shapes in its
+        // middle tone, clipped to the same inset, so that seams between its tones blend
+        // with its own colour. The visible shapes tile the image, so the underpaints are
+        // the shapes already made: one union and one inset per view in all.
+        let underpaint = if underpaints {
             let opaque = model.instances.iter().all(|m| m.fill.a == 255);
             let largest = model
                 .instances
                 .iter()
                 .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
-            let any = tones.iter().flatten().any(|s| !s.is_empty());
-            match (underpaints && opaque, any, largest) {
-                (true, true, Some(m)) => {
-                    let all: Vec<Contour> = tones
-                        .iter()
-                        .flatten()
-                        .flatten()
-                        .flatten()
-                        .cloned()
-                        .collect();
-                    let shapes = inset_union(all);
-                    (!shapes.is_empty()).then(|| (model.color(m, Tone::Mid), shapes))
+            let mut instances = Vec::new();
+            for &mi in order {
+                let m = &model.instances[mi];
+                let present = tones[mi].iter().filter(|g| !g.is_empty()).count();
+                if present > 1 && m.fill.a == 255 {
+                    let lit = if scene.highlight[mi] {
+                        tint(model.color(m, Tone::Mid))
+                    } else {
+                        model.color(m, Tone::Mid)
+                    };
+                    let shapes: Shapes = tones[mi].iter().flatten().cloned().collect();
+                    instances.push((mi, lit, shapes));
                 }
-                _ => None,
             }
+            let base = largest
+                .filter(|_| opaque)
+                .map(|m| model.color(m, Tone::Mid));
+            if base.is_some() || !instances.is_empty() {
+                let all: Vec<Contour> = tones
+                    .iter()
+                    .flatten()
+                    .flatten()
+                    .flatten()
+                    .cloned()
+                    .collect();
+                let union = all.simplify_shape(FillRule::NonZero);
+                // i_overlay's outline splits every self-crossing of the offset contours,
+                // which grows far faster than linearly on unions of thousands of vertices
+                // (31 s for one 64 px view of a fuzzed Twemoji with a 9,271-vertex union).
+                // Above the cap the underpaint is the union itself: it then also covers the
+                // silhouette's edge pixels, a faint darkening of the anti-aliased edge, not
+                // a seam.
+                let vertices: usize = union.iter().flatten().map(Vec::len).sum();
+                let inset = if vertices > MAX_INSET_VERTICES {
+                    union
+                } else {
+                    union.outline(&OutlineStyle::new(-inset))
+                };
+                (!inset.is_empty()).then_some(Underpaint {
+                    inset,
+                    base,
+                    instances,
+                })
+            } else {
+                None
+            }
+        } else {
+            None
         };
 
         let mut groups = Vec::new();
@@ -144,24 +181,6 @@ impl Drawing {
             }
             let lit = |c: Rgba| if scene.highlight[mi] { tint(c) } else { c };
             let mut layers = Vec::new();
-            // Underpaint: the instance's visible region, inset by a little over half a
-            // pixel, in its middle tone. Renderers anti-alias each path on its own, so
-            // where two tones meet, both half-covered edge pixels would let the background
-            // show through (a seam); over the underpaint they blend with it instead. The
-            // inset keeps it off the silhouette, whose edge pixels it would otherwise
-            // darken. Opaque parts only: under a translucent fill it would show.
-            let tones_present = tones[mi].iter().filter(|g| !g.is_empty()).count();
-            if underpaints && tones_present > 1 && m.fill.a == 255 {
-                let all: Vec<Contour> = tones[mi].iter().flatten().flatten().cloned().collect();
-                let shapes = inset_union(all);
-                if !shapes.is_empty() {
-                    layers.push(Layer {
-                        kind: LayerKind::Base,
-                        color: lit(model.color(m, Tone::Mid)),
-                        shapes,
-                    });
-                }
-            }
             // Darker tones first: they never overlap the others, this only settles which
             // side of a shared edge anti-aliasing favours.
             for tone in [Tone::Dark, Tone::Mid, Tone::Light, Tone::Fill] {
@@ -244,7 +263,7 @@ impl Drawing {
             }
         }
         Drawing {
-            base,
+            underpaint,
             groups,
             lines,
         }

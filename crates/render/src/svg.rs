@@ -160,12 +160,34 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
     out.push_str("\">\n");
     let _ = writeln!(out, "<title>{}</title>", xml_escape(title));
 
-    if let Some((color, shapes)) = &drawing.base {
-        out.push_str("<path id=\"clipflip-underpaint\"");
-        color_attrs(&mut out, "fill", *color);
-        out.push_str(" d=\"");
-        path_data(&mut out, &num, shapes);
-        out.push_str("\"/>\n");
+    if let Some(u) = &drawing.underpaint {
+        if !u.instances.is_empty() {
+            out.push_str("<defs><clipPath id=\"clipflip-inset\"><path d=\"");
+            path_data(&mut out, &num, &u.inset);
+            out.push_str("\"/></clipPath></defs>\n");
+        }
+        if let Some(color) = u.base {
+            out.push_str("<path id=\"clipflip-underpaint\"");
+            color_attrs(&mut out, "fill", color);
+            out.push_str(" d=\"");
+            path_data(&mut out, &num, &u.inset);
+            out.push_str("\"/>\n");
+        }
+        if !u.instances.is_empty() {
+            out.push_str("<g id=\"clipflip-underpaints\" clip-path=\"url(#clipflip-inset)\">");
+            for (mi, color, shapes) in &u.instances {
+                let _ = write!(
+                    out,
+                    "\n<path data-instance=\"{}\"",
+                    xml_escape(&model.instances[*mi].id)
+                );
+                color_attrs(&mut out, "fill", *color);
+                out.push_str(" d=\"");
+                path_data(&mut out, &num, shapes);
+                out.push_str("\"/>");
+            }
+            out.push_str("\n</g>\n");
+        }
     }
     for g in &drawing.groups {
         let m = &model.instances[g.instance];
@@ -177,11 +199,6 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
         );
         for layer in &g.layers {
             match layer.kind {
-                LayerKind::Base => {
-                    out.push_str("\n<path");
-                    color_attrs(&mut out, "fill", layer.color);
-                    out.push_str(" data-tone=\"base\" d=\"");
-                }
                 LayerKind::Tone(tone) => {
                     out.push_str("\n<path");
                     color_attrs(&mut out, "fill", layer.color);
