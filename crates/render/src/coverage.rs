@@ -136,16 +136,23 @@ impl Accumulator {
             let row = &self.acc[y * stride + x0..y * stride + x1];
             let px = &mut out[(y * self.w + x0) * 4..(y * self.w + x1) * 4];
             let mut sum = [0.0f32; 4];
+            let mut last = [0u8; 4];
             for (cell, o) in row.iter().zip(px.chunks_exact_mut(4)) {
-                for k in 0..4 {
-                    sum[k] += cell[k];
+                // Inside a shape most cells hold nothing (only edges add to cells): the
+                // running sum and so the pixel are those of the cell before.
+                let bits = cell.iter().fold(0u32, |b, v| b | v.to_bits());
+                if bits != 0 {
+                    for k in 0..4 {
+                        sum[k] += cell[k];
+                    }
+                    // `as u8` saturates; premultiplied, so no channel above alpha.
+                    let a = sum[3].clamp(0.0, 255.0);
+                    last[3] = (a + 0.5) as u8;
+                    for k in 0..3 {
+                        last[k] = (sum[k].max(0.0).min(a) + 0.5) as u8;
+                    }
                 }
-                // `as u8` saturates; premultiplied, so no channel above alpha.
-                let a = sum[3].clamp(0.0, 255.0);
-                o[3] = (a + 0.5) as u8;
-                for k in 0..3 {
-                    o[k] = (sum[k].max(0.0).min(a) + 0.5) as u8;
-                }
+                o.copy_from_slice(&last);
             }
         }
     }

@@ -103,6 +103,12 @@ pub(crate) struct Scene {
     pub eps: f64,
     /// Highlighted instances (model indices).
     pub highlight: Vec<bool>,
+    /// Per instance, its depth range `[back, front]` along the clipart's view axis (the
+    /// axis every part is extruded along).
+    pub slab: Vec<[f64; 2]>,
+    /// How much the camera looks along that axis: the component, towards the viewer of
+    /// the clipart, of the direction towards the camera.
+    pub toward_w: f64,
 }
 
 /// The colour a highlighted face takes: half way to red.
@@ -191,6 +197,12 @@ impl Scene {
             decals: Vec::new(),
             eps,
             highlight,
+            slab: model
+                .instances
+                .iter()
+                .map(|m| [m.back.min(m.front), m.back.max(m.front)])
+                .collect(),
+            toward_w: camera.toward.normalize().dot(&towards.normalize()),
         };
         let mut front_surface = vec![0u32; model.instances.len()];
         let mut front_plane = vec![None; model.instances.len()];

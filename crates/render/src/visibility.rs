@@ -12,6 +12,7 @@ use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
+use i_overlay::float::simplify::SimplifyShape;
 
 use crate::scene::{Contour, Edge, Face, Scene};
 
@@ -71,8 +72,23 @@ fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Vec<Contour>) {
         }
         Some(h) => {
             // h is affine, so over proj(F) ∩ proj(G) it lies between its extremes over
-            // either polygon's vertices: nowhere positive on one of them → G hides
-            // nothing of F; positive on all of G → all of G is in front.
+            // any polygon holding that overlap. First the overlap of the bounding boxes
+            // (four corners: cheap, and tight when the faces barely meet), then either
+            // polygon's vertices: nowhere positive → G hides nothing of F; positive
+            // throughout → G is in front wherever both are, no half-plane needed.
+            let (x0, y0) = (f.bbox[0].max(g.bbox[0]), f.bbox[1].max(g.bbox[1]));
+            let (x1, y1) = (f.bbox[2].min(g.bbox[2]), f.bbox[3].min(g.bbox[3]));
+            let at = |x: f64, y: f64| h[0] * x + h[1] * y + h[2];
+            let corners = [at(x0, y0), at(x1, y0), at(x0, y1), at(x1, y1)];
+            let lo = corners.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = corners.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            if hi <= 0.0 {
+                return;
+            }
+            if lo >= 0.0 {
+                push_windowed(out, g, f, None);
+                return;
+            }
             let range = |face: &Face| {
                 face.contours
                     .iter()
@@ -126,36 +142,160 @@ fn push_windowed(out: &mut Vec<Contour>, g: &Face, f: &Face, h: Option<[f64; 3]>
     }
 }
 
+/// How one instance stands to another along the camera's rays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Stack {
+    /// Wholly in front: wherever both are seen, it hides the other.
+    Front,
+    /// Wholly behind: it hides nothing of the other.
+    Behind,
+    /// Their slabs overlap in depth: face by face.
+    Mixed,
+}
+
+/// How instance `b` stands to instance `a`. Every part is a slab along the clipart's view
+/// axis `w`, and depth along a ray changes monotonically with `w` unless the ray is
+/// square to it: when the camera sees that axis at all (`toward_w ≠ 0`), a slab wholly
+/// on the camera's side of another in `w` is hit first by every ray that meets both.
+fn stack(a: [f64; 2], b: [f64; 2], toward_w: f64, eps: f64) -> Stack {
+    let ([a0, a1], [b0, b1]) = (a, b);
+    if toward_w > 1e-9 {
+        if b0 >= a1 - eps {
+            return Stack::Front;
+        }
+        if b1 <= a0 + eps {
+            return Stack::Behind;
+        }
+    } else if toward_w < -1e-9 {
+        if b1 <= a0 + eps {
+            return Stack::Front;
+        }
+        if b0 >= a1 - eps {
+            return Stack::Behind;
+        }
+    }
+    Stack::Mixed
+}
+
+/// Clips every contour to the axis-aligned box `b` (grown by a hair), for `out`.
+fn push_boxed(out: &mut Vec<Contour>, contours: &[Contour], b: [f64; 4]) {
+    let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
+    let window = [
+        [1.0, 0.0, -(b[0] - pad)],
+        [-1.0, 0.0, b[2] + pad],
+        [0.0, 1.0, -(b[1] - pad)],
+        [0.0, -1.0, b[3] + pad],
+    ];
+    for c in contours {
+        let mut clipped = c.clone();
+        for w in &window {
+            if clipped.len() < 3 {
+                break;
+            }
+            clipped = clip_half_plane(&clipped, *w);
+        }
+        if clipped.len() >= 3 {
+            out.push(clipped);
+        }
+    }
+}
+
 /// The visible part of every face of the scene, as i_overlay shapes (outer contour
 /// first, then holes), in the order of `scene.faces`.
+///
+/// An instance wholly in front of a face's instance (see [`stack`]) hides it by its
+/// silhouette, the union of its faces, made once per view: one occluder with no inner
+/// edges in place of its every face, and the pair tests skipped. Instances wholly behind
+/// are skipped; the rest, and the face's own instance, go face by face.
 pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
     let faces = &scene.faces;
+    let n_inst = scene.slab.len();
+    let instance = |fi: usize| scene.surfaces[faces[fi].surface as usize].instance;
     // Sweep by x so that the pair test is not quadratic on wide scenes.
     let mut order: Vec<usize> = (0..faces.len()).collect();
     order.sort_by(|&a, &b| faces[a].bbox[0].total_cmp(&faces[b].bbox[0]));
+    let mut members: Vec<Vec<usize>> = vec![Vec::new(); n_inst];
+    for fi in 0..faces.len() {
+        members[instance(fi)].push(fi);
+    }
+    let bbox_of = |fs: &[usize]| {
+        fs.iter().fold(
+            [
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            ],
+            |b, &fi| {
+                let f = faces[fi].bbox;
+                [
+                    b[0].min(f[0]),
+                    b[1].min(f[1]),
+                    b[2].max(f[2]),
+                    b[3].max(f[3]),
+                ]
+            },
+        )
+    };
+    let inst_bbox: Vec<[f64; 4]> = members.iter().map(|m| bbox_of(m)).collect();
+    // Silhouettes, made when first needed.
+    let mut silhouettes: Vec<Option<Vec<Contour>>> = vec![None; n_inst];
     let mut result = vec![Vec::new(); faces.len()];
     let mut clip: Vec<Contour> = Vec::new();
+    let mut stacks: Vec<Stack> = vec![Stack::Mixed; n_inst];
     // One overlay for every face: it keeps its buffers between them.
     let mut overlay: FloatOverlay<[f64; 2]> =
         FloatOverlay::new_empty(OverlayOptions::default(), Solver::default(), 256);
-    for (fi, f) in faces.iter().enumerate() {
-        clip.clear();
-        for &gi in &order {
-            let g = &faces[gi];
-            if g.bbox[0] > f.bbox[2] {
-                break;
-            }
-            if gi == fi || !overlaps(&f.bbox, &g.bbox) {
-                continue;
-            }
-            occluder(scene, g, f, &mut clip);
+    for a in 0..n_inst {
+        if members[a].is_empty() {
+            continue;
         }
-        result[fi] = if clip.is_empty() {
-            vec![f.contours.clone()]
-        } else {
-            overlay.reinit_with_subj_and_clip(&f.contours, &clip);
-            overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
-        };
+        for (b, st) in stacks.iter_mut().enumerate() {
+            *st = if b == a {
+                Stack::Mixed
+            } else {
+                stack(scene.slab[a], scene.slab[b], scene.toward_w, scene.eps)
+            };
+        }
+        for &fi in &members[a] {
+            let f = &faces[fi];
+            clip.clear();
+            for b in 0..n_inst {
+                if stacks[b] != Stack::Front
+                    || members[b].is_empty()
+                    || !overlaps(&f.bbox, &inst_bbox[b])
+                {
+                    continue;
+                }
+                let sil = silhouettes[b].get_or_insert_with(|| {
+                    let all: Vec<Contour> = members[b]
+                        .iter()
+                        .flat_map(|&gi| faces[gi].contours.iter().cloned())
+                        .collect();
+                    all.simplify_shape(FillRule::NonZero)
+                        .into_iter()
+                        .flatten()
+                        .collect()
+                });
+                push_boxed(&mut clip, sil, f.bbox);
+            }
+            for &gi in &order {
+                let g = &faces[gi];
+                if g.bbox[0] > f.bbox[2] {
+                    break;
+                }
+                if gi == fi || stacks[instance(gi)] != Stack::Mixed || !overlaps(&f.bbox, &g.bbox) {
+                    continue;
+                }
+                occluder(scene, g, f, &mut clip);
+            }
+            result[fi] = if clip.is_empty() {
+                vec![f.contours.clone()]
+            } else {
+                overlay.reinit_with_subj_and_clip(&f.contours, &clip);
+                overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
+            };
+        }
     }
     result
 }
@@ -270,6 +410,19 @@ fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Slabs apart in depth stack by the side the camera looks from; slabs that share
+    /// depth, or a camera square to the depth axis, leave it to the faces.
+    #[test]
+    fn slabs_apart_in_depth_stack_by_the_camera_side() {
+        let (back, front) = ([0.0, 1.0], [1.0, 3.0]);
+        assert_eq!(stack(back, front, 0.7, 1e-9), Stack::Front);
+        assert_eq!(stack(front, back, 0.7, 1e-9), Stack::Behind);
+        assert_eq!(stack(back, front, -0.7, 1e-9), Stack::Behind);
+        assert_eq!(stack(front, back, -0.7, 1e-9), Stack::Front);
+        assert_eq!(stack(back, [0.5, 2.0], 0.7, 1e-9), Stack::Mixed);
+        assert_eq!(stack(back, front, 0.0, 1e-9), Stack::Mixed);
+    }
 
     #[test]
     fn half_plane_clip_keeps_the_inside() {
