@@ -20,13 +20,29 @@ pub(crate) struct Accumulator {
     span: Vec<(usize, usize)>,
 }
 
+/// The largest buffer kept for reuse (a 1024 px view; 16 MB): a rare huge render does
+/// not pin its memory to the thread.
+const MAX_SPARE_CELLS: usize = 1026 * 1024;
+
+thread_local! {
+    /// A zeroed buffer kept from the last accumulator of this thread: a 512 px view needs
+    /// 4 MB, and a fresh allocation costs a page fault per 4 kB on first touch, more than
+    /// the filling itself. Every cell an accumulator touches is zeroed again when it drops.
+    static SPARE: std::cell::RefCell<Vec<[f32; 4]>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
 impl Accumulator {
     pub fn new(w: u32, h: u32) -> Accumulator {
         let (w, h) = (w as usize, h as usize);
+        let n = (w + 2) * h;
+        let mut acc = SPARE.with(|s| std::mem::take(&mut *s.borrow_mut()));
+        // All zero on entry: shorten, or grow with zeros.
+        acc.truncate(n);
+        acc.resize(n, [0.0; 4]);
         Accumulator {
             w,
             h,
-            acc: vec![[0.0; 4]; (w + 2) * h],
+            acc,
             span: vec![(usize::MAX, 0); h],
         }
     }
@@ -158,6 +174,24 @@ impl Accumulator {
     }
 }
 
+impl Drop for Accumulator {
+    fn drop(&mut self) {
+        let stride = self.w + 2;
+        for (y, &(x0, x1)) in self.span.iter().enumerate() {
+            if x0 < x1 {
+                self.acc[y * stride + x0..y * stride + x1.min(stride)].fill([0.0; 4]);
+            }
+        }
+        let acc = std::mem::take(&mut self.acc);
+        SPARE.with(|s| {
+            let mut spare = s.borrow_mut();
+            if acc.capacity() > spare.capacity() && acc.capacity() <= MAX_SPARE_CELLS {
+                *spare = acc;
+            }
+        });
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::Accumulator;
@@ -191,6 +225,17 @@ mod tests {
         let left = vec![[0.0, 0.0], [1.3, 0.0], [1.7, 3.0], [0.0, 3.0]];
         let right = vec![[1.3, 0.0], [3.0, 0.0], [3.0, 3.0], [1.7, 3.0]];
         assert!(render(&[left, right], 3, 3).iter().all(|&a| a == 255));
+    }
+
+    /// A buffer handed on to the next accumulator is clean: the second image does not see
+    /// the first.
+    #[test]
+    fn a_reused_buffer_starts_empty() {
+        let big = vec![[-1.0, -1.0], [9.0, -1.0], [9.0, 9.0], [-1.0, 9.0]];
+        assert!(render(&[big], 8, 8).iter().all(|&a| a == 255));
+        let dot = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let a = render(&[dot], 6, 9);
+        assert_eq!(a.iter().filter(|&&a| a > 0).count(), 1, "{a:?}");
     }
 
     /// Parts outside the image (any side) and holes are handled.

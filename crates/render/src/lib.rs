@@ -66,7 +66,7 @@ pub fn render(
         }
         Raster::ZBuffer => pixmap_of(model, style, &scene, options, camera),
     };
-    let png = encode(&pixmap)?;
+    let png = encode(pixmap)?;
     Ok(Scaffold {
         view: camera.name.clone(),
         svg,
@@ -104,7 +104,7 @@ pub fn render_png(
     camera: &Camera,
     options: &RenderOptions,
 ) -> Result<Vec<u8>, Error> {
-    encode(&render_pixmap(model, style, camera, options))
+    encode(render_pixmap(model, style, camera, options))
 }
 
 /// The drawing steps from `camera`: model instance indices back to front (farthest mean
@@ -160,8 +160,10 @@ fn pixmap_of(
 /// scaffolds compress well even so (as well as with adaptive filtering, which tries every
 /// filter on every row and costs three times as much), and the default level costs more
 /// than the render itself.
-fn encode(p: &Pixmap) -> Result<Vec<u8>, Error> {
-    let mut data = p.data().to_vec();
+fn encode(p: Pixmap) -> Result<Vec<u8>, Error> {
+    let (width, height) = (p.width(), p.height());
+    // Straight alpha in place: the pixmap is not needed after.
+    let mut data = p.take();
     for px in data.chunks_exact_mut(4) {
         let a = u16::from(px[3]);
         if a != 0 && a != 255 {
@@ -171,7 +173,7 @@ fn encode(p: &Pixmap) -> Result<Vec<u8>, Error> {
         }
     }
     let mut out = Vec::new();
-    let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
+    let mut enc = png::Encoder::new(&mut out, width, height);
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::Fast);
