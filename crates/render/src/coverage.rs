@@ -18,6 +18,8 @@ pub(crate) struct Accumulator {
     /// Per row, the first and one past the last cell touched: the running sum is zero
     /// outside (every ring is closed).
     span: Vec<(usize, usize)>,
+    /// Whether [`Accumulator::write_rgba8`] has run: it leaves every cell zero.
+    flushed: bool,
 }
 
 /// The largest buffer kept for reuse (a 1024 px view; 16 MB): a rare huge render does
@@ -44,6 +46,7 @@ impl Accumulator {
             h,
             acc,
             span: vec![(usize::MAX, 0); h],
+            flushed: false,
         }
     }
 
@@ -141,19 +144,21 @@ impl Accumulator {
     }
 
     /// The accumulated image as premultiplied RGBA8 (`w × h × 4` bytes, row-major, all
-    /// zero on entry).
-    pub fn write_rgba8(&self, out: &mut [u8]) {
+    /// zero on entry). Empties the accumulator (each cell is cleared as it is read, for
+    /// the next user of the buffer).
+    pub fn write_rgba8(&mut self, out: &mut [u8]) {
+        self.flushed = true;
         let stride = self.w + 2;
         for (y, &(x0, x1)) in self.span.iter().enumerate() {
             let x1 = x1.min(self.w);
             if x0 >= x1 {
                 continue;
             }
-            let row = &self.acc[y * stride + x0..y * stride + x1];
+            let row = &mut self.acc[y * stride + x0..y * stride + x1];
             let px = &mut out[(y * self.w + x0) * 4..(y * self.w + x1) * 4];
             let mut sum = [0.0f32; 4];
             let mut last = [0u8; 4];
-            for (cell, o) in row.iter().zip(px.chunks_exact_mut(4)) {
+            for (cell, o) in row.iter_mut().zip(px.chunks_exact_mut(4)) {
                 // Inside a shape most cells hold nothing (only edges add to cells): the
                 // running sum and so the pixel are those of the cell before.
                 let bits = cell.iter().fold(0u32, |b, v| b | v.to_bits());
@@ -161,6 +166,7 @@ impl Accumulator {
                     for k in 0..4 {
                         sum[k] += cell[k];
                     }
+                    *cell = [0.0; 4];
                     // `as u8` saturates; premultiplied, so no channel above alpha.
                     let a = sum[3].clamp(0.0, 255.0);
                     last[3] = (a + 0.5) as u8;
@@ -178,6 +184,8 @@ impl Drop for Accumulator {
     fn drop(&mut self) {
         let stride = self.w + 2;
         for (y, &(x0, x1)) in self.span.iter().enumerate() {
+            // Cells right of the image (`x ≥ w`, the padding) are never read.
+            let x0 = if self.flushed { x0.max(self.w) } else { x0 };
             if x0 < x1 {
                 self.acc[y * stride + x0..y * stride + x1.min(stride)].fill([0.0; 4]);
             }
