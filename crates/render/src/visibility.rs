@@ -114,7 +114,18 @@ fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Vec<Contour>) {
 /// Pushes G's contours, clipped to the half-plane `h ≥ 0` when given, and to F's bounding
 /// box (only that part of G can hide anything of F, and smaller clips are cheaper).
 fn push_windowed(out: &mut Vec<Contour>, g: &Face, f: &Face, h: Option<[f64; 3]>) {
-    let b = f.bbox;
+    push_clipped(out, &g.contours, Some(g.bbox), f.bbox, h);
+}
+
+/// Pushes each contour, clipped to `h ≥ 0` when given, and to the box `b` grown by a hair
+/// (not needed when their own box `within` lies inside it).
+fn push_clipped(
+    out: &mut Vec<Contour>,
+    contours: &[Contour],
+    within: Option<[f64; 4]>,
+    b: [f64; 4],
+    h: Option<[f64; 3]>,
+) {
     let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
     let window = [
         [1.0, 0.0, -(b[0] - pad)],
@@ -122,8 +133,9 @@ fn push_windowed(out: &mut Vec<Contour>, g: &Face, f: &Face, h: Option<[f64; 3]>
         [0.0, 1.0, -(b[1] - pad)],
         [0.0, -1.0, b[3] + pad],
     ];
-    let inside = g.bbox[0] >= b[0] && g.bbox[2] <= b[2] && g.bbox[1] >= b[1] && g.bbox[3] <= b[3];
-    for c in &g.contours {
+    let inside =
+        within.is_some_and(|w| w[0] >= b[0] && w[2] <= b[2] && w[1] >= b[1] && w[3] <= b[3]);
+    for c in contours {
         let mut clipped = match h {
             Some(h) => clip_half_plane(c, h),
             None => c.clone(),
@@ -175,29 +187,6 @@ fn stack(a: [f64; 2], b: [f64; 2], toward_w: f64, eps: f64) -> Stack {
         }
     }
     Stack::Mixed
-}
-
-/// Clips every contour to the axis-aligned box `b` (grown by a hair), for `out`.
-fn push_boxed(out: &mut Vec<Contour>, contours: &[Contour], b: [f64; 4]) {
-    let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
-    let window = [
-        [1.0, 0.0, -(b[0] - pad)],
-        [-1.0, 0.0, b[2] + pad],
-        [0.0, 1.0, -(b[1] - pad)],
-        [0.0, -1.0, b[3] + pad],
-    ];
-    for c in contours {
-        let mut clipped = c.clone();
-        for w in &window {
-            if clipped.len() < 3 {
-                break;
-            }
-            clipped = clip_half_plane(&clipped, *w);
-        }
-        if clipped.len() >= 3 {
-            out.push(clipped);
-        }
-    }
 }
 
 /// The visible part of every face of the scene, as i_overlay shapes (outer contour
@@ -277,7 +266,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                         .flatten()
                         .collect()
                 });
-                push_boxed(&mut clip, sil, f.bbox);
+                push_clipped(&mut clip, sil, None, f.bbox, None);
             }
             for &gi in &order {
                 let g = &faces[gi];
