@@ -27,9 +27,10 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     // their coverage-weighted colours is exact where they meet: no seam, and no
     // underpaint needed (the SVG needs one because SVG renderers composite every path
     // with source-over).
+    let opaque = crate::visibility::opaque_instances(scene);
     let mut acc = Accumulator::new(pw, ph);
     let mut ring = Vec::new();
-    for g in &drawing.groups {
+    let mut add_tones = |acc: &mut Accumulator, g: &crate::drawing::Group| {
         for layer in g.layers.iter() {
             if let LayerKind::Tone(_) = layer.kind {
                 let c = premultiplied(layer.color);
@@ -50,8 +51,29 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
                 }
             }
         }
+    };
+    for g in drawing.groups.iter().filter(|g| opaque[g.instance]) {
+        add_tones(&mut acc, g);
     }
     acc.write_rgba8(pixmap.data_mut());
+    drop(acc);
+    // Translucent parts hide nothing of other parts (see `opaque_instances`): each is
+    // filled on its own, its tones seam-free, and laid over what is behind it, back to
+    // front.
+    for g in drawing.groups.iter().filter(|g| !opaque[g.instance]) {
+        let mut layer = Pixmap::new(pw, ph).expect("a non-empty raster");
+        let mut own = Accumulator::new(pw, ph);
+        add_tones(&mut own, g);
+        own.write_rgba8(layer.data_mut());
+        pixmap.draw_pixmap(
+            0,
+            0,
+            layer.as_ref(),
+            &tiny_skia::PixmapPaint::default(),
+            Transform::identity(),
+            None,
+        );
+    }
     let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes| {
         if let Some(path) = shapes_path(shapes, &px) {
             paint.set_color_rgba8(color.r, color.g, color.b, color.a);

@@ -12,7 +12,10 @@
 //! stroked (tiny-skia, anti-aliased) along the visible stretches of every silhouette and
 //! crease edge, computed exactly as for the vector output: a depth-buffer test at pixel
 //! resolution misjudges lines that run along a face boundary, and lines are what a
-//! designer traces.
+//! designer traces. Translucent parts are opaque here (the nearest surface wins a sample
+//! whatever its opacity): they hide what lies behind them, where the default raster (the
+//! vector scaffold's shapes filled, [`crate::style::Raster::Vector`]) shows it through
+//! them as the clipart does.
 
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 

@@ -189,6 +189,19 @@ fn stack(a: [f64; 2], b: [f64; 2], toward_w: f64, eps: f64) -> Stack {
     Stack::Mixed
 }
 
+/// Per instance, whether its faces hide what lies behind them. A translucent part (fill
+/// opacity below 1) shows what is behind it, as in the clipart: it hides only the rest of
+/// its own slab, so that it reads as one translucent layer.
+pub(crate) fn opaque_instances(scene: &Scene) -> Vec<bool> {
+    let mut opaque = vec![true; scene.slab.len()];
+    for s in &scene.surfaces {
+        if s.color.a < 255 {
+            opaque[s.instance] = false;
+        }
+    }
+    opaque
+}
+
 /// The visible part of every face of the scene, as i_overlay shapes (outer contour
 /// first, then holes), in the order of `scene.faces`.
 ///
@@ -227,6 +240,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
         )
     };
     let inst_bbox: Vec<[f64; 4]> = members.iter().map(|m| bbox_of(m)).collect();
+    let opaque = opaque_instances(scene);
     // Silhouettes, made when first needed.
     let mut silhouettes: Vec<Option<Vec<Contour>>> = vec![None; n_inst];
     let mut result = vec![Vec::new(); faces.len()];
@@ -251,6 +265,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
             clip.clear();
             for b in 0..n_inst {
                 if stacks[b] != Stack::Front
+                    || !opaque[b]
                     || members[b].is_empty()
                     || !overlaps(&f.bbox, &inst_bbox[b])
                 {
@@ -273,7 +288,12 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 if g.bbox[0] > f.bbox[2] {
                     break;
                 }
-                if gi == fi || stacks[instance(gi)] != Stack::Mixed || !overlaps(&f.bbox, &g.bbox) {
+                let b = instance(gi);
+                if gi == fi
+                    || stacks[b] != Stack::Mixed
+                    || (b != a && !opaque[b])
+                    || !overlaps(&f.bbox, &g.bbox)
+                {
                     continue;
                 }
                 occluder(scene, g, f, &mut clip);
@@ -330,10 +350,14 @@ fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
         if !overlaps(&eb, &g.bbox) || e.adj.contains(&g.surface) {
             continue;
         }
+        let gs = scene.surfaces[g.surface as usize];
+        if gs.color.a < 255 && gs.instance != my.instance {
+            // Seen through a translucent part.
+            continue;
+        }
         // h(t) = depth_G(p(t)) − depth_E(t).
         let at = |p: &[f64; 3]| g.plane[0] * p[0] + g.plane[1] * p[1] + g.plane[2] - p[2];
         let (h0, h1) = (at(&e.a), at(&e.b));
-        let gs = scene.surfaces[g.surface as usize];
         let tie_wins =
             gs.instance != my.instance && (gs.prio, gs.instance) > (my.prio, my.instance);
         let (t_lo, t_hi) = if h0.abs() <= scene.eps && h1.abs() <= scene.eps {

@@ -46,6 +46,22 @@ fn the_input_view_overlays_the_clipart_pixel_for_pixel() {
     }
 }
 
+/// A translucent part (the scientist's goggles, 40% white) hides nothing: the eyes behind
+/// it stay in the scaffold and show through it as in the clipart.
+#[test]
+fn translucent_parts_show_what_is_behind_them() {
+    let case = common::load_corpus("twemoji/1f9d1-200d-1f52c.svg");
+    let cam = Camera::input(&case.model.frame);
+    let s = render(&case.model, &case.style, &cam, &RenderOptions::default()).unwrap();
+    for eye in ["path6/0", "path6/1"] {
+        assert!(s.svg.contains(&format!("<g id=\"{eye}\"")), "{eye} hidden");
+    }
+    let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+    let clip = common::resvg_render(&case.svg, png.width(), png.height());
+    let (agree, covered) = common::agreement(&png, &clip, 40);
+    assert!(agree >= 0.99, "{agree:.4} of {covered}");
+}
+
 #[test]
 fn every_front_cap_keeps_its_fill_exactly() {
     let case = common::load_case("kitchen_chair_front");
