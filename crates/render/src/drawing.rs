@@ -61,10 +61,10 @@ const MAX_INSET_VERTICES: usize = 2_500;
 /// What the SVG draws under every instance against anti-aliasing seams (see
 /// `Drawing::new`).
 pub(crate) struct Underpaint {
-    /// The model's visible silhouette inset by a little over half a pixel: every
-    /// underpaint is clipped to it.
+    /// The visible silhouette of the model's opaque parts inset by a little over half a
+    /// pixel: every underpaint is clipped to it.
     pub inset: Shapes,
-    /// The inset itself is filled in this colour when every part is opaque.
+    /// The inset itself is filled in this colour (the largest opaque part's middle tone).
     pub base: Option<Rgba>,
     /// Per instance (index into `Model::instances`) with several tones: its middle tone
     /// and its visible shapes, all tones together.
@@ -110,24 +110,27 @@ impl Drawing {
         }
         // Underpaints, SVG only. Renderers anti-alias each path on its own, so where two
         // visible shapes meet, both half-covered edge pixels let the background show
-        // through (a seam). Under everything lies the model's visible silhouette inset by
-        // a little over half a pixel (the inset keeps it off the silhouette's edge pixels,
+        // through (a seam). Under everything lies the visible silhouette of the opaque
+        // parts (under a translucent one an underpaint would show) inset by a little over
+        // half a pixel (the inset keeps it off the silhouette's edge pixels,
         // which it would darken), in one colour: seams between instances blend with it.
         // Over that, every opaque instance with several tones gets its own shapes in its
         // middle tone, clipped to the same inset, so that seams between its tones blend
         // with its own colour. The visible shapes tile the image, so the underpaints are
         // the shapes already made: one union and one inset per view in all.
         let underpaint = if underpaints {
-            let opaque = model.instances.iter().all(|m| m.fill.a == 255);
+            // Opaque parts only: under a translucent one an underpaint would show.
+            let opaque: Vec<bool> = model.instances.iter().map(|m| m.fill.a == 255).collect();
             let largest = model
                 .instances
                 .iter()
+                .filter(|m| m.fill.a == 255)
                 .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
             let mut instances = Vec::new();
             for &mi in order {
                 let m = &model.instances[mi];
                 let present = tones[mi].iter().filter(|g| !g.is_empty()).count();
-                if present > 1 && m.fill.a == 255 {
+                if present > 1 && opaque[mi] {
                     let lit = if scene.highlight[mi] {
                         tint(model.color(m, Tone::Mid))
                     } else {
@@ -137,16 +140,13 @@ impl Drawing {
                     instances.push((mi, lit, shapes));
                 }
             }
-            let base = largest
-                .filter(|_| opaque)
-                .map(|m| model.color(m, Tone::Mid));
-            if base.is_some() || !instances.is_empty() {
+            let base = largest.map(|m| model.color(m, Tone::Mid));
+            if base.is_some() {
                 let all: Vec<Contour> = tones
                     .iter()
-                    .flatten()
-                    .flatten()
-                    .flatten()
-                    .cloned()
+                    .enumerate()
+                    .filter(|(mi, _)| opaque[*mi])
+                    .flat_map(|(_, t)| t.iter().flatten().flatten().cloned())
                     .collect();
                 let union = all.simplify_shape(FillRule::NonZero);
                 // i_overlay's outline splits every self-crossing of the offset contours,

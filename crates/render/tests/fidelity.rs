@@ -59,7 +59,11 @@ fn translucent_parts_show_what_is_behind_them() {
     let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
     let clip = common::resvg_render(&case.svg, png.width(), png.height());
     let (agree, covered) = common::agreement(&png, &clip, 40);
-    assert!(agree >= 0.99, "{agree:.4} of {covered}");
+    assert!(agree >= 0.99, "PNG: {agree:.4} of {covered}");
+    // The SVG too, as a browser would show it.
+    let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
+    let (agree, covered) = common::agreement(&svg, &clip, 40);
+    assert!(agree >= 0.99, "SVG: {agree:.4} of {covered}");
 }
 
 #[test]
