@@ -217,6 +217,11 @@ impl Drawing {
             });
         }
 
+        // Translucent parts over every opaque one: what shows through them must be drawn
+        // first, and the back-to-front order by mean depth need not say so. (Opaque
+        // parts' visible shapes do not overlap, so their order is free.)
+        groups.sort_by_key(|g| model.instances[g.instance].fill.a < 255);
+
         // Outlines on top of every fill, as clipart draws its line layer.
         let mut lines = Vec::new();
         let outline = style.outline.filter(|_| options.outlines);
