@@ -51,8 +51,8 @@ pub(crate) struct Lines {
     pub color: Rgba,
     /// Stroke width in image units; round caps and joins.
     pub width: f64,
-    /// Per instance (index into `Model::instances`, in drawing order): segments.
-    pub paths: Vec<(usize, Vec<[[f64; 2]; 2]>)>,
+    /// Per instance (index into `Model::instances`, in drawing order): polylines.
+    pub paths: Vec<(usize, Vec<Vec<[f64; 2]>>)>,
 }
 
 /// The most vertices an underpaint is inset with (see `Drawing::new`).
@@ -231,20 +231,27 @@ impl Drawing {
             let mut segments: Vec<Vec<[[f64; 2]; 2]>> = vec![Vec::new(); n];
             for (e, st) in scene.edges.iter().zip(&stretches) {
                 for s in st {
+                    // The ends exactly: stretches that meet at a vertex join there.
                     let p = |t: f64| {
-                        [
-                            e.a[0] + t * (e.b[0] - e.a[0]),
-                            e.a[1] + t * (e.b[1] - e.a[1]),
-                        ]
+                        if t <= 0.0 {
+                            [e.a[0], e.a[1]]
+                        } else if t >= 1.0 {
+                            [e.b[0], e.b[1]]
+                        } else {
+                            [
+                                e.a[0] + t * (e.b[0] - e.a[0]),
+                                e.a[1] + t * (e.b[1] - e.a[1]),
+                            ]
+                        }
                     };
                     segments[e.instance].push([p(s[0]), p(s[1])]);
                 }
             }
-            let mut pick = |highlighted: bool| -> Vec<(usize, Vec<[[f64; 2]; 2]>)> {
+            let mut pick = |highlighted: bool| -> Vec<(usize, Vec<Vec<[f64; 2]>>)> {
                 let mut paths = Vec::new();
                 for &mi in order {
                     if scene.highlight[mi] == highlighted && !segments[mi].is_empty() {
-                        paths.push((mi, std::mem::take(&mut segments[mi])));
+                        paths.push((mi, polylines(std::mem::take(&mut segments[mi]))));
                     }
                 }
                 paths
@@ -275,9 +282,74 @@ impl Drawing {
     }
 }
 
+/// Joins segments that meet end to end (at exactly the same point) into polylines, so
+/// that an outline strokes with a join at each vertex rather than two round caps: the
+/// same shape, a fraction of the stroker's work and of the SVG's path data.
+pub(crate) fn polylines(segments: Vec<[[f64; 2]; 2]>) -> Vec<Vec<[f64; 2]>> {
+    use std::collections::HashMap;
+    let key = |p: &[f64; 2]| (p[0].to_bits(), p[1].to_bits());
+    // Segments by each of their ends.
+    let mut at: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
+    for (i, s) in segments.iter().enumerate() {
+        for p in s {
+            at.entry(key(p)).or_default().push(i);
+        }
+    }
+    let mut used = vec![false; segments.len()];
+    let mut out = Vec::new();
+    // From `end`, the next unused segment there, oriented away from it.
+    let next = |end: &[f64; 2], used: &mut [bool]| -> Option<[f64; 2]> {
+        let list = at.get(&key(end))?;
+        let &i = list.iter().find(|&&i| !used[i])?;
+        used[i] = true;
+        let [a, b] = segments[i];
+        Some(if key(&a) == key(end) { b } else { a })
+    };
+    for i in 0..segments.len() {
+        if used[i] {
+            continue;
+        }
+        used[i] = true;
+        let mut line = vec![segments[i][0], segments[i][1]];
+        while let Some(p) = next(line.last().expect("two points"), &mut used) {
+            line.push(p);
+        }
+        // Then backwards from the start, for a chain entered in its middle.
+        let mut back = Vec::new();
+        while let Some(p) = next(back.last().unwrap_or(&line[0]), &mut used) {
+            back.push(p);
+        }
+        if !back.is_empty() {
+            back.reverse();
+            back.extend(line);
+            line = back;
+        }
+        out.push(line);
+    }
+    out
+}
+
 /// The stroke width of step highlights: a little wider than the outlines, and visible
 /// when the clipart has none.
 pub(crate) fn highlight_width(outline: Option<f64>, extent: f64) -> f64 {
     let min = 0.008 * extent;
     outline.map_or(min, |w| (1.5 * w).max(min))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::polylines;
+
+    /// Segments that meet end to end become one polyline, whichever way each runs and
+    /// wherever the walk starts; segments that do not meet stay apart; nothing is lost.
+    #[test]
+    fn segments_meeting_end_to_end_join() {
+        let (a, b, c, d) = ([0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]);
+        let far = [[5.0, 5.0], [6.0, 5.0]];
+        // b→c first (the walk starts mid-chain), c→d reversed, then a→b, and one apart.
+        let lines = polylines(vec![[b, c], [d, c], [a, b], far]);
+        assert_eq!(lines.len(), 2, "{lines:?}");
+        assert_eq!(lines[0], vec![a, b, c, d]);
+        assert_eq!(lines[1], far.to_vec());
+    }
 }

@@ -105,12 +105,17 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
             line_join: LineJoin::Round,
             ..Stroke::default()
         };
-        for (_, segments) in &lines.paths {
+        for (_, polylines) in &lines.paths {
             let mut pb = PathBuilder::new();
-            for [a, b] in segments {
-                let (p, q) = (px(a), px(b));
-                pb.move_to(p.0, p.1);
-                pb.line_to(q.0, q.1);
+            for line in polylines {
+                for (i, p) in line.iter().enumerate() {
+                    let (x, y) = px(p);
+                    if i == 0 {
+                        pb.move_to(x, y);
+                    } else {
+                        pb.line_to(x, y);
+                    }
+                }
             }
             if let Some(path) = pb.finish() {
                 pixmap.stroke_path(&path, &paint, &stroke, Transform::identity(), None);

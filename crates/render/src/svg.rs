@@ -222,21 +222,19 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
         out.push_str(" stroke-width=\"");
         num.write(&mut out, lines.width);
         out.push_str("\" stroke-linecap=\"round\" stroke-linejoin=\"round\">");
-        for (mi, segments) in &lines.paths {
+        for (mi, polylines) in &lines.paths {
             let _ = write!(
                 out,
                 "\n<path data-instance=\"{}\" d=\"",
                 xml_escape(&model.instances[*mi].id)
             );
-            for [a, b] in segments {
-                out.push('M');
-                num.write(&mut out, a[0]);
-                out.push(' ');
-                num.write(&mut out, a[1]);
-                out.push('L');
-                num.write(&mut out, b[0]);
-                out.push(' ');
-                num.write(&mut out, b[1]);
+            for line in polylines {
+                for (i, p) in line.iter().enumerate() {
+                    out.push(if i == 0 { 'M' } else { 'L' });
+                    num.write(&mut out, p[0]);
+                    out.push(' ');
+                    num.write(&mut out, p[1]);
+                }
             }
             out.push_str("\"/>");
         }
