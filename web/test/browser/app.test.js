@@ -273,6 +273,12 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     const sketch = (await page.evaluate(() => window.clipflip.editor.shapes().filter((s) => s.layer === 'layer:sketch'))).length;
     assert.equal(sketch, 1);
     await page.locator('.layers li.sketch .eye').click();
+    // The canvas redraws on the next frame: wait for it rather than read at once.
+    await page.waitForFunction(
+      () => document.querySelector('#drawing g[data-layer="layer:sketch"]')?.getAttribute('display') === 'none',
+      null,
+      { timeout: 5000 },
+    );
     assert.equal(await page.locator('#drawing g[data-layer="layer:sketch"]').getAttribute('display'), 'none');
     await page.locator('#add-layer').click();
     assert.equal(await page.locator('.layers li').count(), 3);
