@@ -120,11 +120,13 @@ impl Drawing {
         // the shapes already made: one union and one inset per view in all.
         let underpaint = if underpaints {
             // Opaque parts only: under a translucent one an underpaint would show.
-            let opaque: Vec<bool> = model.instances.iter().map(|m| m.fill.a == 255).collect();
+            let opaque = &scene.opaque;
             let largest = model
                 .instances
                 .iter()
-                .filter(|m| m.fill.a == 255)
+                .zip(opaque)
+                .filter(|(_, &o)| o)
+                .map(|(m, _)| m)
                 .max_by(|a, b| a.region.area().total_cmp(&b.region.area()));
             let mut instances = Vec::new();
             for &mi in order {
@@ -220,7 +222,7 @@ impl Drawing {
         // Translucent parts over every opaque one: what shows through them must be drawn
         // first, and the back-to-front order by mean depth need not say so. (Opaque
         // parts' visible shapes do not overlap, so their order is free.)
-        groups.sort_by_key(|g| model.instances[g.instance].fill.a < 255);
+        groups.sort_by_key(|g| !scene.opaque[g.instance]);
 
         // Outlines on top of every fill, as clipart draws its line layer.
         let mut lines = Vec::new();

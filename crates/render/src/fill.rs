@@ -27,7 +27,7 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     // their coverage-weighted colours is exact where they meet: no seam, and no
     // underpaint needed (the SVG needs one because SVG renderers composite every path
     // with source-over).
-    let opaque = crate::visibility::opaque_instances(scene);
+    let opaque = &scene.opaque;
     let mut acc = Accumulator::new(pw, ph);
     let mut ring = Vec::new();
     let mut add_tones = |acc: &mut Accumulator, g: &crate::drawing::Group| {
@@ -57,7 +57,7 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     }
     acc.write_rgba8(pixmap.data_mut());
     drop(acc);
-    // Translucent parts hide nothing of other parts (see `opaque_instances`): each is
+    // Translucent parts hide nothing of other parts (see `Scene::opaque`): each is
     // filled on its own, its tones seam-free, and laid over what is behind it, back to
     // front.
     for g in drawing.groups.iter().filter(|g| !opaque[g.instance]) {

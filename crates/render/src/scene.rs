@@ -109,6 +109,10 @@ pub(crate) struct Scene {
     /// How much the camera looks along that axis: the component, towards the viewer of
     /// the clipart, of the direction towards the camera.
     pub toward_w: f64,
+    /// Per instance, whether its faces hide what lies behind them. A translucent part
+    /// (fill opacity below 1) shows what is behind it, as in the clipart: it hides only
+    /// the rest of its own slab, so that it reads as one translucent layer.
+    pub opaque: Vec<bool>,
 }
 
 /// The colour a highlighted face takes: half way to red.
@@ -203,6 +207,7 @@ impl Scene {
                 .map(|m| [m.back.min(m.front), m.back.max(m.front)])
                 .collect(),
             toward_w: camera.toward.normalize().dot(&towards.normalize()),
+            opaque: model.instances.iter().map(|m| m.fill.a == 255).collect(),
         };
         let mut front_surface = vec![0u32; model.instances.len()];
         let mut front_plane = vec![None; model.instances.len()];

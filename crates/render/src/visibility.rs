@@ -189,19 +189,6 @@ fn stack(a: [f64; 2], b: [f64; 2], toward_w: f64, eps: f64) -> Stack {
     Stack::Mixed
 }
 
-/// Per instance, whether its faces hide what lies behind them. A translucent part (fill
-/// opacity below 1) shows what is behind it, as in the clipart: it hides only the rest of
-/// its own slab, so that it reads as one translucent layer.
-pub(crate) fn opaque_instances(scene: &Scene) -> Vec<bool> {
-    let mut opaque = vec![true; scene.slab.len()];
-    for s in &scene.surfaces {
-        if s.color.a < 255 {
-            opaque[s.instance] = false;
-        }
-    }
-    opaque
-}
-
 /// The visible part of every face of the scene, as i_overlay shapes (outer contour
 /// first, then holes), in the order of `scene.faces`.
 ///
@@ -240,7 +227,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
         )
     };
     let inst_bbox: Vec<[f64; 4]> = members.iter().map(|m| bbox_of(m)).collect();
-    let opaque = opaque_instances(scene);
+    let opaque = &scene.opaque;
     // Silhouettes, made when first needed.
     let mut silhouettes: Vec<Option<Vec<Contour>>> = vec![None; n_inst];
     let mut result = vec![Vec::new(); faces.len()];
@@ -351,7 +338,7 @@ fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
             continue;
         }
         let gs = scene.surfaces[g.surface as usize];
-        if gs.color.a < 255 && gs.instance != my.instance {
+        if !scene.opaque[gs.instance] && gs.instance != my.instance {
             // Seen through a translucent part.
             continue;
         }
