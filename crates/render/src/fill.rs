@@ -11,7 +11,7 @@ use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, S
 
 use crate::coverage::Accumulator;
 use crate::drawing::{Drawing, LayerKind, Shapes};
-use crate::scene::{signed_area, Scene};
+use crate::scene::{premultiplied, signed_area, Scene};
 
 /// Fills `drawing` into a pixmap `pw × ph` framed by the scene's viewport.
 pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) -> Pixmap {
@@ -152,15 +152,4 @@ fn shapes_path(shapes: &Shapes, px: &impl Fn(&[f64; 2]) -> (f32, f32)) -> Option
         }
     }
     pb.finish()
-}
-
-/// Premultiplied channels in 0–1.
-fn premultiplied(c: clipflip_geom::Rgba) -> [f32; 4] {
-    let a = f32::from(c.a) / 255.0;
-    [
-        f32::from(c.r) / 255.0 * a,
-        f32::from(c.g) / 255.0 * a,
-        f32::from(c.b) / 255.0 * a,
-        a,
-    ]
 }

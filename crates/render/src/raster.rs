@@ -20,7 +20,7 @@
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 use crate::drawing::highlight_width;
-use crate::scene::{Scene, Viewport};
+use crate::scene::{premultiplied, Scene, Viewport};
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
 use crate::visibility::visible_edges;
 
@@ -315,7 +315,7 @@ pub(crate) fn render_pixmap(
     // between same-coloured surfaces (the strips of a curved wall) need no supersampling.
     let mut fixed: Vec<[u32; 4]> = Vec::new();
     let mut class_of = |c: clipflip_geom::Rgba| -> u32 {
-        let f = premul(c).map(|v| (v * 255.0 + 0.5) as u32);
+        let f = premultiplied(c).map(|v| (v * 255.0 + 0.5) as u32);
         match fixed.iter().position(|g| *g == f) {
             Some(k) => k as u32,
             None => {
@@ -542,16 +542,6 @@ fn stroke(
         ..Stroke::default()
     };
     pixmap.stroke_path(path, &paint, &stroke, ts, None);
-}
-
-fn premul(c: clipflip_geom::Rgba) -> [f32; 4] {
-    let a = f32::from(c.a) / 255.0;
-    [
-        f32::from(c.r) / 255.0 * a,
-        f32::from(c.g) / 255.0 * a,
-        f32::from(c.b) / 255.0 * a,
-        a,
-    ]
 }
 
 /// The pixel size of a raster of `size` pixels on the longer side for this viewport.

@@ -115,6 +115,17 @@ pub(crate) struct Scene {
     pub opaque: Vec<bool>,
 }
 
+/// Premultiplied channels in 0–1, as both rasters accumulate them.
+pub(crate) fn premultiplied(c: Rgba) -> [f32; 4] {
+    let a = f32::from(c.a) / 255.0;
+    [
+        f32::from(c.r) / 255.0 * a,
+        f32::from(c.g) / 255.0 * a,
+        f32::from(c.b) / 255.0 * a,
+        a,
+    ]
+}
+
 /// The colour a highlighted face takes: half way to red.
 pub(crate) fn tint(c: Rgba) -> Rgba {
     let mix = |a: u8, b: u8| ((u16::from(a) + u16::from(b)) / 2) as u8;
