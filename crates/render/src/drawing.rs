@@ -118,6 +118,8 @@ impl Drawing {
         // middle tone, clipped to the same inset, so that seams between its tones blend
         // with its own colour. The visible shapes tile the image, so the underpaints are
         // the shapes already made: one union and one inset per view in all.
+        // A highlighted step's colours.
+        let lit = |mi: usize, c: Rgba| if scene.highlight[mi] { tint(c) } else { c };
         let underpaint = if underpaints {
             // Opaque parts only: under a translucent one an underpaint would show.
             let opaque = &scene.opaque;
@@ -133,13 +135,8 @@ impl Drawing {
                 let m = &model.instances[mi];
                 let present = tones[mi].iter().filter(|g| !g.is_empty()).count();
                 if present > 1 && opaque[mi] {
-                    let lit = if scene.highlight[mi] {
-                        tint(model.color(m, Tone::Mid))
-                    } else {
-                        model.color(m, Tone::Mid)
-                    };
                     let shapes: Shapes = tones[mi].iter().flatten().cloned().collect();
-                    instances.push((mi, lit, shapes));
+                    instances.push((mi, lit(mi, model.color(m, Tone::Mid)), shapes));
                 }
             }
             let base = largest.map(|m| model.color(m, Tone::Mid));
@@ -181,7 +178,7 @@ impl Drawing {
             if tones[mi].iter().all(|g| g.is_empty()) {
                 continue;
             }
-            let lit = |c: Rgba| if scene.highlight[mi] { tint(c) } else { c };
+            let lit = |c: Rgba| lit(mi, c);
             let mut layers = Vec::new();
             // Darker tones first: they never overlap the others, this only settles which
             // side of a shared edge anti-aliasing favours.
