@@ -152,7 +152,9 @@ fn pixmap_of(
             let drawing = Drawing::new(model, style, scene, options, &order(model, camera), false);
             fill::fill_pixmap(&drawing, scene, pw, ph)
         }
-        Raster::ZBuffer => raster::render_pixmap(style, scene, options, pw, ph),
+        Raster::ZBuffer => {
+            raster::render_pixmap(style, scene, options, &order(model, camera), pw, ph)
+        }
     }
 }
 

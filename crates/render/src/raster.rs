@@ -12,10 +12,10 @@
 //! stroked (tiny-skia, anti-aliased) along the visible stretches of every silhouette and
 //! crease edge, computed exactly as for the vector output: a depth-buffer test at pixel
 //! resolution misjudges lines that run along a face boundary, and lines are what a
-//! designer traces. Translucent parts are opaque here (the nearest surface wins a sample
-//! whatever its opacity): they hide what lies behind them, where the default raster (the
-//! vector scaffold's shapes filled, [`crate::style::Raster::Vector`]) shows it through
-//! them as the clipart does.
+//! designer traces. Translucent parts (fill opacity below 1) are rendered as the vector
+//! output draws them: the opaque parts first, then each translucent part on its own, with
+//! the opaque parts as colourless occluders, laid over them back to front, so what lies
+//! behind a translucent part shows through it.
 
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
@@ -281,7 +281,23 @@ fn scan_edges(
     }
 }
 
-/// Renders the scene into a pixmap `pw × ph`.
+/// What every z-buffer pass shares: the sample grids, the depth test, the colour
+/// classes and the decals.
+struct Passes {
+    n: usize,
+    pw: usize,
+    ph: usize,
+    ts1: ToSamples,
+    tsn: ToSamples,
+    test: DepthTest,
+    /// Per colour class, its premultiplied colour in 8-bit units.
+    fixed: Vec<[u32; 4]>,
+    surface_class: Vec<u32>,
+    decal_tris: Vec<DecalTris>,
+}
+
+/// Renders the scene into a pixmap `pw × ph`; `order` lists the model's instances back
+/// to front (the order translucent parts are laid over what is behind them).
 ///
 /// Adaptive supersampling: one sample per pixel first; the pixels where the colour
 /// changes between neighbours (every edge, silhouette or crease between different tones)
@@ -290,12 +306,12 @@ pub(crate) fn render_pixmap(
     style: &Style,
     scene: &Scene,
     options: &RenderOptions,
+    order: &[usize],
     pw: u32,
     ph: u32,
 ) -> Pixmap {
     let n = options.samples.clamp(1, 16) as usize;
     let (s, dx, dy) = scene.viewport.to_pixels(pw, ph);
-    let (pwu, phu) = (pw as usize, ph as usize);
     let to = |k: f64| ToSamples {
         s: s * k,
         dx: dx * k,
@@ -348,141 +364,43 @@ pub(crate) fn render_pixmap(
             .collect();
         decal_tris.push((d.host, k, tris));
     }
-    let tri_at = |ts: ToSamples, p: &[[f64; 3]; 3]| -> SampleTri {
-        p.map(|q| {
-            let xy = ts.apply([q[0], q[1]]);
-            [xy[0], xy[1], q[2]]
-        })
+    let passes = Passes {
+        n,
+        pw: pw as usize,
+        ph: ph as usize,
+        ts1,
+        tsn: to(n as f64),
+        test,
+        fixed,
+        surface_class,
+        decal_tris,
     };
-    let decal_at = |ts: ToSamples, p: &[[f64; 2]; 3]| -> SampleTri {
-        p.map(|q| {
-            let xy = ts.apply(q);
-            [xy[0], xy[1], 0.0]
-        })
-    };
-
-    // Pass 1: pixel centres. Nearest surface per pixel, then decals, as colour classes.
-    let len = pwu * phu;
-    let mut depth = vec![f32::NEG_INFINITY; len];
-    let mut id = vec![EMPTY; len];
-    let mut bbox = [usize::MAX, usize::MAX, 0, 0];
-    for t in &scene.tris {
-        let Some(st) = Setup::new(&tri_at(ts1, &t.p), pwu, phu) else {
-            continue;
-        };
-        let surf = t.surface;
-        bbox = [
-            bbox[0].min(st.x0 as usize),
-            bbox[1].min(st.y0 as usize),
-            bbox[2].max(st.x1 as usize),
-            bbox[3].max(st.y1 as usize),
-        ];
-        for y in st.y0..=st.y1 {
-            let Some((xa, xb)) = st.span(y) else { continue };
-            let row = y as usize * pwu;
-            let (dxz, mut d) = (st.dz[0], st.depth(xa, y));
-            for i in row + xa..=row + xb {
-                if test.wins(d, depth[i], id[i], surf) {
-                    depth[i] = d as f32;
-                    id[i] = surf;
-                }
-                d += dxz;
-            }
-        }
-    }
-    let mut cls = classes(&id, &surface_class);
-    for (host, k, ts) in &decal_tris {
-        for p in ts {
-            let Some(st) = Setup::new(&decal_at(ts1, p), pwu, phu) else {
-                continue;
-            };
-            for y in st.y0..=st.y1 {
-                let Some((xa, xb)) = st.span(y) else { continue };
-                let row = y as usize * pwu;
-                for i in row + xa..=row + xb {
-                    if id[i] == *host {
-                        cls[i] = *k;
-                    }
-                }
-            }
-        }
-    }
-
-    // Pass 2: n × n samples in the edge pixels only.
-    let edges = if n > 1 {
-        EdgePixels::find(&cls, pwu, phu, bbox)
-    } else {
-        EdgePixels {
-            rows: vec![0; phu + 1],
-            xs: Vec::new(),
-        }
-    };
-    let nn = n * n;
-    let slots = edges.xs.len();
-    let mut sdepth = vec![f32::NEG_INFINITY; slots * nn];
-    let mut sid = vec![EMPTY; slots * nn];
-    let (ws, hs) = (pwu * n, phu * n);
-    if slots > 0 {
-        let tsn = to(n as f64);
-        for t in &scene.tris {
-            let Some(st) = Setup::new(&tri_at(tsn, &t.p), ws, hs) else {
-                continue;
-            };
-            let surf = t.surface;
-            scan_edges(&st, n, &edges, |slot, sub, x, y| {
-                let i = slot * nn + sub;
-                let d = st.depth(x, y);
-                if test.wins(d, sdepth[i], sid[i], surf) {
-                    sdepth[i] = d as f32;
-                    sid[i] = surf;
-                }
-            });
-        }
-        let mut scls = classes(&sid, &surface_class);
-        for (host, k, ts) in &decal_tris {
-            for p in ts {
-                let Some(st) = Setup::new(&decal_at(tsn, p), ws, hs) else {
-                    continue;
-                };
-                scan_edges(&st, n, &edges, |slot, sub, _, _| {
-                    let i = slot * nn + sub;
-                    if sid[i] == *host {
-                        scls[i] = *k;
-                    }
-                });
-            }
-        }
-        sid = scls;
-    }
-
-    // Premultiplied colours in 8-bit fixed point, summed over a pixel's samples in u32.
+    let instance = |surf: usize| scene.surfaces[surf].instance;
+    // The opaque parts, each sample its nearest surface. Translucent parts hide nothing
+    // of other parts (see `Scene::opaque`): left out here, each is then rendered with the
+    // opaque parts as colourless occluders (its own faces hide the rest of its own slab)
+    // and laid over what is behind it, back to front, as the vector raster does.
     let mut pixmap = Pixmap::new(pw, ph).expect("a non-empty raster");
-    let data = pixmap.data_mut();
-    for (i, &k) in cls.iter().enumerate() {
-        if k != EMPTY {
-            let c = &fixed[k as usize];
-            for j in 0..4 {
-                data[4 * i + j] = c[j].min(255) as u8;
-            }
-        }
-    }
-    let nn32 = nn as u32;
-    for y in 0..phu {
-        for slot in edges.rows[y] as usize..edges.rows[y + 1] as usize {
-            let i = y * pwu + edges.xs[slot] as usize;
-            let mut acc = [0u32; 4];
-            for &k in &sid[slot * nn..(slot + 1) * nn] {
-                if k != EMPTY {
-                    let c = &fixed[k as usize];
-                    for j in 0..4 {
-                        acc[j] += c[j];
-                    }
-                }
-            }
-            for j in 0..4 {
-                data[4 * i + j] = ((acc[j] + nn32 / 2) / nn32).min(255) as u8;
-            }
-        }
+    passes.shade(
+        scene,
+        &scene.opaque,
+        |surf| scene.opaque[instance(surf)],
+        pixmap.data_mut(),
+    );
+    for &t in order.iter().filter(|&&i| !scene.opaque[i]) {
+        let drawn: Vec<bool> = (0..scene.opaque.len())
+            .map(|i| i == t || scene.opaque[i])
+            .collect();
+        let mut layer = Pixmap::new(pw, ph).expect("a non-empty raster");
+        passes.shade(scene, &drawn, |surf| instance(surf) == t, layer.data_mut());
+        pixmap.draw_pixmap(
+            0,
+            0,
+            layer.as_ref(),
+            &tiny_skia::PixmapPaint::default(),
+            Transform::identity(),
+            None,
+        );
     }
 
     let outline = style.outline.filter(|_| options.outlines);
@@ -523,6 +441,172 @@ pub(crate) fn render_pixmap(
         }
     }
     pixmap
+}
+
+impl Passes {
+    /// One z-buffer pass into `data` (premultiplied RGBA8, zeroed): the triangles of the
+    /// instances marked in `drawn` take part in the depth test, and the samples whose
+    /// nearest surface is `coloured` take its colour (with its decals); the others stay
+    /// empty.
+    fn shade(
+        &self,
+        scene: &Scene,
+        drawn: &[bool],
+        coloured: impl Fn(usize) -> bool,
+        data: &mut [u8],
+    ) {
+        let (n, pwu, phu, test) = (self.n, self.pw, self.ph, &self.test);
+        let surface_class: Vec<u32> = self
+            .surface_class
+            .iter()
+            .enumerate()
+            .map(|(surf, &k)| if coloured(surf) { k } else { EMPTY })
+            .collect();
+        let tris = || {
+            scene
+                .tris
+                .iter()
+                .filter(|t| drawn[scene.surfaces[t.surface as usize].instance])
+        };
+        let decal_tris = || {
+            self.decal_tris
+                .iter()
+                .filter(|(host, _, _)| surface_class[*host as usize] != EMPTY)
+        };
+        let tri_at = |ts: ToSamples, p: &[[f64; 3]; 3]| -> SampleTri {
+            p.map(|q| {
+                let xy = ts.apply([q[0], q[1]]);
+                [xy[0], xy[1], q[2]]
+            })
+        };
+        let decal_at = |ts: ToSamples, p: &[[f64; 2]; 3]| -> SampleTri {
+            p.map(|q| {
+                let xy = ts.apply(q);
+                [xy[0], xy[1], 0.0]
+            })
+        };
+
+        // Pass 1: pixel centres. Nearest surface per pixel, then decals, as colour classes.
+        let len = pwu * phu;
+        let mut depth = vec![f32::NEG_INFINITY; len];
+        let mut id = vec![EMPTY; len];
+        let mut bbox = [usize::MAX, usize::MAX, 0, 0];
+        for t in tris() {
+            let Some(st) = Setup::new(&tri_at(self.ts1, &t.p), pwu, phu) else {
+                continue;
+            };
+            let surf = t.surface;
+            bbox = [
+                bbox[0].min(st.x0 as usize),
+                bbox[1].min(st.y0 as usize),
+                bbox[2].max(st.x1 as usize),
+                bbox[3].max(st.y1 as usize),
+            ];
+            for y in st.y0..=st.y1 {
+                let Some((xa, xb)) = st.span(y) else { continue };
+                let row = y as usize * pwu;
+                let (dxz, mut d) = (st.dz[0], st.depth(xa, y));
+                for i in row + xa..=row + xb {
+                    if test.wins(d, depth[i], id[i], surf) {
+                        depth[i] = d as f32;
+                        id[i] = surf;
+                    }
+                    d += dxz;
+                }
+            }
+        }
+        let mut cls = classes(&id, &surface_class);
+        for (host, k, ts) in decal_tris() {
+            for p in ts {
+                let Some(st) = Setup::new(&decal_at(self.ts1, p), pwu, phu) else {
+                    continue;
+                };
+                for y in st.y0..=st.y1 {
+                    let Some((xa, xb)) = st.span(y) else { continue };
+                    let row = y as usize * pwu;
+                    for i in row + xa..=row + xb {
+                        if id[i] == *host {
+                            cls[i] = *k;
+                        }
+                    }
+                }
+            }
+        }
+
+        // Pass 2: n × n samples in the edge pixels only.
+        let edges = if n > 1 {
+            EdgePixels::find(&cls, pwu, phu, bbox)
+        } else {
+            EdgePixels {
+                rows: vec![0; phu + 1],
+                xs: Vec::new(),
+            }
+        };
+        let nn = n * n;
+        let slots = edges.xs.len();
+        let mut sdepth = vec![f32::NEG_INFINITY; slots * nn];
+        let mut sid = vec![EMPTY; slots * nn];
+        let (ws, hs) = (pwu * n, phu * n);
+        if slots > 0 {
+            for t in tris() {
+                let Some(st) = Setup::new(&tri_at(self.tsn, &t.p), ws, hs) else {
+                    continue;
+                };
+                let surf = t.surface;
+                scan_edges(&st, n, &edges, |slot, sub, x, y| {
+                    let i = slot * nn + sub;
+                    let d = st.depth(x, y);
+                    if test.wins(d, sdepth[i], sid[i], surf) {
+                        sdepth[i] = d as f32;
+                        sid[i] = surf;
+                    }
+                });
+            }
+            let mut scls = classes(&sid, &surface_class);
+            for (host, k, ts) in decal_tris() {
+                for p in ts {
+                    let Some(st) = Setup::new(&decal_at(self.tsn, p), ws, hs) else {
+                        continue;
+                    };
+                    scan_edges(&st, n, &edges, |slot, sub, _, _| {
+                        let i = slot * nn + sub;
+                        if sid[i] == *host {
+                            scls[i] = *k;
+                        }
+                    });
+                }
+            }
+            sid = scls;
+        }
+
+        // Premultiplied colours in 8-bit fixed point, summed over a pixel's samples in u32.
+        for (i, &k) in cls.iter().enumerate() {
+            if k != EMPTY {
+                let c = &self.fixed[k as usize];
+                for j in 0..4 {
+                    data[4 * i + j] = c[j].min(255) as u8;
+                }
+            }
+        }
+        let nn32 = nn as u32;
+        for y in 0..phu {
+            for slot in edges.rows[y] as usize..edges.rows[y + 1] as usize {
+                let i = y * pwu + edges.xs[slot] as usize;
+                let mut acc = [0u32; 4];
+                for &k in &sid[slot * nn..(slot + 1) * nn] {
+                    if k != EMPTY {
+                        let c = &self.fixed[k as usize];
+                        for j in 0..4 {
+                            acc[j] += c[j];
+                        }
+                    }
+                }
+                for j in 0..4 {
+                    data[4 * i + j] = ((acc[j] + nn32 / 2) / nn32).min(255) as u8;
+                }
+            }
+        }
+    }
 }
 
 fn stroke(

@@ -104,7 +104,8 @@ pub enum Raster {
     Vector,
     /// An adaptively supersampled z-buffer, independent of the vector output's visibility
     /// computation (it checks it: the two agree on ≥ 99% of pixels, see
-    /// `tests/agreement.rs`). Translucent parts come out opaque: they hide what is behind.
+    /// `tests/agreement.rs`). Translucent parts show what is behind them, as in the vector
+    /// output.
     ZBuffer,
 }
 

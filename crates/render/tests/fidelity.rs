@@ -64,6 +64,28 @@ fn translucent_parts_show_what_is_behind_them() {
     let svg = common::resvg_render(s.svg.as_bytes(), png.width(), png.height());
     let (agree, covered) = common::agreement(&svg, &clip, 40);
     assert!(agree >= 0.99, "SVG: {agree:.4} of {covered}");
+    // And the independent z-buffer, from the input view and from above at 45°, where the
+    // goggles lie over the face and over each other's frame.
+    let zbuffer = RenderOptions {
+        raster: Raster::ZBuffer,
+        ..RenderOptions::default()
+    };
+    let z = render(&case.model, &case.style, &cam, &zbuffer).unwrap();
+    let z = tiny_skia::Pixmap::decode_png(&z.png).unwrap();
+    let (agree, covered) = common::agreement(&z, &clip, 40);
+    assert!(agree >= 0.99, "z-buffer: {agree:.4} of {covered}");
+    let up = Camera::named("upper45").unwrap();
+    let v = render(&case.model, &case.style, &up, &RenderOptions::default()).unwrap();
+    let z = render(&case.model, &case.style, &up, &zbuffer).unwrap();
+    let (v, z) = (
+        tiny_skia::Pixmap::decode_png(&v.png).unwrap(),
+        tiny_skia::Pixmap::decode_png(&z.png).unwrap(),
+    );
+    let (agree, covered) = common::agreement(&z, &v, 40);
+    assert!(
+        agree >= 0.99,
+        "upper45, z-buffer vs vector: {agree:.4} of {covered}"
+    );
 }
 
 #[test]

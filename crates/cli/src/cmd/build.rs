@@ -56,8 +56,7 @@ pub struct Args {
     pub report: bool,
     /// How the PNG scaffolds are made: `vector` fills the SVG's exact visible regions
     /// (the PNG shows exactly what the SVG shows); `zbuffer` renders the meshes with an
-    /// adaptively supersampled z-buffer, independently of the vector visibility (translucent
-    /// parts come out opaque there).
+    /// adaptively supersampled z-buffer, independently of the vector visibility.
     #[arg(long, default_value = "vector", value_parser = ["vector", "zbuffer"])]
     pub raster: String,
     /// Lay shading parts onto their caps (`--shading false` to leave them out).
