@@ -8,15 +8,18 @@
 //!   *view frame* `(u, v, w)` and the *world frame* `(X, Y, Z)` of DESIGN.md.
 //! - [`Rgba`]: a straight-alpha colour.
 //! - [`Rng`]: the seeded random generator every stage shares, so runs repeat exactly.
+//! - [`Decimals`]: fast decimal text for the numbers of generated files.
 //!
 //! 2D points are [`kurbo::Point`]; 3D points and vectors are `nalgebra` types ([`P3`], [`V3`]).
 
 mod color;
+mod decimal;
 mod frame;
 mod region;
 mod rng;
 
 pub use color::{ParseColorError, Rgba};
+pub use decimal::Decimals;
 pub use frame::{Frame, ParseViewError, View};
 pub use kurbo::{Point, Rect, Vec2};
 pub use region::{bbox_of, segment_distance, Region, Ring};

@@ -3,7 +3,7 @@
 
 use std::fmt::Write as _;
 
-use clipflip_geom::Rgba;
+use clipflip_geom::{Decimals, Rgba};
 use serde_json::{json, Value};
 
 use crate::Model;
@@ -16,6 +16,9 @@ pub fn obj_name(id: &str) -> String {
         .map(|c| if c.is_whitespace() { '_' } else { c })
         .collect()
 }
+
+/// Vertex coordinates to a millionth of a unit (SVG user units: far below a pixel).
+const MICRO: Decimals = Decimals::new(6);
 
 fn material_name(fill: Rgba) -> String {
     if fill.a == 255 {
@@ -38,7 +41,12 @@ pub fn to_obj(model: &Model, mtl_file: &str) -> String {
     for m in &model.instances {
         let _ = writeln!(s, "o {}\nusemtl {}", obj_name(&m.id), material_name(m.fill));
         for p in &m.mesh.positions {
-            let _ = writeln!(s, "v {:.6} {:.6} {:.6}", p.x, p.y, p.z);
+            s.push('v');
+            for x in [p.x, p.y, p.z] {
+                s.push(' ');
+                MICRO.write(&mut s, x);
+            }
+            s.push('\n');
         }
         for t in &m.mesh.triangles {
             let _ = writeln!(
@@ -97,12 +105,14 @@ pub fn to_ply(model: &Model) -> String {
     );
     for m in &model.instances {
         let c = m.fill;
+        let colour = format!(" {} {} {} {}\n", c.r, c.g, c.b, c.a);
         for p in &m.mesh.positions {
-            let _ = writeln!(
-                s,
-                "{:.6} {:.6} {:.6} {} {} {} {}",
-                p.x, p.y, p.z, c.r, c.g, c.b, c.a
-            );
+            MICRO.write(&mut s, p.x);
+            s.push(' ');
+            MICRO.write(&mut s, p.y);
+            s.push(' ');
+            MICRO.write(&mut s, p.z);
+            s.push_str(&colour);
         }
     }
     let mut base = 0usize;
@@ -157,6 +167,8 @@ pub fn to_glb(model: &Model) -> Vec<u8> {
     };
 
     for m in &model.instances {
+        // An instance has a few tones: their linear colours once each.
+        let mut linear = std::collections::HashMap::new();
         let mut pos: Vec<f32> = Vec::new();
         let mut nor: Vec<f32> = Vec::new();
         let mut col: Vec<f32> = Vec::new();
@@ -173,13 +185,15 @@ pub fn to_glb(model: &Model) -> Vec<u8> {
             if l32.is_nan() || l32 <= 0.0 {
                 continue;
             }
-            let color = model.color(m, tag.tone);
-            let rgba = [
-                srgb_to_linear(color.r),
-                srgb_to_linear(color.g),
-                srgb_to_linear(color.b),
-                f32::from(color.a) / 255.0,
-            ];
+            let rgba = *linear.entry(tag.tone).or_insert_with(|| {
+                let color = model.color(m, tag.tone);
+                [
+                    srgb_to_linear(color.r),
+                    srgb_to_linear(color.g),
+                    srgb_to_linear(color.b),
+                    f32::from(color.a) / 255.0,
+                ]
+            });
             for p in [a, b, c] {
                 pos.extend([p.x as f32, p.y as f32, p.z as f32]);
                 nor.extend(n32.map(|x| x / l32));

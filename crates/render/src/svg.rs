@@ -2,6 +2,7 @@
 
 use std::fmt::Write as _;
 
+use clipflip_geom::Decimals;
 use clipflip_geom::Rgba;
 use clipflip_model::Model;
 
@@ -24,83 +25,18 @@ pub(crate) fn xml_escape(s: &str) -> String {
     out
 }
 
-struct Num {
-    decimals: usize,
-}
+/// Numbers of a scaffold: as many decimals as 1/10000 of the drawing's size needs.
+struct Num(Decimals);
 
 impl Num {
     fn new(extent: f64) -> Num {
         // 1/10000 of the drawing's size is far below a pixel at any sane size.
         let decimals = (4.0 - extent.max(1e-9).log10().floor()).clamp(0.0, 12.0) as usize;
-        Num { decimals }
+        Num(Decimals::new(decimals))
     }
 
-    /// Writes `v` with at most `decimals` decimals, trailing zeros dropped. Integer
-    /// arithmetic for the usual magnitudes (formatting floats is otherwise the bulk of
-    /// writing an SVG); the last digit may differ from `format!`'s exact decimal rounding
-    /// by one unit, far below a pixel.
     fn write(&self, out: &mut String, v: f64) {
-        const POW10: [u64; 13] = [
-            1,
-            10,
-            100,
-            1_000,
-            10_000,
-            100_000,
-            1_000_000,
-            10_000_000,
-            100_000_000,
-            1_000_000_000,
-            10_000_000_000,
-            100_000_000_000,
-            1_000_000_000_000,
-        ];
-        let scale = POW10[self.decimals];
-        let scaled = v.abs() * scale as f64 + 0.5;
-        if scaled < 1e15 {
-            let m = scaled as u64;
-            if m == 0 {
-                out.push('0');
-                return;
-            }
-            if v < 0.0 {
-                out.push('-');
-            }
-            let mut buf = [0u8; 24];
-            let mut k = buf.len();
-            let (mut int, mut frac) = (m / scale, m % scale);
-            let mut digits = self.decimals;
-            while digits > 0 && frac % 10 == 0 {
-                frac /= 10;
-                digits -= 1;
-            }
-            if digits > 0 {
-                for _ in 0..digits {
-                    k -= 1;
-                    buf[k] = b'0' + (frac % 10) as u8;
-                    frac /= 10;
-                }
-                k -= 1;
-                buf[k] = b'.';
-            }
-            loop {
-                k -= 1;
-                buf[k] = b'0' + (int % 10) as u8;
-                int /= 10;
-                if int == 0 {
-                    break;
-                }
-            }
-            out.push_str(std::str::from_utf8(&buf[k..]).expect("ASCII digits"));
-            return;
-        }
-        let s = format!("{:.*}", self.decimals, v);
-        let s = if s.contains('.') {
-            s.trim_end_matches('0').trim_end_matches('.')
-        } else {
-            &s
-        };
-        out.push_str(if s == "-0" { "0" } else { s });
+        self.0.write(out, v);
     }
 }
 
@@ -248,44 +184,17 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
 mod tests {
     use super::Num;
 
-    /// The integer fast path writes what `format!` does, up to one unit of the last
-    /// decimal where the two round a tie differently.
+    /// Coarser drawings get fewer decimals: 1/10000 of the size is kept.
     #[test]
-    fn numbers_are_written_like_format_does() {
-        let reference = |decimals: usize, v: f64| {
-            let s = format!("{:.*}", decimals, v);
-            let s = if s.contains('.') {
-                s.trim_end_matches('0').trim_end_matches('.').to_string()
-            } else {
-                s
-            };
-            if s == "-0" {
-                "0".to_string()
-            } else {
-                s
-            }
+    fn decimals_follow_the_drawing_size() {
+        let written = |extent: f64, v: f64| {
+            let mut out = String::new();
+            Num::new(extent).write(&mut out, v);
+            out
         };
-        let mut x = 0x2545_f491_4f6c_dd1d_u64;
-        for extent in [0.5, 1.0, 36.0, 512.0, 1e4, 3e7] {
-            let num = Num::new(extent);
-            for _ in 0..2000 {
-                x ^= x << 13;
-                x ^= x >> 7;
-                x ^= x << 17;
-                let v = ((x >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 4.0 * extent;
-                for v in [v, v.round(), 0.0, -0.0, 1e-9, -1e-9] {
-                    let mut out = String::new();
-                    num.write(&mut out, v);
-                    let want = reference(num.decimals, v);
-                    let unit = 0.1f64.powi(num.decimals as i32);
-                    let (a, b): (f64, f64) = (out.parse().unwrap(), want.parse().unwrap());
-                    assert!((a - b).abs() <= 1.01 * unit, "{v}: {out} vs {want}");
-                    assert!(!out.ends_with('.') && out != "-0", "{out}");
-                    if out.contains('.') {
-                        assert!(!out.ends_with('0'), "{out}");
-                    }
-                }
-            }
-        }
+        assert_eq!(written(0.5, 1.234_567_89), "1.23457");
+        assert_eq!(written(36.0, 1.234_567_89), "1.235");
+        assert_eq!(written(512.0, 1.234_567_89), "1.23");
+        assert_eq!(written(3e7, 1_234.567), "1235");
     }
 }
