@@ -15,6 +15,7 @@
 //!   for a step view.
 
 mod camera;
+mod convex;
 mod coverage;
 mod drawing;
 mod error;

@@ -4,9 +4,11 @@
 //! `proj(G) ∩ proj(F) ∩ {depth_G > depth_F}`, and `{depth_G > depth_F}` is a half-plane of
 //! the image (both depths are affine in image coordinates). The visible part of `F` is
 //! therefore `proj(F)` minus the union, over every other face, of `proj(G)` clipped to that
-//! half-plane: one polygon difference per face (i_overlay), with no depth sort at all, so
-//! it is right for cyclic overlaps and interpenetrating parts too. Edges are clipped the
-//! same way, against the same half-planes, as segments.
+//! half-plane: one polygon difference per face, with no depth sort at all, so it is right
+//! for cyclic overlaps and interpenetrating parts too. The difference is made by cutting
+//! ([`crate::convex`]) when the face and its occluders are convex, as most are, and by the
+//! general boolean (i_overlay) otherwise. Edges are clipped the same way, against the same
+//! half-planes, as segments.
 
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
@@ -14,6 +16,7 @@ use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 use i_overlay::float::simplify::SimplifyShape;
 
+use crate::convex;
 use crate::scene::{Contour, Edge, Face, Scene};
 
 fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
@@ -233,6 +236,9 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
     let mut result = vec![Vec::new(); faces.len()];
     let mut clip: Vec<Contour> = Vec::new();
     let mut stacks: Vec<Stack> = vec![Stack::Mixed; n_inst];
+    // Points this close count as on a line for the convex cuts: far below the general
+    // boolean's own snapping grid.
+    let tol = 1e-3 * scene.eps;
     // One overlay for every face: it keeps its buffers between them.
     let mut overlay: FloatOverlay<[f64; 2]> =
         FloatOverlay::new_empty(OverlayOptions::default(), Solver::default(), 256);
@@ -287,6 +293,11 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
             }
             result[fi] = if clip.is_empty() {
                 vec![f.contours.clone()]
+            } else if let Some(shapes) = match f.contours.as_slice() {
+                [ring] => convex::difference(ring, &clip, tol),
+                _ => None,
+            } {
+                shapes
             } else {
                 overlay.reinit_with_subj_and_clip(&f.contours, &clip);
                 overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
