@@ -52,6 +52,7 @@ impl Accumulator {
 
     /// Adds a closed ring (pixel coordinates, y down) filled with premultiplied colour `c`
     /// (channels 0–1): outer rings with positive shoelace area, holes negative.
+    #[cfg(test)]
     pub fn ring(&mut self, pts: &[[f64; 2]], c: [f32; 4]) {
         // In 8-bit units, and negated: positive rings accumulate negative sums (downward
         // edges add on their right).
@@ -60,6 +61,28 @@ impl Accumulator {
         for i in 0..n {
             self.line(pts[i], pts[(i + 1) % n], c);
         }
+    }
+
+    /// Adds the edges of `edges` (see [`Edges`]), each once with its summed colour.
+    pub fn edges(&mut self, edges: &mut Edges) {
+        let e = &mut edges.0;
+        e.sort_unstable_by_key(|x| (x.0, x.1));
+        let mut i = 0;
+        while i < e.len() {
+            let (a, b) = (e[i].0, e[i].1);
+            let mut c = [0.0f32; 4];
+            while i < e.len() && (e[i].0, e[i].1) == (a, b) {
+                for (sum, v) in c.iter_mut().zip(e[i].2) {
+                    *sum += v;
+                }
+                i += 1;
+            }
+            if c.iter().any(|v| v.abs() > 1e-6) {
+                let p = |k: Key| [f64::from_bits(k.0), f64::from_bits(k.1)];
+                self.line(p(a), p(b), c.map(|v| -255.0 * v));
+            }
+        }
+        e.clear();
     }
 
     fn line(&mut self, p0: [f64; 2], p1: [f64; 2], c: [f32; 4]) {
@@ -143,10 +166,10 @@ impl Accumulator {
         }
     }
 
-    /// The accumulated image as premultiplied RGBA8 (`w × h × 4` bytes, row-major, all
-    /// zero on entry). Empties the accumulator (each cell is cleared as it is read, for
-    /// the next user of the buffer).
-    pub fn write_rgba8(&mut self, out: &mut [u8]) {
+    /// The accumulated image as RGBA8 (`w × h × 4` bytes, row-major, all zero on entry),
+    /// premultiplied or with straight alpha. Empties the accumulator (each cell is cleared
+    /// as it is read, for the next user of the buffer).
+    pub fn write_rgba8(&mut self, out: &mut [u8], alpha: Alpha) {
         self.flushed = true;
         let stride = self.w + 2;
         for (y, &(x0, x1)) in self.span.iter().enumerate() {
@@ -170,11 +193,57 @@ impl Accumulator {
                     // `as u8` saturates; premultiplied, so no channel above alpha.
                     let a = sum[3].clamp(0.0, 255.0);
                     last[3] = (a + 0.5) as u8;
-                    for k in 0..3 {
-                        last[k] = (sum[k].max(0.0).min(a) + 0.5) as u8;
+                    // Straight: divided by the alpha the pixel is stored with.
+                    let k = match alpha {
+                        Alpha::Straight if last[3] > 0 => 255.0 / f32::from(last[3]),
+                        _ => 1.0,
+                    };
+                    for c in 0..3 {
+                        last[c] = (sum[c].max(0.0).min(a) * k + 0.5).min(255.0) as u8;
                     }
                 }
                 o.copy_from_slice(&last);
+            }
+        }
+    }
+}
+
+/// How [`Accumulator::write_rgba8`] stores colour.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Alpha {
+    /// As tiny-skia's pixmaps hold it.
+    Premultiplied,
+    /// As PNG holds it.
+    Straight,
+}
+
+type Key = (u64, u64);
+
+/// Coloured edges of rings to accumulate, where an edge that two rings share (the same two
+/// points, bit for bit, either way round) is walked once with the two colours summed:
+/// coverage is linear in the edges, so this is exact. Where two shapes of one colour meet
+/// (the strips of a curved wall) the edge cancels and costs nothing; where two colours
+/// meet it costs one walk instead of two.
+#[derive(Default)]
+pub(crate) struct Edges(Vec<(Key, Key, [f32; 4])>);
+
+impl Edges {
+    /// Adds a closed ring (pixel coordinates, y down) filled with premultiplied colour `c`
+    /// (channels 0–1): outer rings with positive shoelace area, holes negative.
+    pub fn ring(&mut self, pts: &[[f64; 2]], c: [f32; 4]) {
+        let key = |p: [f64; 2]| ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits());
+        let n = pts.len();
+        for i in 0..n {
+            let (a, b) = (pts[i], pts[(i + 1) % n]);
+            if a[1] == b[1] {
+                // Horizontal: adds nothing to any cell.
+                continue;
+            }
+            // One direction per edge, the colour negated for the other.
+            if (a[1], a[0]) < (b[1], b[0]) {
+                self.0.push((key(a), key(b), c));
+            } else {
+                self.0.push((key(b), key(a), c.map(|v| -v)));
             }
         }
     }
@@ -210,7 +279,7 @@ mod tests {
             acc.ring(r, [1.0, 1.0, 1.0, 1.0]);
         }
         let mut out = vec![0; (w * h * 4) as usize];
-        acc.write_rgba8(&mut out);
+        acc.write_rgba8(&mut out, super::Alpha::Premultiplied);
         out.chunks_exact(4).map(|p| p[3]).collect()
     }
 
@@ -233,6 +302,32 @@ mod tests {
         let left = vec![[0.0, 0.0], [1.3, 0.0], [1.7, 3.0], [0.0, 3.0]];
         let right = vec![[1.3, 0.0], [3.0, 0.0], [3.0, 3.0], [1.7, 3.0]];
         assert!(render(&[left, right], 3, 3).iter().all(|&a| a == 255));
+    }
+
+    /// Edges summed before they are walked give the same image as rings walked one by
+    /// one: shared edges of one colour cancel, of two colours combine.
+    #[test]
+    fn summed_edges_are_the_rings() {
+        let left = vec![[0.2, 0.1], [1.3, 0.0], [1.7, 3.0], [0.0, 2.9]];
+        let right = vec![[1.3, 0.0], [3.0, 0.4], [2.8, 3.0], [1.7, 3.0]];
+        let (red, blue) = ([0.8, 0.1, 0.1, 1.0], [0.1, 0.2, 0.7, 0.9]);
+        for colours in [(red, red), (red, blue)] {
+            let mut one = Accumulator::new(4, 4);
+            one.ring(&left, colours.0);
+            one.ring(&right, colours.1);
+            let mut a = vec![0; 64];
+            one.write_rgba8(&mut a, super::Alpha::Premultiplied);
+            drop(one);
+            let mut edges = super::Edges::default();
+            edges.ring(&left, colours.0);
+            edges.ring(&right, colours.1);
+            let mut two = Accumulator::new(4, 4);
+            two.edges(&mut edges);
+            let mut b = vec![0; 64];
+            two.write_rgba8(&mut b, super::Alpha::Premultiplied);
+            let worst = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max();
+            assert!(worst <= Some(1), "{a:?}\n{b:?}");
+        }
     }
 
     /// A buffer handed on to the next accumulator is clean: the second image does not see

@@ -9,9 +9,71 @@
 
 use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
 
-use crate::coverage::Accumulator;
+use crate::coverage::{Accumulator, Alpha, Edges};
 use crate::drawing::{Drawing, LayerKind, Shapes};
 use crate::scene::{premultiplied, signed_area, Scene};
+
+/// Fills `drawing` into straight-alpha RGBA8 `pw × ph` (as PNG stores it). A drawing of
+/// opaque tones only (no outlines, shading parts or translucent parts: most Twemoji) is
+/// written straight from the accumulator; the rest is filled as a pixmap and converted.
+pub(crate) fn fill_rgba(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) -> Vec<u8> {
+    let tones_only = drawing.lines.iter().all(|l| l.paths.is_empty())
+        && drawing.groups.iter().all(|g| {
+            scene.opaque[g.instance] && g.layers.iter().all(|l| l.kind != LayerKind::Shading)
+        });
+    if !tones_only {
+        return straight(fill_pixmap(drawing, scene, pw, ph));
+    }
+    let (s, dx, dy) = scene.viewport.to_pixels(pw, ph);
+    let mut edges = Edges::default();
+    for g in &drawing.groups {
+        add_tones(&mut edges, g, (s, dx, dy));
+    }
+    let mut acc = Accumulator::new(pw, ph);
+    acc.edges(&mut edges);
+    let mut out = vec![0u8; pw as usize * ph as usize * 4];
+    acc.write_rgba8(&mut out, Alpha::Straight);
+    out
+}
+
+/// A premultiplied pixmap's bytes with straight alpha, converted in place.
+pub(crate) fn straight(p: Pixmap) -> Vec<u8> {
+    let mut data = p.take();
+    for px in data.chunks_exact_mut(4) {
+        let a = u16::from(px[3]);
+        if a != 0 && a != 255 {
+            for c in &mut px[..3] {
+                *c = ((u16::from(*c) * 255 + a / 2) / a).min(255) as u8;
+            }
+        }
+    }
+    data
+}
+
+/// Adds the tone layers of a group, in pixels `(scale, dx, dy)`, to `edges`.
+fn add_tones(edges: &mut Edges, g: &crate::drawing::Group, (s, dx, dy): (f64, f64, f64)) {
+    let mut ring = Vec::new();
+    for layer in g.layers.iter() {
+        if let LayerKind::Tone(_) = layer.kind {
+            let c = premultiplied(layer.color);
+            for shape in &layer.shapes {
+                for (k, r) in shape.iter().enumerate() {
+                    if r.len() < 3 {
+                        continue;
+                    }
+                    ring.clear();
+                    ring.extend(r.iter().map(|p| [p[0] * s + dx, p[1] * s + dy]));
+                    // Outer rings positive, holes negative (pixels keep the image's
+                    // orientation: the map is a positive scale and a shift).
+                    if (signed_area(&ring) > 0.0) != (k == 0) {
+                        ring.reverse();
+                    }
+                    edges.ring(&ring, c);
+                }
+            }
+        }
+    }
+}
 
 /// Fills `drawing` into a pixmap `pw × ph` framed by the scene's viewport.
 pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) -> Pixmap {
@@ -29,33 +91,12 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     // with source-over).
     let opaque = &scene.opaque;
     let mut acc = Accumulator::new(pw, ph);
-    let mut ring = Vec::new();
-    let mut add_tones = |acc: &mut Accumulator, g: &crate::drawing::Group| {
-        for layer in g.layers.iter() {
-            if let LayerKind::Tone(_) = layer.kind {
-                let c = premultiplied(layer.color);
-                for shape in &layer.shapes {
-                    for (k, r) in shape.iter().enumerate() {
-                        if r.len() < 3 {
-                            continue;
-                        }
-                        ring.clear();
-                        ring.extend(r.iter().map(|p| [p[0] * s + dx, p[1] * s + dy]));
-                        // Outer rings positive, holes negative (pixels keep the image's
-                        // orientation: the map is a positive scale and a shift).
-                        if (signed_area(&ring) > 0.0) != (k == 0) {
-                            ring.reverse();
-                        }
-                        acc.ring(&ring, c);
-                    }
-                }
-            }
-        }
-    };
+    let mut edges = Edges::default();
     for g in drawing.groups.iter().filter(|g| opaque[g.instance]) {
-        add_tones(&mut acc, g);
+        add_tones(&mut edges, g, (s, dx, dy));
     }
-    acc.write_rgba8(pixmap.data_mut());
+    acc.edges(&mut edges);
+    acc.write_rgba8(pixmap.data_mut(), Alpha::Premultiplied);
     drop(acc);
     // Translucent parts hide nothing of other parts (see `Scene::opaque`): each is
     // filled on its own, its tones seam-free, and laid over what is behind it, back to
@@ -63,8 +104,9 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     for g in drawing.groups.iter().filter(|g| !opaque[g.instance]) {
         let mut layer = Pixmap::new(pw, ph).expect("a non-empty raster");
         let mut own = Accumulator::new(pw, ph);
-        add_tones(&mut own, g);
-        own.write_rgba8(layer.data_mut());
+        add_tones(&mut edges, g, (s, dx, dy));
+        own.edges(&mut edges);
+        own.write_rgba8(layer.data_mut(), Alpha::Premultiplied);
         pixmap.draw_pixmap(
             0,
             0,

@@ -60,14 +60,12 @@ pub fn render(
     let scene = scene_for(model, style, camera, options);
     let drawing = Drawing::new(model, style, &scene, options, &order(model, camera), true);
     let svg = svg::write_svg(model, &scene, &drawing, &title(camera));
-    let pixmap = match options.raster {
-        Raster::Vector => {
-            let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
-            fill::fill_pixmap(&drawing, &scene, pw, ph)
-        }
-        Raster::ZBuffer => pixmap_of(model, style, &scene, options, camera),
+    let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
+    let rgba = match options.raster {
+        Raster::Vector => fill::fill_rgba(&drawing, &scene, pw, ph),
+        Raster::ZBuffer => fill::straight(pixmap_of(model, style, &scene, options, camera)),
     };
-    let png = encode(pixmap)?;
+    let png = encode_rgba(pw, ph, &rgba)?;
     Ok(Scaffold {
         view: camera.name.clone(),
         svg,
@@ -159,22 +157,17 @@ fn pixmap_of(
     }
 }
 
-/// PNG with straight alpha, fast deflate and the `Up` filter on every row: flat-colour
-/// scaffolds compress well even so (as well as with adaptive filtering, which tries every
-/// filter on every row and costs three times as much), and the default level costs more
-/// than the render itself.
+/// A premultiplied pixmap as PNG.
 fn encode(p: Pixmap) -> Result<Vec<u8>, Error> {
     let (width, height) = (p.width(), p.height());
-    // Straight alpha in place: the pixmap is not needed after.
-    let mut data = p.take();
-    for px in data.chunks_exact_mut(4) {
-        let a = u16::from(px[3]);
-        if a != 0 && a != 255 {
-            for c in &mut px[..3] {
-                *c = ((u16::from(*c) * 255 + a / 2) / a).min(255) as u8;
-            }
-        }
-    }
+    encode_rgba(width, height, &fill::straight(p))
+}
+
+/// PNG of straight-alpha RGBA8 bytes, with fast deflate and the `Up` filter on every row:
+/// flat-colour scaffolds compress well even so (as well as with adaptive filtering, which
+/// tries every filter on every row and costs three times as much), and the default level
+/// costs more than the render itself.
+fn encode_rgba(width: u32, height: u32, data: &[u8]) -> Result<Vec<u8>, Error> {
     let mut out = Vec::new();
     let mut enc = png::Encoder::new(&mut out, width, height);
     enc.set_color(png::ColorType::Rgba);
@@ -183,7 +176,7 @@ fn encode(p: Pixmap) -> Result<Vec<u8>, Error> {
     enc.set_filter(png::Filter::Up);
     let err = |e: png::EncodingError| Error::Png(e.to_string());
     let mut w = enc.write_header().map_err(err)?;
-    w.write_image_data(&data).map_err(err)?;
+    w.write_image_data(data).map_err(err)?;
     w.finish().map_err(err)?;
     Ok(out)
 }
