@@ -23,13 +23,14 @@ fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
 }
 
-/// Sutherland–Hodgman clip of a ring to `h(x, y) = a x + b y + c ≥ 0`. For a ring that
-/// is not convex the result may have zero-width bridges along the line; under the
-/// non-zero rule it covers exactly the ring's part in the half-plane.
-fn clip_half_plane(ring: &[[f64; 2]], h: [f64; 3]) -> Contour {
+/// Sutherland–Hodgman clip of a ring to `h(x, y) = a x + b y + c ≥ 0`, into `out`
+/// (cleared first, so that buffers are reused). For a ring that is not convex the result
+/// may have zero-width bridges along the line; under the non-zero rule it covers exactly
+/// the ring's part in the half-plane.
+fn clip_half_plane_into(ring: &[[f64; 2]], h: [f64; 3], out: &mut Contour) {
     let f = |p: &[f64; 2]| h[0] * p[0] + h[1] * p[1] + h[2];
     let n = ring.len();
-    let mut out = Vec::with_capacity(n + 2);
+    out.clear();
     for i in 0..n {
         let (p, q) = (ring[i], ring[(i + 1) % n]);
         let (fp, fq) = (f(&p), f(&q));
@@ -41,7 +42,6 @@ fn clip_half_plane(ring: &[[f64; 2]], h: [f64; 3]) -> Contour {
             out.push([p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]);
         }
     }
-    out
 }
 
 /// The depth difference `depth_G − depth_F − eps` as an affine function, or `None` when
@@ -130,29 +130,48 @@ fn push_clipped(
     h: Option<[f64; 3]>,
 ) {
     let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
-    let window = [
-        [1.0, 0.0, -(b[0] - pad)],
-        [-1.0, 0.0, b[2] + pad],
-        [0.0, 1.0, -(b[1] - pad)],
-        [0.0, -1.0, b[3] + pad],
-    ];
+    let (lo, hi) = ([b[0] - pad, b[1] - pad], [b[2] + pad, b[3] + pad]);
     let inside =
         within.is_some_and(|w| w[0] >= b[0] && w[2] <= b[2] && w[1] >= b[1] && w[3] <= b[3]);
+    let (mut cur, mut next): (Contour, Contour) = (Vec::new(), Vec::new());
     for c in contours {
-        let mut clipped = match h {
-            Some(h) => clip_half_plane(c, h),
-            None => c.clone(),
-        };
-        if !inside {
-            for w in &window {
-                if clipped.len() < 3 {
-                    break;
-                }
-                clipped = clip_half_plane(&clipped, *w);
+        match h {
+            Some(h) => clip_half_plane_into(c, h, &mut cur),
+            None => {
+                cur.clear();
+                cur.extend_from_slice(c);
             }
         }
-        if clipped.len() >= 3 {
-            out.push(clipped);
+        if !inside && cur.len() >= 3 {
+            // Only the sides of the window the ring crosses.
+            let (mut rlo, mut rhi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+            for p in &cur {
+                for k in 0..2 {
+                    rlo[k] = rlo[k].min(p[k]);
+                    rhi[k] = rhi[k].max(p[k]);
+                }
+            }
+            if rlo[0] > hi[0] || rhi[0] < lo[0] || rlo[1] > hi[1] || rhi[1] < lo[1] {
+                continue;
+            }
+            for k in 0..2 {
+                let mut e = [0.0; 3];
+                if rlo[k] < lo[k] {
+                    e[k] = 1.0;
+                    e[2] = -lo[k];
+                    clip_half_plane_into(&cur, e, &mut next);
+                    std::mem::swap(&mut cur, &mut next);
+                }
+                if rhi[k] > hi[k] && cur.len() >= 3 {
+                    e[k] = -1.0;
+                    e[2] = hi[k];
+                    clip_half_plane_into(&cur, e, &mut next);
+                    std::mem::swap(&mut cur, &mut next);
+                }
+            }
+        }
+        if cur.len() >= 3 {
+            out.push(cur.clone());
         }
     }
 }
@@ -438,7 +457,8 @@ mod tests {
     #[test]
     fn half_plane_clip_keeps_the_inside() {
         let sq = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
-        let c = clip_half_plane(&sq, [-1.0, 0.0, 1.0]); // x ≤ 1
+        let mut c = Vec::new();
+        clip_half_plane_into(&sq, [-1.0, 0.0, 1.0], &mut c); // x ≤ 1
         let area = crate::scene::signed_area(&c);
         assert!((area - 2.0).abs() < 1e-12, "{c:?}");
     }
