@@ -827,19 +827,33 @@ pub fn max_inscribed_radius(region: &Region) -> f64 {
             }
         }
     }
-    // Felzenszwalb–Huttenlocher exact squared EDT, columns then rows.
-    let mut col = vec![0.0; ny];
+    // Exact squared EDT (Felzenszwalb–Huttenlocher), columns then rows. The columns are
+    // still inside/outside only, so their pass is the squared distance to the nearest
+    // outside cell of the column, two scans (the grid's border is outside, so there is
+    // one); the rows then need the lower envelope of parabolas.
+    let mut near = vec![0usize; ny];
     for i in 0..nx {
-        for j in 0..ny {
-            col[j] = f[j * nx + i];
+        let mut last = None;
+        for (j, n) in near.iter_mut().enumerate() {
+            if f[j * nx + i] == 0.0 {
+                last = Some(j);
+            }
+            *n = last.map_or(usize::MAX, |l| j - l);
         }
-        let out = edt_1d(&col);
-        for j in 0..ny {
-            f[j * nx + i] = out[j];
+        let mut last = None;
+        for j in (0..ny).rev() {
+            if f[j * nx + i] == 0.0 {
+                last = Some(j);
+            }
+            let d = near[j].min(last.map_or(usize::MAX, |l| l - j));
+            if d != usize::MAX {
+                f[j * nx + i] = (d * d) as f64;
+            }
         }
     }
+    let (mut out, mut scratch) = (Vec::new(), Edt::default());
     for j in 0..ny {
-        let out = edt_1d(&f[j * nx..(j + 1) * nx]);
+        edt_1d_into(&f[j * nx..(j + 1) * nx], &mut out, &mut scratch);
         f[j * nx..(j + 1) * nx].copy_from_slice(&out);
     }
     let (best, _) = f.iter().enumerate().fold(
@@ -885,11 +899,30 @@ pub fn max_inscribed_radius(region: &Region) -> f64 {
 
 /// 1D squared distance transform of a sampled function (Felzenszwalb and Huttenlocher
 /// 2012).
+#[cfg(test)]
 fn edt_1d(f: &[f64]) -> Vec<f64> {
+    let mut d = Vec::new();
+    edt_1d_into(f, &mut d, &mut Edt::default());
+    d
+}
+
+/// The scratch of [`edt_1d_into`], kept between rows.
+#[derive(Default)]
+struct Edt {
+    v: Vec<usize>,
+    zb: Vec<f64>,
+}
+
+/// The 1D squared distance transform of `f` into `d`.
+fn edt_1d_into(f: &[f64], d: &mut Vec<f64>, scratch: &mut Edt) {
     let n = f.len();
-    let mut d = vec![0.0; n];
-    let mut v = vec![0usize; n];
-    let mut zb = vec![0.0; n + 1];
+    d.clear();
+    d.resize(n, 0.0);
+    let (v, zb) = (&mut scratch.v, &mut scratch.zb);
+    v.clear();
+    v.resize(n, 0);
+    zb.clear();
+    zb.resize(n + 1, 0.0);
     let mut k = 0;
     zb[0] = f64::NEG_INFINITY;
     zb[1] = f64::INFINITY;
@@ -924,7 +957,6 @@ fn edt_1d(f: &[f64]) -> Vec<f64> {
         let p = v[k];
         *dq = (q as f64 - p as f64).powi(2) + f[p];
     }
-    d
 }
 
 /// The builtin guide's samples: every instance's slab surface (front cap, back cap and
