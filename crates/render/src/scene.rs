@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use clipflip_geom::{Frame, Point, Rect, Rgba, P3, V3};
 use clipflip_model::{FaceKind, Model, Tone};
 
-use crate::style::{RenderOptions, Style};
+use crate::style::{Raster, RenderOptions, Style};
 use crate::Camera;
 
 /// A closed polygon in image coordinates.
@@ -96,6 +96,8 @@ pub(crate) struct Scene {
     pub viewport: Viewport,
     pub surfaces: Vec<Surface>,
     pub faces: Vec<Face>,
+    /// Only for a scene made for the z-buffer ([`Raster::ZBuffer`]): the vector path
+    /// works on `faces`.
     pub tris: Vec<Tri>,
     pub edges: Vec<Edge>,
     pub decals: Vec<DecalFace>,
@@ -260,7 +262,9 @@ impl Scene {
             let fs = add_surface(&mut s, Tone::Fill);
             let bs = add_surface(&mut s, Tone::Dark);
             front_surface[mi] = fs;
-            let mut facing: HashMap<u32, bool> = HashMap::new();
+            // Whether each of this instance's surfaces faces the camera, by surface index
+            // less `fs`.
+            let mut facing: Vec<bool> = Vec::with_capacity(m.mesh.walls.len() + 2);
             let front_pt = frame.to_world(Frame::svg_to_view(p0, m.front));
             let back_pt = frame.to_world(Frame::svg_to_view(p0, m.back));
             for (surf, normal, pt, w) in [
@@ -268,7 +272,7 @@ impl Scene {
                 (bs, -towards, back_pt, m.back),
             ] {
                 let plane = plane_of(camera, normal, &pt);
-                facing.insert(surf, plane.is_some());
+                facing.push(plane.is_some());
                 if let Some(plane) = plane {
                     if surf == fs {
                         front_plane[mi] = Some(plane);
@@ -304,7 +308,7 @@ impl Scene {
                 } else {
                     None
                 };
-                facing.insert(surf, plane.is_some());
+                facing.push(plane.is_some());
                 if let Some(plane) = plane {
                     let contour: Contour = [a, b, c, d]
                         .iter()
@@ -323,14 +327,20 @@ impl Scene {
                     });
                 }
             }
-            // Triangles of the front-facing surfaces.
-            for (t, tag) in m.mesh.triangles.iter().zip(&m.mesh.tags) {
+            let faces_camera = |surf: u32| facing[(surf - fs) as usize];
+            // Triangles of the front-facing surfaces, for the z-buffer only.
+            let triangles = if options.raster == Raster::ZBuffer {
+                &m.mesh.triangles[..]
+            } else {
+                &[]
+            };
+            for (t, tag) in triangles.iter().zip(&m.mesh.tags) {
                 let surf = match tag.kind {
                     FaceKind::Front => fs,
                     FaceKind::Back => bs,
                     FaceKind::Wall => wall0 + tag.wall,
                 };
-                if facing[&surf] {
+                if faces_camera(surf) {
                     let p = t.map(|i| {
                         let (x, y, d) = camera.project(&pos[i as usize]);
                         [x, y, d]
@@ -353,9 +363,9 @@ impl Scene {
             };
             for (k, q) in m.mesh.walls.iter().enumerate() {
                 let ws = wall0 + k as u32;
-                let wf = facing[&ws];
+                let wf = faces_camera(ws);
                 for (cap, (i, j)) in [(fs, (q[3], q[2])), (bs, (q[0], q[1]))] {
-                    if wf || facing[&cap] {
+                    if wf || faces_camera(cap) {
                         s.edges.push(Edge {
                             a: proj(i),
                             b: proj(j),
@@ -366,7 +376,7 @@ impl Scene {
                 }
                 if let Some(&k2) = next.get(&q[2]) {
                     let ws2 = wall0 + k2 as u32;
-                    let wf2 = facing[&ws2];
+                    let wf2 = faces_camera(ws2);
                     let crease = wall_normals[k].dot(&wall_normals[k2]) < cos_crease;
                     if (wf != wf2) || (wf && wf2 && crease) {
                         s.edges.push(Edge {
