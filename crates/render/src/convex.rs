@@ -226,7 +226,10 @@ fn key(p: [f64; 2]) -> Key {
 /// Merges pieces that tile a region (positively oriented, meeting along edges) into the
 /// region's outlines, or `None` when their edges do not pair up.
 fn merge(pieces: &[Contour], tol: f64) -> Option<Vec<Vec<Contour>>> {
-    let corners: Vec<[f64; 2]> = pieces.iter().flatten().copied().collect();
+    // The corners once each, by x: an edge looks only at those within its x-range.
+    let mut corners: Vec<[f64; 2]> = pieces.iter().flatten().copied().collect();
+    corners.sort_unstable_by(|p, q| p[0].total_cmp(&q[0]).then(p[1].total_cmp(&q[1])));
+    corners.dedup_by(|p, q| key(*p) == key(*q));
     // Every piece's edges, split at the corners of other pieces that lie on them.
     let mut edges: Vec<([f64; 2], [f64; 2])> = Vec::new();
     let mut on: Vec<(f64, [f64; 2])> = Vec::new();
@@ -243,8 +246,9 @@ fn merge(pieces: &[Contour], tol: f64) -> Option<Vec<Vec<Contour>>> {
             let (x0, x1) = (a[0].min(b[0]) - tol, a[0].max(b[0]) + tol);
             let (y0, y1) = (a[1].min(b[1]) - tol, a[1].max(b[1]) + tol);
             on.clear();
-            for &v in &corners {
-                if v[0] < x0 || v[0] > x1 || v[1] < y0 || v[1] > y1 {
+            let first = corners.partition_point(|v| v[0] < x0);
+            for &v in corners[first..].iter().take_while(|v| v[0] <= x1) {
+                if v[1] < y0 || v[1] > y1 {
                     continue;
                 }
                 let (wx, wy) = (v[0] - a[0], v[1] - a[1]);

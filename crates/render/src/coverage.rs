@@ -20,6 +20,9 @@ pub(crate) struct Accumulator {
     span: Vec<(usize, usize)>,
     /// Whether [`Accumulator::write_rgba8`] has run: it leaves every cell zero.
     flushed: bool,
+    /// One bit per cell of `acc`: whether an edge added to it. Only edge cells hold
+    /// anything, so reading the image visits these and fills the runs between them.
+    touched: Vec<u64>,
 }
 
 /// The largest buffer kept for reuse (a 1024 px view; 16 MB): a rare huge render does
@@ -47,6 +50,7 @@ impl Accumulator {
             acc,
             span: vec![(usize::MAX, 0); h],
             flushed: false,
+            touched: vec![0; n.div_ceil(64)],
         }
     }
 
@@ -159,6 +163,7 @@ impl Accumulator {
 
     #[inline(always)]
     fn add(&mut self, i: usize, a: f64, c: [f32; 4]) {
+        self.touched[i >> 6] |= 1 << (i & 63);
         let a = a as f32;
         let cell = &mut self.acc[i];
         for k in 0..4 {
@@ -177,15 +182,29 @@ impl Accumulator {
             if x0 >= x1 {
                 continue;
             }
-            let row = &mut self.acc[y * stride + x0..y * stride + x1];
-            let px = &mut out[(y * self.w + x0) * 4..(y * self.w + x1) * 4];
+            let base = y * stride;
+            let px = &mut out[y * self.w * 4..(y + 1) * self.w * 4];
             let mut sum = [0.0f32; 4];
             let mut last = [0u8; 4];
-            for (cell, o) in row.iter_mut().zip(px.chunks_exact_mut(4)) {
-                // Inside a shape most cells hold nothing (only edges add to cells): the
-                // running sum and so the pixel are those of the cell before.
-                let bits = cell.iter().fold(0u32, |b, v| b | v.to_bits());
-                if bits != 0 {
+            // Between edge cells the running sum, and so the pixel, stays that of the
+            // last edge cell: those runs are filled without reading their cells.
+            let mut from = x0;
+            let (lo, hi) = (base + x0, base + x1);
+            for wi in lo >> 6..hi.div_ceil(64) {
+                let mut word = self.touched[wi];
+                let start = wi << 6;
+                if start < lo {
+                    word &= u64::MAX << (lo - start);
+                }
+                if hi - start < 64 {
+                    word &= (1u64 << (hi - start)) - 1;
+                }
+                while word != 0 {
+                    let i = start + word.trailing_zeros() as usize;
+                    word &= word - 1;
+                    let x = i - base;
+                    fill_run(&mut px[from * 4..x * 4], last);
+                    let cell = &mut self.acc[i];
                     for k in 0..4 {
                         sum[k] += cell[k];
                     }
@@ -201,9 +220,20 @@ impl Accumulator {
                     for c in 0..3 {
                         last[c] = (sum[c].max(0.0).min(a) * k + 0.5).min(255.0) as u8;
                     }
+                    px[x * 4..x * 4 + 4].copy_from_slice(&last);
+                    from = x + 1;
                 }
-                o.copy_from_slice(&last);
             }
+            fill_run(&mut px[from * 4..x1 * 4], last);
+        }
+    }
+}
+
+/// Sets every pixel of `px` (RGBA8, zero on entry) to `c`.
+fn fill_run(px: &mut [u8], c: [u8; 4]) {
+    if c != [0; 4] {
+        for o in px.chunks_exact_mut(4) {
+            o.copy_from_slice(&c);
         }
     }
 }
