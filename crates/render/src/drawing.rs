@@ -14,6 +14,7 @@ use i_overlay::mesh::float::outline::offset::OutlineOffset;
 use i_overlay::mesh::float::style::OutlineStyle;
 
 use crate::scene::{tint, Contour, Scene};
+use crate::simplify::simplified;
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
 use crate::visibility::{visible_edges, visible_faces};
 
@@ -147,7 +148,10 @@ impl Drawing {
                     .filter(|(mi, _)| opaque[*mi])
                     .flat_map(|(_, t)| t.iter().flatten().flatten().cloned())
                     .collect();
-                let union = all.simplify_shape(FillRule::NonZero);
+                // A tenth of a pixel is far below what the inset needs (it keeps the
+                // underpaint half a pixel inside), and far coarser than the flattened
+                // curves: the inset costs by the vertex.
+                let union = simplified(&all.simplify_shape(FillRule::NonZero), 0.1 * px);
                 // i_overlay's outline splits every self-crossing of the offset contours,
                 // which grows far faster than linearly on unions of thousands of vertices
                 // (31 s for one 64 px view of a fuzzed Twemoji with a 9,271-vertex union).

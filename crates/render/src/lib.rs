@@ -22,6 +22,7 @@ mod error;
 mod fill;
 mod raster;
 mod scene;
+mod simplify;
 mod style;
 mod svg;
 mod visibility;
