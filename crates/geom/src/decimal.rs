@@ -42,16 +42,24 @@ impl Decimals {
 
     /// Appends `v` to `out`. Not finite values are written as `format!` does.
     pub fn write(&self, out: &mut String, v: f64) {
+        let mut buf = Vec::with_capacity(24);
+        self.write_bytes(&mut buf, v);
+        out.push_str(std::str::from_utf8(&buf).expect("ASCII"));
+    }
+
+    /// Appends `v` to `out` as ASCII bytes: for writers that put many numbers into one
+    /// buffer and check it as UTF-8 once.
+    pub fn write_bytes(&self, out: &mut Vec<u8>, v: f64) {
         let scale = POW10[self.decimals];
         let scaled = v.abs() * scale as f64 + 0.5;
         if scaled < 1e15 {
             let m = scaled as u64;
             if m == 0 {
-                out.push('0');
+                out.push(b'0');
                 return;
             }
             if v < 0.0 {
-                out.push('-');
+                out.push(b'-');
             }
             let mut buf = [0u8; 24];
             let mut k = buf.len();
@@ -78,7 +86,7 @@ impl Decimals {
                     break;
                 }
             }
-            out.push_str(std::str::from_utf8(&buf[k..]).expect("ASCII digits"));
+            out.extend_from_slice(&buf[k..]);
             return;
         }
         let s = format!("{:.*}", self.decimals, v);
@@ -87,7 +95,7 @@ impl Decimals {
         } else {
             &s
         };
-        out.push_str(if s == "-0" { "0" } else { s });
+        out.extend_from_slice(if s == "-0" { "0" } else { s }.as_bytes());
     }
 }
 

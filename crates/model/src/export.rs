@@ -40,14 +40,16 @@ pub fn to_obj(model: &Model, mtl_file: &str) -> String {
     let mut base = 1usize;
     for m in &model.instances {
         let _ = writeln!(s, "o {}\nusemtl {}", obj_name(&m.id), material_name(m.fill));
+        let mut lines: Vec<u8> = Vec::with_capacity(m.mesh.positions.len() * 32);
         for p in &m.mesh.positions {
-            s.push('v');
+            lines.push(b'v');
             for x in [p.x, p.y, p.z] {
-                s.push(' ');
-                MICRO.write(&mut s, x);
+                lines.push(b' ');
+                MICRO.write_bytes(&mut lines, x);
             }
-            s.push('\n');
+            lines.push(b'\n');
         }
+        s.push_str(std::str::from_utf8(&lines).expect("ASCII"));
         for t in &m.mesh.triangles {
             let _ = writeln!(
                 s,
@@ -106,14 +108,16 @@ pub fn to_ply(model: &Model) -> String {
     for m in &model.instances {
         let c = m.fill;
         let colour = format!(" {} {} {} {}\n", c.r, c.g, c.b, c.a);
+        let mut lines: Vec<u8> = Vec::with_capacity(m.mesh.positions.len() * 40);
         for p in &m.mesh.positions {
-            MICRO.write(&mut s, p.x);
-            s.push(' ');
-            MICRO.write(&mut s, p.y);
-            s.push(' ');
-            MICRO.write(&mut s, p.z);
-            s.push_str(&colour);
+            MICRO.write_bytes(&mut lines, p.x);
+            lines.push(b' ');
+            MICRO.write_bytes(&mut lines, p.y);
+            lines.push(b' ');
+            MICRO.write_bytes(&mut lines, p.z);
+            lines.extend_from_slice(colour.as_bytes());
         }
+        s.push_str(std::str::from_utf8(&lines).expect("ASCII"));
     }
     let mut base = 0usize;
     for (k, m) in model.instances.iter().enumerate() {

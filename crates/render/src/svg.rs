@@ -48,6 +48,8 @@ fn color_attrs(out: &mut String, attr: &str, c: Rgba) {
 }
 
 fn path_data(out: &mut String, num: &Num, shapes: &[Vec<Contour>]) {
+    // Bytes first, checked as UTF-8 once: the numbers are most of an SVG scaffold.
+    let mut d: Vec<u8> = Vec::new();
     for shape in shapes {
         for (k, c) in shape.iter().enumerate() {
             if c.len() < 3 {
@@ -63,14 +65,15 @@ fn path_data(out: &mut String, num: &Num, shapes: &[Vec<Contour>]) {
                 Box::new(c.iter().rev())
             };
             for (i, p) in pts.enumerate() {
-                out.push(if i == 0 { 'M' } else { 'L' });
-                num.write(out, p[0]);
-                out.push(' ');
-                num.write(out, p[1]);
+                d.push(if i == 0 { b'M' } else { b'L' });
+                num.0.write_bytes(&mut d, p[0]);
+                d.push(b' ');
+                num.0.write_bytes(&mut d, p[1]);
             }
-            out.push('Z');
+            d.push(b'Z');
         }
     }
+    out.push_str(std::str::from_utf8(&d).expect("ASCII path data"));
 }
 
 /// Writes the SVG scaffold of a drawing.
