@@ -18,7 +18,7 @@
 //! than the tolerance that are not the same point), [`difference`] returns `None` and the
 //! caller uses the general boolean.
 
-use crate::scene::{signed_area, Contour};
+use crate::scene::{ring_contains as contains, signed_area, Contour};
 
 /// `subject − ⋃ clips` as shapes (outer ring first, positive; then its holes, negative),
 /// or `None` when this method does not apply: `subject` or an occluder not convex, a
@@ -397,22 +397,6 @@ fn drop_collinear(ring: Contour, tol: f64) -> Contour {
         }
     }
     out
-}
-
-/// Whether `p` is inside the ring (even–odd).
-fn contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
-    let mut inside = false;
-    let n = ring.len();
-    for i in 0..n {
-        let (a, b) = (ring[i], ring[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-            if p[0] < x {
-                inside = !inside;
-            }
-        }
-    }
-    inside
 }
 
 #[cfg(test)]

@@ -165,6 +165,22 @@ fn bbox(contours: &[Contour]) -> [f64; 4] {
     b
 }
 
+/// Whether `p` is inside the ring (even–odd: the parity of its crossings to the right).
+pub(crate) fn ring_contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    let n = ring.len();
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+            if p[0] < x {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
 pub(crate) fn signed_area(c: &[[f64; 2]]) -> f64 {
     let n = c.len();
     (0..n)

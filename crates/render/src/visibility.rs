@@ -17,7 +17,7 @@ use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 use i_overlay::float::simplify::SimplifyShape;
 
 use crate::convex;
-use crate::scene::{Contour, Edge, Face, Scene};
+use crate::scene::{ring_contains, Contour, Edge, Face, Scene};
 
 fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
@@ -328,20 +328,9 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
 
 /// Whether `p` is inside the contours (even–odd over every ring).
 fn inside(contours: &[Contour], p: [f64; 2]) -> bool {
-    let mut inside = false;
-    for c in contours {
-        let n = c.len();
-        for i in 0..n {
-            let (a, b) = (c[i], c[(i + 1) % n]);
-            if (a[1] > p[1]) != (b[1] > p[1]) {
-                let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-                if p[0] < x {
-                    inside = !inside;
-                }
-            }
-        }
-    }
-    inside
+    contours
+        .iter()
+        .fold(false, |odd, c| odd != ring_contains(c, p))
 }
 
 /// The visible stretches `[t0, t1]` of every edge, in the order of `scene.edges`.
