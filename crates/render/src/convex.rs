@@ -62,6 +62,11 @@ pub(crate) fn difference(
             let (a, b) = (-dy / len, dx / len);
             edges.push([a, b, -(a * p[0] + b * p[1])]);
         }
+        // Apart from the whole face, apart from every piece of it: one test, not one
+        // per piece (occluders clipped to a slanted wall's box often miss the wall).
+        if apart(subject, c, &edges, tol) {
+            continue;
+        }
         let mut next = Vec::with_capacity(pieces.len() + 2);
         for piece in pieces.drain(..) {
             // Cut only what the occluder overlaps: cutting a piece it misses along one
