@@ -38,11 +38,15 @@ pub(crate) fn difference(
     let mut occluders = Vec::with_capacity(clips.len());
     for c in clips {
         let area = signed_area(c);
-        if area < 0.0 || (area > tol * tol && !is_convex(c, tol)) {
+        if area < 0.0 {
             return None;
         }
-        if area > tol * tol {
-            occluders.push(c);
+        // Specks and slivers narrower than the tolerance hide nothing.
+        match convexity(c, tol) {
+            Convexity::Degenerate => {}
+            Convexity::NotConvex if area > tol * tol => return None,
+            Convexity::NotConvex => {}
+            Convexity::Convex => occluders.push(c),
         }
     }
     let mut pieces: Vec<Contour> = vec![subject.clone()];
@@ -127,30 +131,83 @@ fn apart(piece: &[[f64; 2]], clip: &[[f64; 2]], edges: &[[f64; 3]], tol: f64) ->
     })
 }
 
-/// Whether a ring is convex (turning one way only; collinear corners allowed).
+/// Whether a ring is convex (see [`convexity`]).
 fn is_convex(c: &[[f64; 2]], tol: f64) -> bool {
-    let n = c.len();
+    convexity(c, tol) == Convexity::Convex
+}
+
+#[derive(Clone, Copy, Debug, PartialEq)]
+enum Convexity {
+    Convex,
+    NotConvex,
+    /// Fewer than three corners once corners closer than the tolerance count as one: a
+    /// sliver narrower than the tolerance, or a speck.
+    Degenerate,
+}
+
+/// Whether a ring is convex: once round, turning one way only. Corners closer than `tol`
+/// to the one before count as one (a short edge's direction says nothing); straight runs
+/// are allowed, a turn back on itself is not. Strict on purpose: a ring wrongly called
+/// convex would make the cuts wrong, one wrongly refused only goes to the general boolean.
+fn convexity(c: &[[f64; 2]], tol: f64) -> Convexity {
+    let d2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+    let close = |i: usize| d2(c[i], c[(i + 1) % c.len()]) <= tol * tol;
+    // Most rings have no such corners: no copy then.
+    let merged: Vec<[f64; 2]>;
+    let pts: &[[f64; 2]] = if (0..c.len()).any(close) {
+        let mut m: Vec<[f64; 2]> = Vec::with_capacity(c.len());
+        for &p in c {
+            if m.last().is_none_or(|&q| d2(p, q) > tol * tol) {
+                m.push(p);
+            }
+        }
+        while m.len() > 1 && d2(m[0], m[m.len() - 1]) <= tol * tol {
+            m.pop();
+        }
+        merged = m;
+        &merged
+    } else {
+        c
+    };
+    let n = pts.len();
     if n < 3 {
-        return false;
+        return Convexity::Degenerate;
     }
     let mut sign = 0.0f64;
+    // Once round: the edges' y direction changes sign at most twice.
+    let (mut flips, mut first_dy, mut last_dy) = (0, 0.0f64, 0.0f64);
     for i in 0..n {
-        let (p, q, r) = (c[i], c[(i + 1) % n], c[(i + 2) % n]);
+        let (p, q, r) = (pts[i], pts[(i + 1) % n], pts[(i + 2) % n]);
         let (ax, ay) = (q[0] - p[0], q[1] - p[1]);
         let (bx, by) = (r[0] - q[0], r[1] - q[1]);
         let turn = ax * by - ay * bx;
-        // Collinear within the tolerance: the corner's distance from p → r.
-        let scale = (ax * ax + ay * ay).max(bx * bx + by * by).sqrt();
-        if turn.abs() <= tol * scale {
-            continue;
-        }
-        if sign == 0.0 {
+        if turn.abs() <= 1e-12 * ((ax * ax + ay * ay) * (bx * bx + by * by)).sqrt() {
+            if ax * bx + ay * by < 0.0 {
+                return Convexity::NotConvex;
+            }
+        } else if sign == 0.0 {
             sign = turn.signum();
         } else if turn.signum() != sign {
-            return false;
+            return Convexity::NotConvex;
+        }
+        if ay != 0.0 {
+            if last_dy != 0.0 && ay.signum() != last_dy.signum() {
+                flips += 1;
+            }
+            if first_dy == 0.0 {
+                first_dy = ay;
+            }
+            last_dy = ay;
         }
     }
-    true
+    if first_dy != 0.0 && first_dy.signum() != last_dy.signum() {
+        flips += 1;
+    }
+    if sign != 0.0 && flips <= 2 {
+        Convexity::Convex
+    } else {
+        Convexity::NotConvex
+    }
 }
 
 /// Splits a convex ring by the line `h = 0` into its parts with `h < 0` (outside) and
@@ -479,6 +536,52 @@ mod tests {
             area(&got)
         );
         assert_eq!(got[0][0].len(), 10, "{got:?}");
+    }
+
+    /// Rings that only look convex corner by corner: a reflex corner hidden behind a
+    /// corner closer than the tolerance (or a repeated one), a slit that turns back on
+    /// itself, a pentagram that turns one way but goes round twice.
+    #[test]
+    fn rings_that_only_look_convex_are_refused() {
+        let hidden = vec![
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0 + 1e-10, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
+        let mut repeated = hidden.clone();
+        repeated[3] = [1.0, 1.0];
+        let slit = vec![
+            [0.0, 0.0],
+            [4.0, 0.0],
+            [4.0, 4.0],
+            [2.0, 4.0],
+            [2.0, 1.0],
+            [2.0, 4.0],
+            [0.0, 4.0],
+        ];
+        let star: Contour = (0..5)
+            .map(|k| {
+                let a = k as f64 * 4.0 * std::f64::consts::PI / 5.0;
+                [a.cos(), a.sin()]
+            })
+            .collect();
+        for ring in [&hidden, &repeated, &slit, &star] {
+            assert!(!is_convex(ring, 1e-9), "{ring:?}");
+        }
+        // As a face, the hidden corner must not keep the occluder out.
+        let got = difference(&hidden, &[rect(1.5, 0.5, 3.0, 3.0)], 1e-9);
+        assert!(got.is_none(), "{got:?}");
+        // As occluders they go to the general boolean too.
+        let square = rect(0.0, 0.0, 3.0, 3.0);
+        assert!(difference(&square, std::slice::from_ref(&hidden), 1e-9).is_none());
+        assert!(difference(&rect(2.5, 1.5, 3.5, 3.5), &[slit], 1e-9).is_none());
+        // Straight runs stay convex.
+        let run = vec![[0.0, 0.0], [1.0, 0.0], [2.0, 0.0], [2.0, 1.0], [0.0, 1.0]];
+        assert!(is_convex(&run, 1e-9));
     }
 
     #[test]
