@@ -18,7 +18,9 @@
 //! than the tolerance that are not the same point), [`difference`] returns `None` and the
 //! caller uses the general boolean.
 
-use crate::scene::{ring_contains as contains, signed_area, Contour};
+use crate::scene::{
+    point_key as key, ring_contains as contains, signed_area, Contour, PointKey as Key,
+};
 
 /// `subject − ⋃ clips` as shapes (outer ring first, positive; then its holes, negative),
 /// or `None` when this method does not apply: `subject` or an occluder not convex, a
@@ -276,13 +278,6 @@ fn crossing(p: [f64; 2], dp: f64, q: [f64; 2], dq: f64) -> [f64; 2] {
     };
     let t = dp / (dp - dq);
     [p[0] + t * (q[0] - p[0]), p[1] + t * (q[1] - p[1])]
-}
-
-type Key = (u64, u64);
-
-fn key(p: [f64; 2]) -> Key {
-    // +0.0 and −0.0 are the same point.
-    ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits())
 }
 
 /// Merges pieces that tile a region (positively oriented, meeting along edges) into the

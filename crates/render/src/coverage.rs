@@ -9,6 +9,8 @@
 //! composite, seam-free where they meet, at the cost of one pass over the edges and one
 //! over the image, whatever the number of polygons.
 
+use crate::scene::{point_key, PointKey};
+
 /// An accumulation buffer of `w × h` pixels, four premultiplied channels each.
 pub(crate) struct Accumulator {
     w: usize,
@@ -82,7 +84,7 @@ impl Accumulator {
                 i += 1;
             }
             if c.iter().any(|v| v.abs() > 1e-6) {
-                let p = |k: Key| [f64::from_bits(k.0), f64::from_bits(k.1)];
+                let p = |k: PointKey| [f64::from_bits(k.0), f64::from_bits(k.1)];
                 self.line(p(a), p(b), c.map(|v| -255.0 * v));
             }
         }
@@ -247,21 +249,18 @@ pub(crate) enum Alpha {
     Straight,
 }
 
-type Key = (u64, u64);
-
 /// Coloured edges of rings to accumulate, where an edge that two rings share (the same two
 /// points, bit for bit, either way round) is walked once with the two colours summed:
 /// coverage is linear in the edges, so this is exact. Where two shapes of one colour meet
 /// (the strips of a curved wall) the edge cancels and costs nothing; where two colours
 /// meet it costs one walk instead of two.
 #[derive(Default)]
-pub(crate) struct Edges(Vec<(Key, Key, [f32; 4])>);
+pub(crate) struct Edges(Vec<(PointKey, PointKey, [f32; 4])>);
 
 impl Edges {
     /// Adds a closed ring (pixel coordinates, y down) filled with premultiplied colour `c`
     /// (channels 0–1): outer rings with positive shoelace area, holes negative.
     pub fn ring(&mut self, pts: &[[f64; 2]], c: [f32; 4]) {
-        let key = |p: [f64; 2]| ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits());
         let n = pts.len();
         for i in 0..n {
             let (a, b) = (pts[i], pts[(i + 1) % n]);
@@ -271,9 +270,9 @@ impl Edges {
             }
             // One direction per edge, the colour negated for the other.
             if (a[1], a[0]) < (b[1], b[0]) {
-                self.0.push((key(a), key(b), c));
+                self.0.push((point_key(a), point_key(b), c));
             } else {
-                self.0.push((key(b), key(a), c.map(|v| -v)));
+                self.0.push((point_key(b), point_key(a), c.map(|v| -v)));
             }
         }
     }

@@ -13,7 +13,7 @@ use i_overlay::float::single::SingleFloatOverlay;
 use i_overlay::mesh::float::outline::offset::OutlineOffset;
 use i_overlay::mesh::float::style::OutlineStyle;
 
-use crate::scene::{tint, Contour, Scene};
+use crate::scene::{point_key, tint, Contour, PointKey, Scene};
 use crate::simplify::simplified;
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
 use crate::visibility::{visible_edges, visible_faces};
@@ -290,9 +290,9 @@ impl Drawing {
 /// same shape, a fraction of the stroker's work and of the SVG's path data.
 pub(crate) fn polylines(segments: Vec<[[f64; 2]; 2]>) -> Vec<Vec<[f64; 2]>> {
     use std::collections::HashMap;
-    let key = |p: &[f64; 2]| (p[0].to_bits(), p[1].to_bits());
+    let key = |p: &[f64; 2]| point_key(*p);
     // Segments by each of their ends.
-    let mut at: HashMap<(u64, u64), Vec<usize>> = HashMap::new();
+    let mut at: HashMap<PointKey, Vec<usize>> = HashMap::new();
     for (i, s) in segments.iter().enumerate() {
         for p in s {
             at.entry(key(p)).or_default().push(i);

@@ -165,6 +165,14 @@ fn bbox(contours: &[Contour]) -> [f64; 4] {
     b
 }
 
+/// A point as a hashable, orderable key: the same point bit for bit (+0.0 and −0.0 alike),
+/// for joining shapes and lines at the points they share exactly.
+pub(crate) type PointKey = (u64, u64);
+
+pub(crate) fn point_key(p: [f64; 2]) -> PointKey {
+    ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits())
+}
+
 /// Whether `p` is inside the ring (even–odd: the parity of its crossings to the right).
 pub(crate) fn ring_contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
     let mut inside = false;
