@@ -10,7 +10,7 @@
 use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, Stroke, Transform};
 
 use crate::coverage::{Accumulator, Alpha, Edges};
-use crate::drawing::{Drawing, LayerKind, Shapes};
+use crate::drawing::{Drawing, Group, LayerKind, Shapes};
 use crate::scene::{premultiplied, signed_area, Scene};
 
 /// Fills `drawing` into straight-alpha RGBA8 `pw × ph` (as PNG stores it). A drawing of
@@ -24,16 +24,28 @@ pub(crate) fn fill_rgba(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) -> V
     if !tones_only {
         return straight(fill_pixmap(drawing, scene, pw, ph));
     }
-    let (s, dx, dy) = scene.viewport.to_pixels(pw, ph);
+    let mut out = vec![0u8; pw as usize * ph as usize * 4];
+    fill_tones(&drawing.groups, scene, pw, ph, &mut out, Alpha::Straight);
+    out
+}
+
+/// Accumulates the tone layers of `groups` into `out` (RGBA8 `pw × ph`, zero on entry).
+fn fill_tones<'a>(
+    groups: impl IntoIterator<Item = &'a Group>,
+    scene: &Scene,
+    pw: u32,
+    ph: u32,
+    out: &mut [u8],
+    alpha: Alpha,
+) {
+    let to_pixels = scene.viewport.to_pixels(pw, ph);
     let mut edges = Edges::default();
-    for g in &drawing.groups {
-        add_tones(&mut edges, g, (s, dx, dy));
+    for g in groups {
+        add_tones(&mut edges, g, to_pixels);
     }
     let mut acc = Accumulator::new(pw, ph);
     acc.edges(&mut edges);
-    let mut out = vec![0u8; pw as usize * ph as usize * 4];
-    acc.write_rgba8(&mut out, Alpha::Straight);
-    out
+    acc.write_rgba8(out, alpha);
 }
 
 /// A premultiplied pixmap's bytes with straight alpha, converted in place.
@@ -51,7 +63,7 @@ pub(crate) fn straight(p: Pixmap) -> Vec<u8> {
 }
 
 /// Adds the tone layers of a group, in pixels `(scale, dx, dy)`, to `edges`.
-fn add_tones(edges: &mut Edges, g: &crate::drawing::Group, (s, dx, dy): (f64, f64, f64)) {
+fn add_tones(edges: &mut Edges, g: &Group, (s, dx, dy): (f64, f64, f64)) {
     let mut ring = Vec::new();
     for layer in g.layers.iter() {
         if let LayerKind::Tone(_) = layer.kind {
@@ -90,23 +102,21 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     // underpaint needed (the SVG needs one because SVG renderers composite every path
     // with source-over).
     let opaque = &scene.opaque;
-    let mut acc = Accumulator::new(pw, ph);
-    let mut edges = Edges::default();
-    for g in drawing.groups.iter().filter(|g| opaque[g.instance]) {
-        add_tones(&mut edges, g, (s, dx, dy));
-    }
-    acc.edges(&mut edges);
-    acc.write_rgba8(pixmap.data_mut(), Alpha::Premultiplied);
-    drop(acc);
+    let opaque_groups = drawing.groups.iter().filter(|g| opaque[g.instance]);
+    fill_tones(
+        opaque_groups,
+        scene,
+        pw,
+        ph,
+        pixmap.data_mut(),
+        Alpha::Premultiplied,
+    );
     // Translucent parts hide nothing of other parts (see `Scene::opaque`): each is
     // filled on its own, its tones seam-free, and laid over what is behind it, back to
     // front.
     for g in drawing.groups.iter().filter(|g| !opaque[g.instance]) {
         let mut layer = Pixmap::new(pw, ph).expect("a non-empty raster");
-        let mut own = Accumulator::new(pw, ph);
-        add_tones(&mut edges, g, (s, dx, dy));
-        own.edges(&mut edges);
-        own.write_rgba8(layer.data_mut(), Alpha::Premultiplied);
+        fill_tones([g], scene, pw, ph, layer.data_mut(), Alpha::Premultiplied);
         pixmap.draw_pixmap(
             0,
             0,
