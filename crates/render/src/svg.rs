@@ -64,16 +64,21 @@ fn path_data(out: &mut String, num: &Num, shapes: &[Vec<Contour>]) {
             } else {
                 Box::new(c.iter().rev())
             };
-            for (i, p) in pts.enumerate() {
-                d.push(if i == 0 { b'M' } else { b'L' });
-                num.0.write_bytes(&mut d, p[0]);
-                d.push(b' ');
-                num.0.write_bytes(&mut d, p[1]);
-            }
+            points_data(&mut d, num, pts);
             d.push(b'Z');
         }
     }
     out.push_str(std::str::from_utf8(&d).expect("ASCII path data"));
+}
+
+/// `M x y L x y …` for the points, as bytes (numbers are most of an SVG scaffold).
+fn points_data<'a>(d: &mut Vec<u8>, num: &Num, pts: impl Iterator<Item = &'a [f64; 2]>) {
+    for (i, p) in pts.enumerate() {
+        d.push(if i == 0 { b'M' } else { b'L' });
+        num.0.write_bytes(d, p[0]);
+        d.push(b' ');
+        num.0.write_bytes(d, p[1]);
+    }
 }
 
 /// Writes the SVG scaffold of a drawing.
@@ -100,16 +105,19 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
     let _ = writeln!(out, "<title>{}</title>", xml_escape(title));
 
     if let Some(u) = &drawing.underpaint {
+        // The clip path and the base underpaint are the same shape: written once.
+        let mut inset = String::new();
+        path_data(&mut inset, &num, &u.inset);
         if !u.instances.is_empty() {
             out.push_str("<defs><clipPath id=\"clipflip-inset\"><path d=\"");
-            path_data(&mut out, &num, &u.inset);
+            out.push_str(&inset);
             out.push_str("\"/></clipPath></defs>\n");
         }
         if let Some(color) = u.base {
             out.push_str("<path id=\"clipflip-underpaint\"");
             color_attrs(&mut out, "fill", color);
             out.push_str(" d=\"");
-            path_data(&mut out, &num, &u.inset);
+            out.push_str(&inset);
             out.push_str("\"/>\n");
         }
         if !u.instances.is_empty() {
@@ -167,14 +175,11 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
                 "\n<path data-instance=\"{}\" d=\"",
                 xml_escape(&model.instances[*mi].id)
             );
+            let mut d = Vec::new();
             for line in polylines {
-                for (i, p) in line.iter().enumerate() {
-                    out.push(if i == 0 { 'M' } else { 'L' });
-                    num.write(&mut out, p[0]);
-                    out.push(' ');
-                    num.write(&mut out, p[1]);
-                }
+                points_data(&mut d, &num, line.iter());
             }
+            out.push_str(std::str::from_utf8(&d).expect("ASCII path data"));
             out.push_str("\"/>");
         }
         out.push_str("\n</g>\n");
