@@ -8,40 +8,60 @@
 //! visible regions of a scaffold tile the image) that is exactly their coverage-weighted
 //! composite, seam-free where they meet, at the cost of one pass over the edges and one
 //! over the image, whatever the number of polygons.
+//!
+//! The image is accumulated in bands of [`BAND`] rows, top to bottom, each read out and
+//! cleared before the next: a band's cells (a quarter of a megabyte at 512 px) stay in
+//! the cache while edges are walked across them, and a view never touches a buffer the
+//! size of the image, which costs a page fault per 4 kB when fresh. Each edge is walked
+//! once, resuming at the next band exactly where it stopped, so the image is the same,
+//! bit for bit, as accumulating all of it at once.
 
 use crate::scene::{point_key, PointKey};
 
-/// An accumulation buffer of `w × h` pixels, four premultiplied channels each.
+/// Rows per band.
+const BAND: usize = 32;
+
+/// An accumulation band `w` pixels wide and [`BAND`] rows high, four premultiplied
+/// channels each, for an image of `w × h` pixels.
 pub(crate) struct Accumulator {
     w: usize,
     h: usize,
     /// Row stride `w + 2`: contributions right of the image land in the padding.
     acc: Vec<[f32; 4]>,
-    /// Per row, the first and one past the last cell touched: the running sum is zero
-    /// outside (every ring is closed).
-    span: Vec<(usize, usize)>,
-    /// Whether [`Accumulator::write_rgba8`] has run: it leaves every cell zero.
-    flushed: bool,
+    /// Per row of the band, the first and one past the last cell touched: the running
+    /// sum is zero outside (every ring is closed).
+    span: [(usize, usize); BAND],
     /// One bit per cell of `acc`: whether an edge added to it. Only edge cells hold
     /// anything, so reading the image visits these and fills the runs between them.
     touched: Vec<u64>,
+    /// Whether every cell is zero (a band read out clears what it read): only then is the
+    /// buffer kept for the next accumulator of the thread.
+    clean: bool,
 }
 
-/// The largest buffer kept for reuse (a 1024 px view; 16 MB): a rare huge render does
-/// not pin its memory to the thread.
-const MAX_SPARE_CELLS: usize = 1026 * 1024;
-
 thread_local! {
-    /// A zeroed buffer kept from the last accumulator of this thread: a 512 px view needs
-    /// 4 MB, and a fresh allocation costs a page fault per 4 kB on first touch, more than
-    /// the filling itself. Every cell an accumulator touches is zeroed again when it drops.
+    /// A zeroed band kept from the last accumulator of this thread: a fresh allocation
+    /// costs a page fault per 4 kB on first touch.
     static SPARE: std::cell::RefCell<Vec<[f32; 4]>> = const { std::cell::RefCell::new(Vec::new()) };
+}
+
+/// An edge going down, in pixels, and where its walk has got to.
+struct Line {
+    /// Where the walk resumes (on the first row inside the image at first).
+    x: f64,
+    y: f64,
+    /// The bottom end, clamped to the image.
+    y_end: f64,
+    dxdy: f64,
+    /// The colour in 8-bit units, negated: positive rings accumulate negative sums
+    /// (downward edges add on their right).
+    c: [f32; 4],
 }
 
 impl Accumulator {
     pub fn new(w: u32, h: u32) -> Accumulator {
         let (w, h) = (w as usize, h as usize);
-        let n = (w + 2) * h;
+        let n = (w + 2) * BAND;
         let mut acc = SPARE.with(|s| std::mem::take(&mut *s.borrow_mut()));
         // All zero on entry: shorten, or grow with zeros.
         acc.truncate(n);
@@ -50,29 +70,81 @@ impl Accumulator {
             w,
             h,
             acc,
-            span: vec![(usize::MAX, 0); h],
-            flushed: false,
+            span: [(usize::MAX, 0); BAND],
             touched: vec![0; n.div_ceil(64)],
+            clean: true,
         }
     }
 
-    /// Adds a closed ring (pixel coordinates, y down) filled with premultiplied colour `c`
-    /// (channels 0–1): outer rings with positive shoelace area, holes negative.
-    #[cfg(test)]
-    pub fn ring(&mut self, pts: &[[f64; 2]], c: [f32; 4]) {
-        // In 8-bit units, and negated: positive rings accumulate negative sums (downward
-        // edges add on their right).
-        let c = c.map(|v| -255.0 * v);
-        let n = pts.len();
-        for i in 0..n {
-            self.line(pts[i], pts[(i + 1) % n], c);
-        }
+    /// Fills `edges` (see [`Edges`]) into `out`: RGBA8 `w × h × 4` bytes, row-major, all
+    /// zero on entry.
+    pub fn fill_image(&mut self, edges: &mut Edges, out: &mut [u8], alpha: Alpha) {
+        let row = self.w * 4;
+        self.fill(edges, |acc, y0, y1| {
+            acc.read_band(&mut out[y0 * row..y1 * row], true, alpha);
+            true
+        });
     }
 
-    /// Adds the edges of `edges` (see [`Edges`]), each once with its summed colour.
-    pub fn edges(&mut self, edges: &mut Edges) {
+    /// Fills `edges` and hands the image to `rows`, a band of whole rows (RGBA8, `w × 4`
+    /// bytes each) at a time, top to bottom; stops at the first error.
+    pub fn fill_rows<E>(
+        &mut self,
+        edges: &mut Edges,
+        alpha: Alpha,
+        mut rows: impl FnMut(&[u8]) -> Result<(), E>,
+    ) -> Result<(), E> {
+        let row = self.w * 4;
+        let mut band = vec![0u8; row * BAND.min(self.h)];
+        let mut result = Ok(());
+        self.fill(edges, |acc, y0, y1| {
+            let px = &mut band[..(y1 - y0) * row];
+            acc.read_band(px, false, alpha);
+            result = rows(px);
+            result.is_ok()
+        });
+        result
+    }
+
+    /// Walks every edge band by band, calling `read(self, y0, y1)` once rows `y0..y1`
+    /// are accumulated; stops early when it returns false.
+    fn fill(&mut self, edges: &mut Edges, mut read: impl FnMut(&mut Self, usize, usize) -> bool) {
+        // By first row (see `lines`), so each band takes on the edges that start in it.
+        let mut pending = self.lines(edges).into_iter().peekable();
+        let mut active: Vec<Line> = Vec::new();
+        self.clean = false;
+        for y0 in (0..self.h).step_by(BAND) {
+            let y1 = (y0 + BAND).min(self.h);
+            let bottom = y1 as f64;
+            while let Some(line) = pending.next_if(|l| l.y < bottom) {
+                active.push(line);
+            }
+            let mut i = 0;
+            while i < active.len() {
+                self.walk(&mut active[i], y0, bottom);
+                if active[i].y >= active[i].y_end {
+                    active.swap_remove(i);
+                } else {
+                    i += 1;
+                }
+            }
+            if !read(self, y0, y1) {
+                // Left dirty: the buffer is not handed on.
+                return;
+            }
+        }
+        self.clean = true;
+    }
+
+    /// The edges of `edges`, each once with its summed colour, going down and clipped to
+    /// the image's rows, in the order of their top ends.
+    fn lines(&self, edges: &mut Edges) -> Vec<Line> {
         let e = &mut edges.0;
-        e.sort_unstable_by_key(|x| (x.0, x.1));
+        // Top end's y first (as ordered bits: the same order as the numbers), then the
+        // rest of both ends, so that copies of an edge come together.
+        e.sort_unstable_by_key(|x| (ordered(x.0 .1), x.0 .0, x.1));
+        let hf = self.h as f64;
+        let mut lines = Vec::with_capacity(e.len());
         let mut i = 0;
         while i < e.len() {
             let (a, b) = (e[i].0, e[i].1);
@@ -83,34 +155,36 @@ impl Accumulator {
                 }
                 i += 1;
             }
-            if c.iter().any(|v| v.abs() > 1e-6) {
-                let p = |k: PointKey| [f64::from_bits(k.0), f64::from_bits(k.1)];
-                self.line(p(a), p(b), c.map(|v| -255.0 * v));
+            if c.iter().all(|v| v.abs() <= 1e-6) {
+                continue;
             }
+            let p = |k: PointKey| [f64::from_bits(k.0), f64::from_bits(k.1)];
+            // `a` is above `b` (see `Edges::ring`).
+            let (p0, p1) = (p(a), p(b));
+            if !(p0[1].is_finite() && p1[1].is_finite()) || p1[1] <= 0.0 || p0[1] >= hf {
+                continue;
+            }
+            let dxdy = (p1[0] - p0[0]) / (p1[1] - p0[1]);
+            let y = p0[1].max(0.0);
+            lines.push(Line {
+                x: p0[0] + (y - p0[1]) * dxdy,
+                y,
+                y_end: p1[1].min(hf),
+                dxdy,
+                c: c.map(|v| -255.0 * v),
+            });
         }
         e.clear();
+        lines
     }
 
-    fn line(&mut self, p0: [f64; 2], p1: [f64; 2], c: [f32; 4]) {
-        if p0[1] == p1[1] || !(p0[1].is_finite() && p1[1].is_finite()) {
-            return;
-        }
-        let (dir, p0, p1) = if p0[1] < p1[1] {
-            (1.0, p0, p1)
-        } else {
-            (-1.0, p1, p0)
-        };
-        let hf = self.h as f64;
-        if p1[1] <= 0.0 || p0[1] >= hf {
-            return;
-        }
+    /// Walks `line` over the band starting at row `y0`, up to `bottom` (the band's end).
+    fn walk(&mut self, line: &mut Line, y0: usize, bottom: f64) {
         let wf = self.w as f64;
         let stride = self.w + 2;
-        let dxdy = (p1[0] - p0[0]) / (p1[1] - p0[1]);
-        let y_start = p0[1].max(0.0);
-        let y_end = p1[1].min(hf);
-        let mut x = p0[0] + (y_start - p0[1]) * dxdy;
-        let mut y = y_start;
+        let (dxdy, c) = (line.dxdy, line.c);
+        let y_end = line.y_end.min(bottom);
+        let (mut x, mut y) = (line.x, line.y);
         // Left of the image, an edge still covers every pixel to its right: clamping x to
         // [0, w] keeps the coverage of the pixels inside exact.
         let clamp = |x: f64| x.clamp(0.0, wf);
@@ -119,9 +193,9 @@ impl Accumulator {
             let y_next = (row + 1.0).min(y_end);
             let dy = y_next - y;
             let x_next = x + dxdy * dy;
-            let d = dy * dir;
-            let base = row as usize * stride;
-            let span = &mut self.span[row as usize];
+            let d = dy;
+            let r = row as usize - y0;
+            let base = r * stride;
             let (xa, xb) = if x < x_next {
                 (clamp(x), clamp(x_next))
             } else {
@@ -131,6 +205,7 @@ impl Accumulator {
             let xa_i = xa_floor as usize;
             let xb_ceil = xb.ceil();
             let xb_i = xb_ceil as usize;
+            let span = &mut self.span[r];
             *span = (span.0.min(xa_i), span.1.max(xb_i + 2));
             if xb_i <= xa_i + 1 {
                 // Within one cell: split d between it and the next by the mean x.
@@ -161,6 +236,7 @@ impl Accumulator {
             x = x_next;
             y = y_next;
         }
+        (line.x, line.y) = (x, y);
     }
 
     #[inline(always)]
@@ -173,19 +249,33 @@ impl Accumulator {
         }
     }
 
-    /// The accumulated image as RGBA8 (`w × h × 4` bytes, row-major, all zero on entry),
-    /// premultiplied or with straight alpha. Empties the accumulator (each cell is cleared
-    /// as it is read, for the next user of the buffer).
-    pub fn write_rgba8(&mut self, out: &mut [u8], alpha: Alpha) {
-        self.flushed = true;
+    /// Reads the band into `out` (its rows of RGBA8), premultiplied or with straight
+    /// alpha, and clears it for the next band. Pixels nothing covers are written only
+    /// when `out` is not `zeroed` on entry.
+    fn read_band(&mut self, out: &mut [u8], zeroed: bool, alpha: Alpha) {
+        let fill_run = |px: &mut [u8], c: [u8; 4]| {
+            if c != [0; 4] || !zeroed {
+                for o in px.chunks_exact_mut(4) {
+                    o.copy_from_slice(&c);
+                }
+            }
+        };
         let stride = self.w + 2;
-        for (y, &(x0, x1)) in self.span.iter().enumerate() {
+        let rows = out.len() / (self.w * 4);
+        for (r, span) in self.span.iter_mut().enumerate().take(rows) {
+            let (x0, x1) = std::mem::replace(span, (usize::MAX, 0));
+            let base = r * stride;
+            // Cells right of the image (the padding) are never read, only cleared.
+            if x1 > self.w {
+                self.acc[base + x0.max(self.w)..base + x1.min(stride)].fill([0.0; 4]);
+            }
             let x1 = x1.min(self.w);
+            let px = &mut out[r * self.w * 4..(r + 1) * self.w * 4];
             if x0 >= x1 {
+                fill_run(px, [0; 4]);
                 continue;
             }
-            let base = y * stride;
-            let px = &mut out[y * self.w * 4..(y + 1) * self.w * 4];
+            fill_run(&mut px[..x0 * 4], [0; 4]);
             let mut sum = [0.0f32; 4];
             let mut last = [0u8; 4];
             // Between edge cells the running sum, and so the pixel, stays that of the
@@ -227,20 +317,23 @@ impl Accumulator {
                 }
             }
             fill_run(&mut px[from * 4..x1 * 4], last);
+            fill_run(&mut px[x1 * 4..], [0; 4]);
         }
+        self.touched.fill(0);
     }
 }
 
-/// Sets every pixel of `px` (RGBA8, zero on entry) to `c`.
-fn fill_run(px: &mut [u8], c: [u8; 4]) {
-    if c != [0; 4] {
-        for o in px.chunks_exact_mut(4) {
-            o.copy_from_slice(&c);
-        }
+/// `f64` bits as a key in the order of the numbers (negative ones reversed below the
+/// positive ones).
+fn ordered(bits: u64) -> u64 {
+    if bits >> 63 == 1 {
+        !bits
+    } else {
+        bits | 1 << 63
     }
 }
 
-/// How [`Accumulator::write_rgba8`] stores colour.
+/// How [`Accumulator::fill_image`] and [`Accumulator::fill_rows`] store colour.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(crate) enum Alpha {
     /// As tiny-skia's pixmaps hold it.
@@ -280,18 +373,13 @@ impl Edges {
 
 impl Drop for Accumulator {
     fn drop(&mut self) {
-        let stride = self.w + 2;
-        for (y, &(x0, x1)) in self.span.iter().enumerate() {
-            // Cells right of the image (`x ≥ w`, the padding) are never read.
-            let x0 = if self.flushed { x0.max(self.w) } else { x0 };
-            if x0 < x1 {
-                self.acc[y * stride + x0..y * stride + x1.min(stride)].fill([0.0; 4]);
-            }
+        if !self.clean {
+            return;
         }
         let acc = std::mem::take(&mut self.acc);
         SPARE.with(|s| {
             let mut spare = s.borrow_mut();
-            if acc.capacity() > spare.capacity() && acc.capacity() <= MAX_SPARE_CELLS {
+            if acc.capacity() > spare.capacity() {
                 *spare = acc;
             }
         });
@@ -300,15 +388,21 @@ impl Drop for Accumulator {
 
 #[cfg(test)]
 mod tests {
-    use super::Accumulator;
+    use super::{Accumulator, Alpha, Edges, BAND};
 
-    fn render(rings: &[Vec<[f64; 2]>], w: u32, h: u32) -> Vec<u8> {
-        let mut acc = Accumulator::new(w, h);
-        for r in rings {
-            acc.ring(r, [1.0, 1.0, 1.0, 1.0]);
+    fn image(rings: &[(Vec<[f64; 2]>, [f32; 4])], w: u32, h: u32) -> Vec<u8> {
+        let mut edges = Edges::default();
+        for (r, c) in rings {
+            edges.ring(r, *c);
         }
         let mut out = vec![0; (w * h * 4) as usize];
-        acc.write_rgba8(&mut out, super::Alpha::Premultiplied);
+        Accumulator::new(w, h).fill_image(&mut edges, &mut out, Alpha::Premultiplied);
+        out
+    }
+
+    fn render(rings: &[Vec<[f64; 2]>], w: u32, h: u32) -> Vec<u8> {
+        let white: Vec<_> = rings.iter().map(|r| (r.clone(), [1.0; 4])).collect();
+        let out = image(&white, w, h);
         out.chunks_exact(4).map(|p| p[3]).collect()
     }
 
@@ -325,6 +419,73 @@ mod tests {
         assert_eq!(a, vec![128, 0, 255, 128]);
     }
 
+    /// Edges crossing many bands resume where they stopped: a slanted quad over five
+    /// bands covers its area, row by row as a whole, and the bands handed out one by one
+    /// make the same image.
+    #[test]
+    fn bands_join_without_seams() {
+        let h = 5 * BAND as u32 + 7;
+        let quad = vec![
+            [1.3, 0.4],
+            [9.7, 2.0],
+            [12.2, h as f64 - 0.3],
+            [0.2, h as f64 - 3.1],
+        ];
+        let area = super::super::scene::signed_area(&quad).abs();
+        let a = render(std::slice::from_ref(&quad), 14, h);
+        let total: f64 = a.iter().map(|&v| f64::from(v) / 255.0).sum();
+        assert!((total - area).abs() < 0.01 * area, "{total} vs {area}");
+        // No row at a band's edge is lighter than its neighbours inside the quad.
+        for y in (BAND..h as usize - 3).step_by(BAND) {
+            assert_eq!(a[y * 14 + 6], 255, "row {y}");
+            assert_eq!(a[(y - 1) * 14 + 6], 255, "row {}", y - 1);
+        }
+        let mut edges = Edges::default();
+        edges.ring(&quad, [1.0; 4]);
+        let mut rows = Vec::new();
+        Accumulator::new(14, h)
+            .fill_rows(&mut edges, Alpha::Premultiplied, |band| {
+                assert_eq!(band.len() % (14 * 4), 0);
+                rows.extend_from_slice(band);
+                Ok::<(), ()>(())
+            })
+            .unwrap();
+        let b: Vec<u8> = rows.chunks_exact(4).map(|p| p[3]).collect();
+        assert_eq!(a, b);
+    }
+
+    /// Edges enter the band where they start, whatever their order and sign: rings from
+    /// above the image and from its middle, given bottom one first.
+    #[test]
+    fn edges_start_in_their_band() {
+        let w = 6;
+        let low = vec![[0.0, 40.5], [3.0, 40.5], [3.0, 70.0], [0.0, 70.0]];
+        let tall = vec![[3.0, -20.0], [6.0, -20.0], [6.0, 90.0], [3.0, 90.0]];
+        let a = render(&[low, tall], w, 70);
+        for y in 0..70 {
+            let left = if y < 40 {
+                0
+            } else if y == 40 {
+                128
+            } else {
+                255
+            };
+            assert_eq!(
+                &a[y * 6..y * 6 + 6],
+                &[left, left, left, 255, 255, 255],
+                "row {y}"
+            );
+        }
+        let values = [-1e9, -2.5, -1e-300, 0.0, 1e-300, 0.5, 3.0, 1e9];
+        for pair in values.windows(2) {
+            let (x, y): (f64, f64) = (pair[0], pair[1]);
+            assert!(
+                super::ordered(x.to_bits()) < super::ordered(y.to_bits()),
+                "{x} {y}"
+            );
+        }
+    }
+
     /// Two polygons sharing an edge add up to full coverage along it: no seam.
     #[test]
     fn shared_edges_leave_no_seam() {
@@ -333,39 +494,45 @@ mod tests {
         assert!(render(&[left, right], 3, 3).iter().all(|&a| a == 255));
     }
 
-    /// Edges summed before they are walked give the same image as rings walked one by
-    /// one: shared edges of one colour cancel, of two colours combine.
+    /// Edges summed before they are walked give the image of the rings filled one by one
+    /// and added: shared edges of one colour cancel, of two colours combine.
     #[test]
     fn summed_edges_are_the_rings() {
         let left = vec![[0.2, 0.1], [1.3, 0.0], [1.7, 3.0], [0.0, 2.9]];
         let right = vec![[1.3, 0.0], [3.0, 0.4], [2.8, 3.0], [1.7, 3.0]];
         let (red, blue) = ([0.8, 0.1, 0.1, 1.0], [0.1, 0.2, 0.7, 0.9]);
         for colours in [(red, red), (red, blue)] {
-            let mut one = Accumulator::new(4, 4);
-            one.ring(&left, colours.0);
-            one.ring(&right, colours.1);
-            let mut a = vec![0; 64];
-            one.write_rgba8(&mut a, super::Alpha::Premultiplied);
-            drop(one);
-            let mut edges = super::Edges::default();
-            edges.ring(&left, colours.0);
-            edges.ring(&right, colours.1);
-            let mut two = Accumulator::new(4, 4);
-            two.edges(&mut edges);
-            let mut b = vec![0; 64];
-            two.write_rgba8(&mut b, super::Alpha::Premultiplied);
-            let worst = a.iter().zip(&b).map(|(x, y)| x.abs_diff(*y)).max();
-            assert!(worst <= Some(1), "{a:?}\n{b:?}");
+            let one = image(&[(left.clone(), colours.0)], 4, 4);
+            let two = image(&[(right.clone(), colours.1)], 4, 4);
+            let both = image(
+                &[(left.clone(), colours.0), (right.clone(), colours.1)],
+                4,
+                4,
+            );
+            let worst = one
+                .iter()
+                .zip(&two)
+                .zip(&both)
+                .map(|((x, y), z)| (u16::from(*x) + u16::from(*y)).abs_diff(u16::from(*z)))
+                .max();
+            assert!(worst <= Some(1), "{one:?}\n{two:?}\n{both:?}");
         }
     }
 
     /// A buffer handed on to the next accumulator is clean: the second image does not see
-    /// the first.
+    /// the first, even when the first stopped half way.
     #[test]
     fn a_reused_buffer_starts_empty() {
         let big = vec![[-1.0, -1.0], [9.0, -1.0], [9.0, 9.0], [-1.0, 9.0]];
-        assert!(render(&[big], 8, 8).iter().all(|&a| a == 255));
+        assert!(render(std::slice::from_ref(&big), 8, 8).iter().all(|&a| a == 255));
         let dot = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
+        let a = render(std::slice::from_ref(&dot), 6, 9);
+        assert_eq!(a.iter().filter(|&&a| a > 0).count(), 1, "{a:?}");
+        let tall = vec![[-1.0, -1.0], [9.0, -1.0], [9.0, 99.0], [-1.0, 99.0]];
+        let mut edges = Edges::default();
+        edges.ring(&tall, [1.0; 4]);
+        let stopped = Accumulator::new(8, 100).fill_rows(&mut edges, Alpha::Straight, |_| Err(()));
+        assert!(stopped.is_err());
         let a = render(&[dot], 6, 9);
         assert_eq!(a.iter().filter(|&&a| a > 0).count(), 1, "{a:?}");
     }

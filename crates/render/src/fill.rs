@@ -13,20 +13,41 @@ use crate::coverage::{Accumulator, Alpha, Edges};
 use crate::drawing::{Drawing, Group, LayerKind, Shapes};
 use crate::scene::{premultiplied, signed_area, Scene};
 
-/// Fills `drawing` into straight-alpha RGBA8 `pw × ph` (as PNG stores it). A drawing of
-/// opaque tones only (no outlines, shading parts or translucent parts: most Twemoji) is
-/// written straight from the accumulator; the rest is filled as a pixmap and converted.
-pub(crate) fn fill_rgba(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) -> Vec<u8> {
+/// The PNG of `drawing`, `pw × ph`. A drawing of opaque tones only (no outlines, shading
+/// parts or translucent parts: most Twemoji) is accumulated band by band straight into
+/// the encoder, with straight alpha; the rest is filled as a pixmap and converted.
+pub(crate) fn fill_png(
+    drawing: &Drawing,
+    scene: &Scene,
+    pw: u32,
+    ph: u32,
+) -> Result<Vec<u8>, crate::Error> {
     let tones_only = drawing.lines.iter().all(|l| l.paths.is_empty())
         && drawing.groups.iter().all(|g| {
             scene.opaque[g.instance] && g.layers.iter().all(|l| l.kind != LayerKind::Shading)
         });
     if !tones_only {
-        return straight(fill_pixmap(drawing, scene, pw, ph));
+        return crate::encode_rgba(pw, ph, &straight(fill_pixmap(drawing, scene, pw, ph)));
     }
-    let mut out = vec![0u8; pw as usize * ph as usize * 4];
-    fill_tones(&drawing.groups, scene, pw, ph, &mut out, Alpha::Straight);
-    out
+    let mut edges = tone_edges(&drawing.groups, scene, pw, ph);
+    crate::encode_rows(pw, ph, |rows| {
+        Accumulator::new(pw, ph).fill_rows(&mut edges, Alpha::Straight, rows)
+    })
+}
+
+/// The edges of the tone layers of `groups`, in pixels of a `pw × ph` raster.
+fn tone_edges<'a>(
+    groups: impl IntoIterator<Item = &'a Group>,
+    scene: &Scene,
+    pw: u32,
+    ph: u32,
+) -> Edges {
+    let to_pixels = scene.viewport.to_pixels(pw, ph);
+    let mut edges = Edges::default();
+    for g in groups {
+        add_tones(&mut edges, g, to_pixels);
+    }
+    edges
 }
 
 /// Accumulates the tone layers of `groups` into `out` (RGBA8 `pw × ph`, zero on entry).
@@ -38,14 +59,8 @@ fn fill_tones<'a>(
     out: &mut [u8],
     alpha: Alpha,
 ) {
-    let to_pixels = scene.viewport.to_pixels(pw, ph);
-    let mut edges = Edges::default();
-    for g in groups {
-        add_tones(&mut edges, g, to_pixels);
-    }
-    let mut acc = Accumulator::new(pw, ph);
-    acc.edges(&mut edges);
-    acc.write_rgba8(out, alpha);
+    let mut edges = tone_edges(groups, scene, pw, ph);
+    Accumulator::new(pw, ph).fill_image(&mut edges, out, alpha);
 }
 
 /// A premultiplied pixmap's bytes with straight alpha, converted in place.

@@ -62,11 +62,10 @@ pub fn render(
     let drawing = Drawing::new(model, style, &scene, options, &order(model, camera), true);
     let svg = svg::write_svg(model, &scene, &drawing, &title(camera));
     let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
-    let rgba = match options.raster {
-        Raster::Vector => fill::fill_rgba(&drawing, &scene, pw, ph),
-        Raster::ZBuffer => fill::straight(pixmap_of(model, style, &scene, options, camera)),
+    let png = match options.raster {
+        Raster::Vector => fill::fill_png(&drawing, &scene, pw, ph)?,
+        Raster::ZBuffer => encode(pixmap_of(model, style, &scene, options, camera))?,
     };
-    let png = encode_rgba(pw, ph, &rgba)?;
     Ok(Scaffold {
         view: camera.name.clone(),
         svg,
@@ -164,21 +163,51 @@ fn encode(p: Pixmap) -> Result<Vec<u8>, Error> {
     encode_rgba(width, height, &fill::straight(p))
 }
 
-/// PNG of straight-alpha RGBA8 bytes, with fast deflate and the `Up` filter on every row:
-/// flat-colour scaffolds compress well even so (as well as with adaptive filtering, which
-/// tries every filter on every row and costs three times as much), and the default level
-/// costs more than the render itself.
-fn encode_rgba(width: u32, height: u32, data: &[u8]) -> Result<Vec<u8>, Error> {
-    let mut out = Vec::new();
-    let mut enc = png::Encoder::new(&mut out, width, height);
+/// A PNG encoder for straight-alpha RGBA8, with fast deflate and the `Up` filter on every
+/// row: flat-colour scaffolds compress well even so (as well as with adaptive filtering,
+/// which tries every filter on every row and costs three times as much), and the default
+/// level costs more than the render itself.
+fn png_encoder(out: &mut Vec<u8>, width: u32, height: u32) -> png::Encoder<'_, &mut Vec<u8>> {
+    let mut enc = png::Encoder::new(out, width, height);
     enc.set_color(png::ColorType::Rgba);
     enc.set_depth(png::BitDepth::Eight);
     enc.set_compression(png::Compression::Fast);
     enc.set_filter(png::Filter::Up);
-    let err = |e: png::EncodingError| Error::Png(e.to_string());
-    let mut w = enc.write_header().map_err(err)?;
-    w.write_image_data(data).map_err(err)?;
-    w.finish().map_err(err)?;
+    enc
+}
+
+fn png_error(e: png::EncodingError) -> Error {
+    Error::Png(e.to_string())
+}
+
+/// PNG of straight-alpha RGBA8 bytes.
+fn encode_rgba(width: u32, height: u32, data: &[u8]) -> Result<Vec<u8>, Error> {
+    let mut out = Vec::new();
+    let mut w = png_encoder(&mut out, width, height)
+        .write_header()
+        .map_err(png_error)?;
+    w.write_image_data(data).map_err(png_error)?;
+    w.finish().map_err(png_error)?;
+    Ok(out)
+}
+
+/// PNG of straight-alpha RGBA8 rows that `fill` hands, top to bottom, to the function it
+/// is given, whole rows at a time: the image is encoded as it is made, never held whole.
+fn encode_rows(
+    width: u32,
+    height: u32,
+    fill: impl FnOnce(&mut dyn FnMut(&[u8]) -> std::io::Result<()>) -> std::io::Result<()>,
+) -> Result<Vec<u8>, Error> {
+    use std::io::Write;
+    let mut out = Vec::new();
+    let mut w = png_encoder(&mut out, width, height)
+        .write_header()
+        .map_err(png_error)?;
+    // IDAT chunks of 64 kB: few chunk headers, and a small buffer.
+    let mut stream = w.stream_writer_with_size(1 << 16).map_err(png_error)?;
+    fill(&mut |rows| stream.write_all(rows)).map_err(|e| Error::Png(e.to_string()))?;
+    stream.finish().map_err(png_error)?;
+    w.finish().map_err(png_error)?;
     Ok(out)
 }
 
