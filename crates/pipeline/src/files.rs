@@ -28,14 +28,34 @@ pub fn read_text(path: &Path) -> io::Result<String> {
 
 /// Whether two paths name the same existing file.
 pub fn same_file(a: &Path, b: &Path) -> bool {
-    match (fs::canonicalize(a), fs::canonicalize(b)) {
-        (Ok(a), Ok(b)) => a == b,
-        _ => false,
+    // A path that does not exist names no file: one failed `stat`, where resolving both
+    // paths would read every directory link on the way.
+    let (Ok(ma), Ok(mb)) = (fs::metadata(a), fs::metadata(b)) else {
+        return false;
+    };
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        (ma.dev(), ma.ino()) == (mb.dev(), mb.ino())
+    }
+    #[cfg(not(unix))]
+    {
+        let _ = (ma, mb);
+        match (fs::canonicalize(a), fs::canonicalize(b)) {
+            (Ok(a), Ok(b)) => a == b,
+            _ => false,
+        }
     }
 }
 
-/// Writes `bytes` to `path` atomically: into a temp file beside it, synced, then renamed
-/// over it. Refuses to write over any of `inputs`.
+/// Writes `bytes` to `path` atomically: into a temp file beside it, then renamed over it,
+/// so a reader sees the old file or the new one, never half of one. Refuses to write over
+/// any of `inputs`.
+///
+/// When `path` already exists, the temp file is synced to disk before the rename: the
+/// rename replaces the old contents, and a crash between it and the kernel's writeback
+/// could otherwise leave neither. A new file has no old contents to lose, so it is not
+/// synced (a sync costs more than the rest of writing a scaffold).
 pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> io::Result<()> {
     for input in inputs {
         if same_file(path, input) {
@@ -60,10 +80,13 @@ pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> io::Result<(
         name.to_string_lossy(),
         std::process::id()
     ));
+    let replaces = fs::symlink_metadata(path).is_ok();
     let result = (|| -> io::Result<()> {
         let mut f = fs::File::create(&tmp)?;
         f.write_all(bytes)?;
-        f.sync_all()?;
+        if replaces {
+            f.sync_all()?;
+        }
         fs::rename(&tmp, path)
     })();
     if let Err(e) = result {
@@ -89,6 +112,14 @@ mod tests {
         let out = dir.join("out.txt");
         write_atomic(&out, b"hello", &[&input]).unwrap();
         assert_eq!(fs::read(&out).unwrap(), b"hello");
+        // Written again: replaced whole.
+        write_atomic(&out, b"hi", &[&input]).unwrap();
+        assert_eq!(fs::read(&out).unwrap(), b"hi");
+        // The same file by another name is still the input.
+        let other = dir.join(".").join("in.svg");
+        assert!(same_file(&other, &input));
+        assert!(write_atomic(&other, b"x", &[&input]).is_err());
+        assert!(!same_file(&dir.join("missing.svg"), &input));
         let names: Vec<_> = fs::read_dir(&dir)
             .unwrap()
             .map(|e| e.unwrap().file_name())

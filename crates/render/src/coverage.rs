@@ -524,7 +524,9 @@ mod tests {
     #[test]
     fn a_reused_buffer_starts_empty() {
         let big = vec![[-1.0, -1.0], [9.0, -1.0], [9.0, 9.0], [-1.0, 9.0]];
-        assert!(render(std::slice::from_ref(&big), 8, 8).iter().all(|&a| a == 255));
+        assert!(render(std::slice::from_ref(&big), 8, 8)
+            .iter()
+            .all(|&a| a == 255));
         let dot = vec![[0.0, 0.0], [1.0, 0.0], [1.0, 1.0], [0.0, 1.0]];
         let a = render(std::slice::from_ref(&dot), 6, 9);
         assert_eq!(a.iter().filter(|&&a| a > 0).count(), 1, "{a:?}");
