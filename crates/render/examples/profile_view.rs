@@ -1,6 +1,6 @@
 //! Runs one stage of a view `N` times, for instruction counts under callgrind:
 //! `valgrind --tool=callgrind target/release/examples/profile_view FILE.svg VIEW
-//! svg|png|both|resvg [N] [SIZE]` (FILE relative to `fixtures/corpus` or absolute).
+//! svg|png|both|resvg|resvg-png|resvg-fast [N] [SIZE]` (FILE relative to `fixtures/corpus` or absolute).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -34,7 +34,38 @@ fn main() {
                     &mut p.as_mut(),
                 );
             }
-            _ => panic!("svg, png, both or resvg"),
+            // As the resvg command line does: rendered, then saved as PNG.
+            "resvg-png" => {
+                let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
+                let s = opts.size as f32 / tree.size().width();
+                resvg::render(
+                    &tree,
+                    tiny_skia::Transform::from_scale(s, s),
+                    &mut p.as_mut(),
+                );
+                drop(p.encode_png().unwrap());
+            }
+            // Rendered, then encoded as the scaffold's PNGs are (fast deflate, `Up`
+            // filter; premultiplied bytes as they are: the cost is the same).
+            "resvg-fast" => {
+                let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
+                let s = opts.size as f32 / tree.size().width();
+                resvg::render(
+                    &tree,
+                    tiny_skia::Transform::from_scale(s, s),
+                    &mut p.as_mut(),
+                );
+                let mut out = Vec::new();
+                let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
+                enc.set_color(png::ColorType::Rgba);
+                enc.set_depth(png::BitDepth::Eight);
+                enc.set_compression(png::Compression::Fast);
+                enc.set_filter(png::Filter::Up);
+                let mut w = enc.write_header().unwrap();
+                w.write_image_data(p.data()).unwrap();
+                w.finish().unwrap();
+            }
+            _ => panic!("svg, png, both, resvg, resvg-png or resvg-fast"),
         }
     }
 }

@@ -56,7 +56,7 @@ fn front_half_plane(g: &[f64; 3], f: &[f64; 3], eps: f64) -> Option<[f64; 3]> {
 }
 
 /// Whether face `g` hides some of face `f`, and the part of `g` that does.
-fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Vec<Contour>) {
+fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Rings) {
     let prio = |face: &Face| {
         let s = &scene.surfaces[face.surface as usize];
         (s.prio, s.instance)
@@ -116,63 +116,101 @@ fn occluder(scene: &Scene, g: &Face, f: &Face, out: &mut Vec<Contour>) {
 
 /// Pushes G's contours, clipped to the half-plane `h ≥ 0` when given, and to F's bounding
 /// box (only that part of G can hide anything of F, and smaller clips are cheaper).
-fn push_windowed(out: &mut Vec<Contour>, g: &Face, f: &Face, h: Option<[f64; 3]>) {
-    push_clipped(out, &g.contours, Some(g.bbox), f.bbox, h);
+fn push_windowed(out: &mut Rings, g: &Face, f: &Face, h: Option<[f64; 3]>) {
+    out.push_clipped(&g.contours, Some(g.bbox), f.bbox, h);
 }
 
-/// Pushes each contour, clipped to `h ≥ 0` when given, and to the box `b` grown by a hair
-/// (not needed when their own box `within` lies inside it).
-fn push_clipped(
-    out: &mut Vec<Contour>,
-    contours: &[Contour],
-    within: Option<[f64; 4]>,
-    b: [f64; 4],
-    h: Option<[f64; 3]>,
-) {
-    let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
-    let (lo, hi) = ([b[0] - pad, b[1] - pad], [b[2] + pad, b[3] + pad]);
-    let inside =
-        within.is_some_and(|w| w[0] >= b[0] && w[2] <= b[2] && w[1] >= b[1] && w[3] <= b[3]);
-    let (mut cur, mut next): (Contour, Contour) = (Vec::new(), Vec::new());
-    for c in contours {
-        match h {
-            Some(h) => clip_half_plane_into(c, h, &mut cur),
-            None => {
-                cur.clear();
-                cur.extend_from_slice(c);
-            }
+/// The occluder rings of one face, their buffers kept from face to face (a view makes
+/// thousands, each clipped twice or more on its way in).
+#[derive(Default)]
+struct Rings {
+    rings: Vec<Contour>,
+    len: usize,
+    /// Scratch for the clips.
+    cur: Contour,
+    next: Contour,
+}
+
+impl Rings {
+    fn clear(&mut self) {
+        self.len = 0;
+    }
+
+    fn as_slice(&self) -> &[Contour] {
+        &self.rings[..self.len]
+    }
+
+    /// Adds a copy of `ring`.
+    fn push(&mut self, ring: &[[f64; 2]]) {
+        if self.len == self.rings.len() {
+            self.rings.push(Vec::new());
         }
-        if !inside && cur.len() >= 3 {
-            // Only the sides of the window the ring crosses.
-            let (mut rlo, mut rhi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-            for p in &cur {
+        let r = &mut self.rings[self.len];
+        r.clear();
+        r.extend_from_slice(ring);
+        self.len += 1;
+    }
+}
+
+impl Rings {
+    /// Pushes each contour, clipped to `h ≥ 0` when given, and to the box `b` grown by a hair
+    /// (not needed when their own box `within` lies inside it).
+    fn push_clipped(
+        &mut self,
+        contours: &[Contour],
+        within: Option<[f64; 4]>,
+        b: [f64; 4],
+        h: Option<[f64; 3]>,
+    ) {
+        let pad = 1e-9 * (b[2] - b[0] + b[3] - b[1]).max(1e-300);
+        let (lo, hi) = ([b[0] - pad, b[1] - pad], [b[2] + pad, b[3] + pad]);
+        let inside =
+            within.is_some_and(|w| w[0] >= b[0] && w[2] <= b[2] && w[1] >= b[1] && w[3] <= b[3]);
+        let (mut cur, mut next) = (
+            std::mem::take(&mut self.cur),
+            std::mem::take(&mut self.next),
+        );
+        for c in contours {
+            match h {
+                Some(h) => clip_half_plane_into(c, h, &mut cur),
+                None => {
+                    cur.clear();
+                    cur.extend_from_slice(c);
+                }
+            }
+            if !inside && cur.len() >= 3 {
+                // Only the sides of the window the ring crosses.
+                let (mut rlo, mut rhi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+                for p in &cur {
+                    for k in 0..2 {
+                        rlo[k] = rlo[k].min(p[k]);
+                        rhi[k] = rhi[k].max(p[k]);
+                    }
+                }
+                if rlo[0] > hi[0] || rhi[0] < lo[0] || rlo[1] > hi[1] || rhi[1] < lo[1] {
+                    continue;
+                }
                 for k in 0..2 {
-                    rlo[k] = rlo[k].min(p[k]);
-                    rhi[k] = rhi[k].max(p[k]);
+                    let mut e = [0.0; 3];
+                    if rlo[k] < lo[k] {
+                        e[k] = 1.0;
+                        e[2] = -lo[k];
+                        clip_half_plane_into(&cur, e, &mut next);
+                        std::mem::swap(&mut cur, &mut next);
+                    }
+                    if rhi[k] > hi[k] && cur.len() >= 3 {
+                        e[k] = -1.0;
+                        e[2] = hi[k];
+                        clip_half_plane_into(&cur, e, &mut next);
+                        std::mem::swap(&mut cur, &mut next);
+                    }
                 }
             }
-            if rlo[0] > hi[0] || rhi[0] < lo[0] || rlo[1] > hi[1] || rhi[1] < lo[1] {
-                continue;
-            }
-            for k in 0..2 {
-                let mut e = [0.0; 3];
-                if rlo[k] < lo[k] {
-                    e[k] = 1.0;
-                    e[2] = -lo[k];
-                    clip_half_plane_into(&cur, e, &mut next);
-                    std::mem::swap(&mut cur, &mut next);
-                }
-                if rhi[k] > hi[k] && cur.len() >= 3 {
-                    e[k] = -1.0;
-                    e[2] = hi[k];
-                    clip_half_plane_into(&cur, e, &mut next);
-                    std::mem::swap(&mut cur, &mut next);
-                }
+            if cur.len() >= 3 {
+                self.push(&cur);
             }
         }
-        if cur.len() >= 3 {
-            out.push(cur.clone());
-        }
+        (self.cur, self.next) = (cur, next);
     }
 }
 
@@ -253,7 +291,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
     // Silhouettes, made when first needed.
     let mut silhouettes: Vec<Option<Vec<Contour>>> = vec![None; n_inst];
     let mut result = vec![Vec::new(); faces.len()];
-    let mut clip: Vec<Contour> = Vec::new();
+    let mut clip = Rings::default();
     let mut stacks: Vec<Stack> = vec![Stack::Mixed; n_inst];
     // Points this close count as on a line for the convex cuts: far below the general
     // boolean's own snapping grid.
@@ -293,7 +331,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                         .flatten()
                         .collect()
                 });
-                push_clipped(&mut clip, sil, None, f.bbox, None);
+                clip.push_clipped(sil, None, f.bbox, None);
             }
             for &gi in &order {
                 let g = &faces[gi];
@@ -310,15 +348,16 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 }
                 occluder(scene, g, f, &mut clip);
             }
-            result[fi] = if clip.is_empty() {
+            let occluders = clip.as_slice();
+            result[fi] = if occluders.is_empty() {
                 vec![f.contours.clone()]
             } else if let Some(shapes) = match f.contours.as_slice() {
-                [ring] => convex::difference(ring, &clip, tol),
+                [ring] => convex::difference(ring, occluders, tol),
                 _ => None,
             } {
                 shapes
             } else {
-                overlay.reinit_with_subj_and_clip(&f.contours, &clip);
+                overlay.reinit_with_subj_and_clip(&f.contours, occluders);
                 overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
             };
         }
