@@ -1,7 +1,8 @@
 //! One view of a ~20-part model (Twemoji 1fa91, 19 parts, slab layout) as SVG, as a
 //! 512 px PNG (the default fill of the visible regions, and the z-buffer), and both at
-//! once as `build` makes them, next to resvg rendering the input SVG at 512 px (the peer:
-//! the target is that a new view costs no more than that).
+//! once as `build` makes them (and the right view, which shows fewer faces), next to
+//! resvg rendering the input SVG at 512 px (the peer: the target is that a new view costs
+//! no more than that), alone and then encoded as PNG the way scaffolds are.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -36,17 +37,38 @@ fn bench(c: &mut Criterion) {
     g.bench_function("svg_and_png_512_encoded", |b| {
         b.iter(|| render(&case.model, &case.style, &cam, &opts).unwrap())
     });
+    let right = Camera::named("right").unwrap();
+    g.bench_function("svg_and_png_512_encoded_right_view", |b| {
+        b.iter(|| render(&case.model, &case.style, &right, &opts).unwrap())
+    });
     let tree = usvg::Tree::from_data(&case.svg, &usvg::Options::default()).unwrap();
-    g.bench_function("resvg_input_512", |b| {
+    let resvg_512 = || {
+        let mut p = tiny_skia::Pixmap::new(512, 512).unwrap();
+        let s = 512.0 / tree.size().width();
+        resvg::render(
+            &tree,
+            tiny_skia::Transform::from_scale(s, s),
+            &mut p.as_mut(),
+        );
+        p
+    };
+    g.bench_function("resvg_input_512", |b| b.iter(resvg_512));
+    // With the scaffolds' PNG settings (fast deflate, `Up` filter), so that the pair
+    // compares like with like; resvg's own `encode_png` uses the default level and
+    // costs several renders.
+    g.bench_function("resvg_input_512_encoded", |b| {
         b.iter(|| {
-            let mut p = tiny_skia::Pixmap::new(512, 512).unwrap();
-            let s = 512.0 / tree.size().width();
-            resvg::render(
-                &tree,
-                tiny_skia::Transform::from_scale(s, s),
-                &mut p.as_mut(),
-            );
-            p
+            let p = resvg_512();
+            let mut out = Vec::new();
+            let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
+            enc.set_color(png::ColorType::Rgba);
+            enc.set_depth(png::BitDepth::Eight);
+            enc.set_compression(png::Compression::Fast);
+            enc.set_filter(png::Filter::Up);
+            let mut w = enc.write_header().unwrap();
+            w.write_image_data(p.data()).unwrap();
+            w.finish().unwrap();
+            out
         })
     });
     g.finish();
