@@ -134,7 +134,7 @@ fn apart(piece: &[[f64; 2]], clip: &[[f64; 2]], edges: &[[f64; 3]], tol: f64) ->
 }
 
 /// Whether a ring is convex (see [`convexity`]).
-fn is_convex(c: &[[f64; 2]], tol: f64) -> bool {
+pub(crate) fn is_convex(c: &[[f64; 2]], tol: f64) -> bool {
     convexity(c, tol) == Convexity::Convex
 }
 

@@ -115,6 +115,10 @@ pub(crate) struct Scene {
     /// (fill opacity below 1) shows what is behind it, as in the clipart: it hides only
     /// the rest of its own slab, so that it reads as one translucent layer.
     pub opaque: Vec<bool>,
+    /// Per instance, whether its slab is convex (one convex outline, no hole): its front
+    /// faces then tile its silhouette without overlapping, so none hides another (a ray
+    /// enters a convex solid once) and they need no tests against each other.
+    pub convex: Vec<bool>,
 }
 
 /// Premultiplied channels in 0–1, as both rasters accumulate them.
@@ -245,6 +249,21 @@ impl Scene {
                 .collect(),
             toward_w: camera.toward.normalize().dot(&towards.normalize()),
             opaque: model.instances.iter().map(|m| m.fill.a == 255).collect(),
+            convex: model
+                .instances
+                .iter()
+                .map(|m| {
+                    let ring: Vec<[f64; 2]> = m
+                        .region
+                        .outer()
+                        .points()
+                        .iter()
+                        .map(|p| [p.x, p.y])
+                        .collect();
+                    // No tolerance: a dent however slight keeps the face tests.
+                    m.region.holes().is_empty() && crate::convex::is_convex(&ring, 0.0)
+                })
+                .collect(),
         };
         let mut front_surface = vec![0u32; model.instances.len()];
         let mut front_plane = vec![None; model.instances.len()];

@@ -340,6 +340,7 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 }
                 let b = instance(gi);
                 if gi == fi
+                    || (b == a && scene.convex[a])
                     || stacks[b] != Stack::Mixed
                     || (b != a && !opaque[b])
                     || !overlaps(&f.bbox, &g.bbox)
@@ -396,6 +397,11 @@ fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
             continue;
         }
         let gs = scene.surfaces[g.surface as usize];
+        // Every edge borders a face towards the camera, which a convex slab's own faces
+        // do not hide.
+        if gs.instance == my.instance && scene.convex[my.instance] {
+            continue;
+        }
         if !scene.opaque[gs.instance] && gs.instance != my.instance {
             // Seen through a translucent part.
             continue;
