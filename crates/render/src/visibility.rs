@@ -488,6 +488,90 @@ mod tests {
         assert_eq!(stack(back, front, 0.0, 1e-9), Stack::Mixed);
     }
 
+    /// A convex slab's faces skip the tests against each other, a dented or holed one's
+    /// do not: either way each instance's visible faces tile its silhouette exactly
+    /// (their areas add up to the area of its front faces' union, with no overlap).
+    #[test]
+    fn own_faces_tile_the_silhouette_convex_or_not() {
+        use clipflip_clipart::{Clipart, ParseOptions};
+        use clipflip_extrude::{InstanceLayout, Layout, LayoutSource};
+        use clipflip_model::{BuildOptions, Model};
+        use clipflip_structure::Structure;
+        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 300 100">
+            <path d="M10 10 H60 V60 H10 Z" fill="red"/>
+            <path d="M110 10 H160 V30 H130 V60 H110 Z" fill="green"/>
+            <path d="M210 10 H260 V60 H210 Z M225 25 V45 H245 V25 Z" fill="blue"/>
+        </svg>"#;
+        let clipart = Clipart::from_svg(svg, &ParseOptions::default()).unwrap();
+        let structure = Structure::defaults(&clipart);
+        let instances = structure
+            .instances
+            .iter()
+            .map(|inst| InstanceLayout {
+                id: inst.id.clone(),
+                part: clipart.parts[inst.part].id.to_string(),
+                z: 0.0,
+                d: 30.0,
+                samples: 0,
+                source: LayoutSource::Shape,
+            })
+            .collect();
+        let layout = Layout {
+            solver: "slabs".into(),
+            attribution: "none".into(),
+            omega: 0.0,
+            cost: Default::default(),
+            instances,
+            constraints: Vec::new(),
+            unattributed: 0,
+            rounds: 0,
+        };
+        let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
+        let style = crate::Style::from_clipart(&clipart, &structure, &model);
+        let options = crate::RenderOptions::default();
+        // Views in which the three, side by side, do not overlap on screen.
+        for view in [
+            "upper45",
+            "top",
+            "bottom",
+            "front",
+            "az30,el20",
+            "az-40,el-30",
+        ] {
+            let camera = crate::Camera::named(view).unwrap();
+            let vp = Scene::viewport(&model, &camera, &options);
+            let scene = Scene::new(&model, &style, &camera, vp, &options);
+            assert_eq!(scene.convex, [true, false, false]);
+            let visible = visible_faces(&scene);
+            for mi in 0..3 {
+                let mut sum = 0.0;
+                let mut fronts: Vec<Contour> = Vec::new();
+                for (face, shapes) in scene.faces.iter().zip(&visible) {
+                    if scene.surfaces[face.surface as usize].instance != mi {
+                        continue;
+                    }
+                    fronts.extend(face.contours.iter().cloned());
+                    for shape in shapes {
+                        sum += shape
+                            .iter()
+                            .map(|r| crate::scene::signed_area(r))
+                            .sum::<f64>();
+                    }
+                }
+                let union: f64 = fronts
+                    .simplify_shape(FillRule::NonZero)
+                    .iter()
+                    .flatten()
+                    .map(|r| crate::scene::signed_area(r))
+                    .sum();
+                assert!(
+                    (sum.abs() - union.abs()).abs() <= 1e-6 * union.abs(),
+                    "{view}, instance {mi}: visible {sum} vs silhouette {union}"
+                );
+            }
+        }
+    }
+
     #[test]
     fn half_plane_clip_keeps_the_inside() {
         let sq = vec![[0.0, 0.0], [2.0, 0.0], [2.0, 2.0], [0.0, 2.0]];
