@@ -211,7 +211,8 @@ pub fn write_example(dir: &Path) -> Result<(), Error> {
     ] {
         let path = dir.join(name);
         if !path.exists() {
-            std::fs::write(&path, bytes).map_err(io(&path))?;
+            // Atomically: an interrupted first start leaves no half-written example.
+            clipflip_pipeline::files::write_atomic(&path, bytes, &[]).map_err(io(&path))?;
         }
     }
     Ok(())
