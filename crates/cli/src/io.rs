@@ -19,8 +19,13 @@ pub fn read_text(path: &Path) -> Result<String> {
     Ok(files::read_text(path)?)
 }
 
-/// Writes `bytes` to `path` atomically: into a temp file beside it, then renamed over it.
-/// Refuses to write over any of `inputs`.
-pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> Result<()> {
-    Ok(files::write_atomic(path, bytes, inputs)?)
+/// Writes `bytes` to `path` atomically: into a temp file beside it, then renamed over it
+/// (see [`files::Durability`] for what is synced). Refuses to write over any of `inputs`.
+pub fn write_atomic(
+    path: &Path,
+    bytes: &[u8],
+    inputs: &[&Path],
+    durability: files::Durability,
+) -> Result<()> {
+    Ok(files::write_atomic(path, bytes, inputs, durability)?)
 }

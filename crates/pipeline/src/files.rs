@@ -26,37 +26,45 @@ pub fn read_text(path: &Path) -> io::Result<String> {
     })
 }
 
-/// Whether two paths name the same existing file.
+/// Whether two paths name the same existing file (after following symbolic links: two
+/// hard links are two names, and writing one by renaming over it leaves the other).
 pub fn same_file(a: &Path, b: &Path) -> bool {
-    // A path that does not exist names no file: one failed `stat`, where resolving both
-    // paths would read every directory link on the way.
-    let (Ok(ma), Ok(mb)) = (fs::metadata(a), fs::metadata(b)) else {
+    // A path that does not exist names no file: one failed `stat` settles it, where
+    // resolving it would read every directory link on the way (the usual case: outputs
+    // are new).
+    if fs::metadata(a).is_err() {
         return false;
-    };
-    #[cfg(unix)]
-    {
-        use std::os::unix::fs::MetadataExt;
-        (ma.dev(), ma.ino()) == (mb.dev(), mb.ino())
     }
-    #[cfg(not(unix))]
-    {
-        let _ = (ma, mb);
-        match (fs::canonicalize(a), fs::canonicalize(b)) {
-            (Ok(a), Ok(b)) => a == b,
-            _ => false,
-        }
+    match (fs::canonicalize(a), fs::canonicalize(b)) {
+        (Ok(a), Ok(b)) => a == b,
+        _ => false,
     }
 }
 
+/// What a crash of the machine may leave of a file [`write_atomic`] writes. A crash of the
+/// program cannot leave half a file either way: the rename is atomic, and what was written
+/// is in the kernel's cache.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Durability {
+    /// Synced before the rename: after a crash the path holds the old file (or none) or the
+    /// whole new one.
+    Synced,
+    /// Synced only when it replaces a file, whose old contents are then at stake; a new
+    /// file is not synced, and a crash of the machine soon after may leave it empty. For
+    /// outputs that running again remakes (a build's scaffolds and models), where a sync
+    /// costs more than the rest of writing the file.
+    Remade,
+}
+
 /// Writes `bytes` to `path` atomically: into a temp file beside it, then renamed over it,
-/// so a reader sees the old file or the new one, never half of one. Refuses to write over
-/// any of `inputs`.
-///
-/// When `path` already exists, the temp file is synced to disk before the rename: the
-/// rename replaces the old contents, and a crash between it and the kernel's writeback
-/// could otherwise leave neither. A new file has no old contents to lose, so it is not
-/// synced (a sync costs more than the rest of writing a scaffold).
-pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> io::Result<()> {
+/// so a reader sees the old file or the new one, never half of one; `durability` says
+/// whether it is synced first. Refuses to write over any of `inputs`.
+pub fn write_atomic(
+    path: &Path,
+    bytes: &[u8],
+    inputs: &[&Path],
+    durability: Durability,
+) -> io::Result<()> {
     for input in inputs {
         if same_file(path, input) {
             return Err(io::Error::new(
@@ -80,11 +88,14 @@ pub fn write_atomic(path: &Path, bytes: &[u8], inputs: &[&Path]) -> io::Result<(
         name.to_string_lossy(),
         std::process::id()
     ));
-    let replaces = fs::symlink_metadata(path).is_ok();
+    let sync = match durability {
+        Durability::Synced => true,
+        Durability::Remade => fs::symlink_metadata(path).is_ok(),
+    };
     let result = (|| -> io::Result<()> {
         let mut f = fs::File::create(&tmp)?;
         f.write_all(bytes)?;
-        if replaces {
+        if sync {
             f.sync_all()?;
         }
         fs::rename(&tmp, path)
@@ -106,25 +117,41 @@ mod tests {
         fs::create_dir_all(&dir).unwrap();
         let input = dir.join("in.svg");
         fs::write(&input, b"<svg/>").unwrap();
-        let err = write_atomic(&input, b"x", &[&input]).unwrap_err();
+        let err = write_atomic(&input, b"x", &[&input], Durability::Synced).unwrap_err();
         assert!(err.to_string().contains("in.svg"), "{err}");
         assert_eq!(fs::read(&input).unwrap(), b"<svg/>");
         let out = dir.join("out.txt");
-        write_atomic(&out, b"hello", &[&input]).unwrap();
+        write_atomic(&out, b"hello", &[&input], Durability::Remade).unwrap();
         assert_eq!(fs::read(&out).unwrap(), b"hello");
         // Written again: replaced whole.
-        write_atomic(&out, b"hi", &[&input]).unwrap();
+        write_atomic(&out, b"hi", &[&input], Durability::Remade).unwrap();
         assert_eq!(fs::read(&out).unwrap(), b"hi");
         // The same file by another name is still the input.
         let other = dir.join(".").join("in.svg");
         assert!(same_file(&other, &input));
-        assert!(write_atomic(&other, b"x", &[&input]).is_err());
+        assert!(write_atomic(&other, b"x", &[&input], Durability::Remade).is_err());
         assert!(!same_file(&dir.join("missing.svg"), &input));
+        assert_eq!(fs::read(&input).unwrap(), b"<svg/>");
         let names: Vec<_> = fs::read_dir(&dir)
             .unwrap()
             .map(|e| e.unwrap().file_name())
             .collect();
         assert_eq!(names.len(), 2, "no temp file left: {names:?}");
+        // A symbolic link to the input is the input; a hard link is another name, and
+        // renaming over it leaves the input as it was.
+        #[cfg(unix)]
+        {
+            let sym = dir.join("sym.svg");
+            std::os::unix::fs::symlink(&input, &sym).unwrap();
+            assert!(same_file(&sym, &input));
+            assert!(write_atomic(&sym, b"x", &[&input], Durability::Remade).is_err());
+            let hard = dir.join("hard.svg");
+            fs::hard_link(&input, &hard).unwrap();
+            assert!(!same_file(&hard, &input));
+            write_atomic(&hard, b"new", &[&input], Durability::Remade).unwrap();
+            assert_eq!(fs::read(&hard).unwrap(), b"new");
+            assert_eq!(fs::read(&input).unwrap(), b"<svg/>");
+        }
         let e = read(&dir.join("missing.svg")).unwrap_err();
         assert!(e.to_string().contains("missing.svg"));
         fs::remove_dir_all(&dir).unwrap();

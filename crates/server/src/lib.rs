@@ -212,7 +212,13 @@ pub fn write_example(dir: &Path) -> Result<(), Error> {
         let path = dir.join(name);
         if !path.exists() {
             // Atomically: an interrupted first start leaves no half-written example.
-            clipflip_pipeline::files::write_atomic(&path, bytes, &[]).map_err(io(&path))?;
+            clipflip_pipeline::files::write_atomic(
+                &path,
+                bytes,
+                &[],
+                clipflip_pipeline::files::Durability::Synced,
+            )
+            .map_err(io(&path))?;
         }
     }
     Ok(())

@@ -15,6 +15,7 @@ use std::process::ExitCode;
 use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
+use clipflip_pipeline::files::Durability;
 use clipflip_pipeline::{BuildOptions, Error as BuildError, GuideInput, Project};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
@@ -152,6 +153,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         &report_path,
         serde_json::to_string_pretty(&report)?.as_bytes(),
         &[],
+        Durability::Synced,
     )?;
     eprintln!(
         "{} files in {:.1} s ({} jobs), median {:.1} ms per file; report: {}",
@@ -257,7 +259,8 @@ fn build_one(file: &Path, out_dir: &Path, options: &BuildOptions) -> Outcome {
         return Outcome::Failed(format!("cannot create {}: {e}", dir.display()));
     }
     for o in outputs {
-        if let Err(e) = io::write_atomic(&dir.join(&o.name), &o.bytes, &[file]) {
+        if let Err(e) = io::write_atomic(&dir.join(&o.name), &o.bytes, &[file], Durability::Remade)
+        {
             return Outcome::Failed(format!("{e:#}"));
         }
     }

@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
+use clipflip_pipeline::files::Durability;
 use clipflip_pipeline::{
     files, Attribution, BuildOptions, Error as BuildError, GuideFrame, GuideInput, Input, Project,
     Raster, Solver,
@@ -211,10 +212,15 @@ pub fn run(args: Args) -> Result<ExitCode> {
         }
     }
     for o in &outputs {
-        files::write_atomic(&args.output.join(&o.name), &o.bytes, &input_refs)?;
+        files::write_atomic(
+            &args.output.join(&o.name),
+            &o.bytes,
+            &input_refs,
+            Durability::Remade,
+        )?;
     }
     if let Some(p) = &args.save_guide {
-        files::write_atomic(p, &project.guide_ply(), &input_refs)?;
+        files::write_atomic(p, &project.guide_ply(), &input_refs, Durability::Remade)?;
     }
     if args.report {
         print_report(&project, &outputs);

@@ -24,6 +24,7 @@ use clipflip_guide::poisson::{reconstruct, PoissonOptions};
 use clipflip_guide::{
     guide, part_counts, BuiltinOptions, GuideFrame, GuideOptions, GuideSample, GuideSource, Shape,
 };
+use clipflip_pipeline::files::Durability;
 
 use crate::cmd::parts::{load_clipart, load_structure};
 use crate::io;
@@ -210,7 +211,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             Out::Obj => write_obj_points(&samples),
         }
     };
-    io::write_atomic(&args.output, &bytes, &refs)?;
+    io::write_atomic(&args.output, &bytes, &refs, Durability::Synced)?;
     Ok(ExitCode::SUCCESS)
 }
 

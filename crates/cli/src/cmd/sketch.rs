@@ -7,6 +7,7 @@ use std::process::ExitCode;
 
 use anyhow::{bail, Context, Result};
 use clipflip_guide::sketch::{render_sketch, SketchOptions};
+use clipflip_pipeline::files::Durability;
 
 use crate::cmd::parts::{load_clipart, load_structure};
 use crate::io;
@@ -54,6 +55,6 @@ pub fn run(args: Args) -> Result<ExitCode> {
     };
     let png = render_sketch(&clipart, &structure, &opts)
         .with_context(|| args.file.display().to_string())?;
-    io::write_atomic(&args.output, &png, &inputs)?;
+    io::write_atomic(&args.output, &png, &inputs, Durability::Synced)?;
     Ok(ExitCode::SUCCESS)
 }
