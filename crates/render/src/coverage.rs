@@ -39,6 +39,10 @@ pub(crate) struct Accumulator {
     clean: bool,
 }
 
+/// The largest band kept for reuse (4,096 px wide, 2 MB): a rare huge render does not pin
+/// its memory to the thread.
+const MAX_SPARE_CELLS: usize = (4096 + 2) * BAND;
+
 thread_local! {
     /// A zeroed band kept from the last accumulator of this thread: a fresh allocation
     /// costs a page fault per 4 kB on first touch.
@@ -109,6 +113,11 @@ impl Accumulator {
     /// Walks every edge band by band, calling `read(self, y0, y1)` once rows `y0..y1`
     /// are accumulated; stops early when it returns false.
     fn fill(&mut self, edges: &mut Edges, mut read: impl FnMut(&mut Self, usize, usize) -> bool) {
+        if self.w == 0 {
+            // No pixel to fill (nor a row to hand on).
+            edges.0.clear();
+            return;
+        }
         // By first row (see `lines`), so each band takes on the edges that start in it.
         let mut pending = self.lines(edges).into_iter().peekable();
         let mut active: Vec<Line> = Vec::new();
@@ -155,7 +164,8 @@ impl Accumulator {
                 }
                 i += 1;
             }
-            if c.iter().all(|v| v.abs() <= 1e-6) {
+            if !c.iter().any(|v| v.abs() > 1e-6) {
+                // Cancelled (or not a number: nothing to add).
                 continue;
             }
             let p = |k: PointKey| [f64::from_bits(k.0), f64::from_bits(k.1)];
@@ -379,7 +389,7 @@ impl Drop for Accumulator {
         let acc = std::mem::take(&mut self.acc);
         SPARE.with(|s| {
             let mut spare = s.borrow_mut();
-            if acc.capacity() > spare.capacity() {
+            if acc.capacity() > spare.capacity() && acc.capacity() <= MAX_SPARE_CELLS {
                 *spare = acc;
             }
         });
@@ -483,6 +493,55 @@ mod tests {
                 super::ordered(x.to_bits()) < super::ordered(y.to_bits()),
                 "{x} {y}"
             );
+        }
+    }
+
+    /// Random polygons on images of random sizes (heights below, at and across band
+    /// boundaries, corners on band edges and far outside): the bands handed out one by
+    /// one are the whole image, byte for byte, in both alpha modes.
+    #[test]
+    fn bands_are_the_image_on_random_polygons() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..400 {
+            let w = 1 + (next() * 40.0) as u32;
+            let h = 1 + (next() * 100.0) as u32;
+            let mut edges = Edges::default();
+            let mut copy = Edges::default();
+            for _ in 0..1 + (next() * 4.0) as usize {
+                let ring: Vec<[f64; 2]> = (0..3 + (next() * 5.0) as usize)
+                    .map(|_| {
+                        let x = next() * (w as f64 + 20.0) - 10.0;
+                        let y = match (next() * 3.0) as u32 {
+                            // On a band's edge.
+                            0 => (BAND * (next() * 4.0) as usize) as f64,
+                            _ => next() * (h as f64 + 20.0) - 10.0,
+                        };
+                        [x, y]
+                    })
+                    .collect();
+                let c = [next() as f32, next() as f32, next() as f32, 1.0];
+                edges.ring(&ring, c);
+                copy.ring(&ring, c);
+            }
+            for alpha in [Alpha::Premultiplied, Alpha::Straight] {
+                let (mut e1, mut e2) = (Edges(edges.0.clone()), Edges(copy.0.clone()));
+                let mut whole = vec![0u8; (w * h * 4) as usize];
+                Accumulator::new(w, h).fill_image(&mut e1, &mut whole, alpha);
+                let mut rows = Vec::new();
+                Accumulator::new(w, h)
+                    .fill_rows(&mut e2, alpha, |band| {
+                        rows.extend_from_slice(band);
+                        Ok::<(), ()>(())
+                    })
+                    .unwrap();
+                assert!(rows == whole, "case {case}: {w} × {h}, {alpha:?}");
+            }
         }
     }
 

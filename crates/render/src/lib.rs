@@ -233,3 +233,33 @@ fn order(model: &Model, camera: &Camera) -> Vec<usize> {
     });
     idx
 }
+
+#[cfg(test)]
+mod tests {
+    /// A PNG encoded as its rows come is the PNG of the whole image: same size, same
+    /// pixels, whatever the bands handed to it.
+    #[test]
+    fn streamed_png_is_the_whole_png() {
+        let (w, h) = (37u32, 70u32);
+        let data: Vec<u8> = (0..w * h * 4).map(|i| (i * 7 % 251) as u8).collect();
+        let whole = super::encode_rgba(w, h, &data).unwrap();
+        let streamed = super::encode_rows(w, h, |rows| {
+            // Bands of 32 rows and a last of 6, as the fill hands them.
+            for band in data.chunks(32 * w as usize * 4) {
+                rows(band)?;
+            }
+            Ok(())
+        })
+        .unwrap();
+        let decode = |png: &[u8]| {
+            let mut reader = png::Decoder::new(std::io::Cursor::new(png))
+                .read_info()
+                .unwrap();
+            let mut out = vec![0; reader.output_buffer_size().unwrap()];
+            let info = reader.next_frame(&mut out).unwrap();
+            (info.width, info.height, out)
+        };
+        assert_eq!(decode(&streamed), decode(&whole));
+        assert_eq!(decode(&streamed), (w, h, data));
+    }
+}
