@@ -43,6 +43,44 @@ impl Layout {
     pub fn instance(&self, id: &str) -> Option<&InstanceLayout> {
         self.instances.iter().find(|i| i.id == id)
     }
+
+    /// A layout placed by hand, not solved: instance `k` of `structure` at
+    /// `(z, d) = depth(k)`, every instance from `source`, no cost and no constraints (for
+    /// tests, benches and tools that set depths themselves). `solver` names the placement
+    /// in `layout.json`.
+    pub fn placed(
+        clipart: &clipflip_clipart::Clipart,
+        structure: &clipflip_structure::Structure,
+        solver: &str,
+        source: LayoutSource,
+        mut depth: impl FnMut(usize) -> (f64, f64),
+    ) -> Layout {
+        Layout {
+            solver: solver.into(),
+            attribution: "none".into(),
+            omega: 0.0,
+            cost: Cost::default(),
+            instances: structure
+                .instances
+                .iter()
+                .enumerate()
+                .map(|(k, inst)| {
+                    let (z, d) = depth(k);
+                    InstanceLayout {
+                        id: inst.id.clone(),
+                        part: clipart.parts[inst.part].id.to_string(),
+                        z,
+                        d,
+                        samples: 0,
+                        source,
+                    }
+                })
+                .collect(),
+            constraints: Vec::new(),
+            unattributed: 0,
+            rounds: 0,
+        }
+    }
 }
 
 /// One constraint of the structure as the solver applied it.
@@ -126,5 +164,38 @@ impl InstanceLayout {
     /// `w` of the face away from the input viewer.
     pub fn back(&self) -> f64 {
         self.z - 0.5 * self.d
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clipflip_clipart::{Clipart, ParseOptions};
+    use clipflip_structure::Structure;
+
+    /// A placed layout has one entry per instance, in the structure's order, with the
+    /// depths given and the source named, and reads back from its JSON.
+    #[test]
+    fn placed_layouts_follow_the_structure() {
+        let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 10 10">
+            <rect x="1" y="1" width="3" height="3"/><rect x="5" y="5" width="3" height="3"/>
+        </svg>"#;
+        let clipart = Clipart::from_svg(svg, &ParseOptions::default()).unwrap();
+        let structure = Structure::defaults(&clipart);
+        let layout = Layout::placed(&clipart, &structure, "slabs", LayoutSource::Locked, |k| {
+            (k as f64, 2.0 + k as f64)
+        });
+        let got: Vec<_> = layout
+            .instances
+            .iter()
+            .map(|i| (i.id.as_str(), i.part.as_str(), i.z, i.d, i.source))
+            .collect();
+        let want = [
+            ("path0", "path0", 0.0, 2.0, LayoutSource::Locked),
+            ("path1", "path1", 1.0, 3.0, LayoutSource::Locked),
+        ];
+        assert_eq!(got, want);
+        assert_eq!(layout.solver, "slabs");
+        assert_eq!(Layout::from_json(&layout.to_json()).unwrap(), layout);
     }
 }

@@ -494,7 +494,7 @@ mod tests {
     #[test]
     fn own_faces_tile_the_silhouette_convex_or_not() {
         use clipflip_clipart::{Clipart, ParseOptions};
-        use clipflip_extrude::{InstanceLayout, Layout, LayoutSource};
+        use clipflip_extrude::{Layout, LayoutSource};
         use clipflip_model::{BuildOptions, Model};
         use clipflip_structure::Structure;
         let svg = br#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 300 100">
@@ -504,28 +504,9 @@ mod tests {
         </svg>"#;
         let clipart = Clipart::from_svg(svg, &ParseOptions::default()).unwrap();
         let structure = Structure::defaults(&clipart);
-        let instances = structure
-            .instances
-            .iter()
-            .map(|inst| InstanceLayout {
-                id: inst.id.clone(),
-                part: clipart.parts[inst.part].id.to_string(),
-                z: 0.0,
-                d: 30.0,
-                samples: 0,
-                source: LayoutSource::Shape,
-            })
-            .collect();
-        let layout = Layout {
-            solver: "slabs".into(),
-            attribution: "none".into(),
-            omega: 0.0,
-            cost: Default::default(),
-            instances,
-            constraints: Vec::new(),
-            unattributed: 0,
-            rounds: 0,
-        };
+        let layout = Layout::placed(&clipart, &structure, "slabs", LayoutSource::Shape, |_| {
+            (0.0, 30.0)
+        });
         let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
         let style = crate::Style::from_clipart(&clipart, &structure, &model);
         let options = crate::RenderOptions::default();

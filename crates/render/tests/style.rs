@@ -5,7 +5,7 @@
 mod common;
 
 use clipflip_clipart::{Clipart, ParseOptions};
-use clipflip_extrude::{InstanceLayout, Layout, LayoutSource};
+use clipflip_extrude::{Layout, LayoutSource};
 use clipflip_model::{BuildOptions, Model};
 use clipflip_render::{render, render_svg, Camera, RenderOptions, Style};
 use clipflip_structure::{Annotations, Structure};
@@ -13,28 +13,14 @@ use clipflip_structure::{Annotations, Structure};
 fn model(svg: &str, ann: &str, zd: &[(f64, f64)]) -> (Clipart, Structure, Model, Style) {
     let clipart = Clipart::from_svg(svg.as_bytes(), &ParseOptions::default()).unwrap();
     let structure = Structure::resolve(&Annotations::from_json(ann).unwrap(), &clipart).unwrap();
-    let layout = Layout {
-        solver: "test".into(),
-        attribution: "test".into(),
-        omega: 0.0,
-        cost: Default::default(),
-        instances: structure
-            .instances
-            .iter()
-            .zip(zd)
-            .map(|(i, &(z, d))| InstanceLayout {
-                id: i.id.clone(),
-                part: clipart.parts[i.part].id.to_string(),
-                z,
-                d,
-                samples: 0,
-                source: LayoutSource::Locked,
-            })
-            .collect(),
-        constraints: Vec::new(),
-        unattributed: 0,
-        rounds: 0,
-    };
+    assert_eq!(
+        zd.len(),
+        structure.instances.len(),
+        "one (z, d) per instance"
+    );
+    let layout = Layout::placed(&clipart, &structure, "test", LayoutSource::Locked, |k| {
+        zd[k]
+    });
     let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
     let style = Style::from_clipart(&clipart, &structure, &model);
     (clipart, structure, model, style)

@@ -6,7 +6,7 @@ use std::collections::HashMap;
 use std::path::PathBuf;
 
 use clipflip_clipart::{Clipart, ParseOptions};
-use clipflip_extrude::{InstanceLayout, Layout, LayoutSource};
+use clipflip_extrude::{Layout, LayoutSource};
 use clipflip_geom::P3;
 use clipflip_model::{BuildOptions, Model};
 use clipflip_render::Style;
@@ -65,34 +65,13 @@ pub fn obj_objects(text: &str) -> HashMap<String, Vec<P3>> {
 pub fn truth_layout(clipart: &Clipart, structure: &Structure, truth_obj: &str) -> Layout {
     let objects = obj_objects(truth_obj);
     let frame = structure.frame();
-    let instances = structure
-        .instances
-        .iter()
-        .map(|inst| {
-            let pts = &objects[&inst.id];
-            let ws: Vec<f64> = pts.iter().map(|p| frame.to_view(*p).z).collect();
-            let lo = ws.iter().cloned().fold(f64::INFINITY, f64::min);
-            let hi = ws.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
-            InstanceLayout {
-                id: inst.id.clone(),
-                part: clipart.parts[inst.part].id.to_string(),
-                z: 0.5 * (lo + hi),
-                d: hi - lo,
-                samples: 0,
-                source: LayoutSource::Locked,
-            }
-        })
-        .collect();
-    Layout {
-        solver: "truth".into(),
-        attribution: "truth".into(),
-        omega: 0.0,
-        cost: Default::default(),
-        instances,
-        constraints: Vec::new(),
-        unattributed: 0,
-        rounds: 0,
-    }
+    Layout::placed(clipart, structure, "truth", LayoutSource::Locked, |k| {
+        let pts = &objects[&structure.instances[k].id];
+        let ws: Vec<f64> = pts.iter().map(|p| frame.to_view(*p).z).collect();
+        let lo = ws.iter().cloned().fold(f64::INFINITY, f64::min);
+        let hi = ws.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        (0.5 * (lo + hi), hi - lo)
+    })
 }
 
 pub fn load_case(name: &str) -> Case {
@@ -123,29 +102,9 @@ pub fn load_corpus(rel: &str) -> Case {
     let structure = Structure::defaults(&clipart);
     let size = clipart.view_box.width().max(clipart.view_box.height());
     let n = structure.instances.len().max(1) as f64;
-    let instances = structure
-        .instances
-        .iter()
-        .enumerate()
-        .map(|(k, inst)| InstanceLayout {
-            id: inst.id.clone(),
-            part: clipart.parts[inst.part].id.to_string(),
-            z: 0.2 * size * (k as f64 / n - 0.5),
-            d: 0.1 * size,
-            samples: 0,
-            source: LayoutSource::Shape,
-        })
-        .collect();
-    let layout = Layout {
-        solver: "slabs".into(),
-        attribution: "none".into(),
-        omega: 0.0,
-        cost: Default::default(),
-        instances,
-        constraints: Vec::new(),
-        unattributed: 0,
-        rounds: 0,
-    };
+    let layout = Layout::placed(&clipart, &structure, "slabs", LayoutSource::Shape, |k| {
+        (0.2 * size * (k as f64 / n - 0.5), 0.1 * size)
+    });
     let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
     let style = Style::from_clipart(&clipart, &structure, &model);
     Case {
