@@ -42,34 +42,13 @@ fn bench(c: &mut Criterion) {
         b.iter(|| render(&case.model, &case.style, &right, &opts).unwrap())
     });
     let tree = usvg::Tree::from_data(&case.svg, &usvg::Options::default()).unwrap();
-    let resvg_512 = || {
-        let mut p = tiny_skia::Pixmap::new(512, 512).unwrap();
-        let s = 512.0 / tree.size().width();
-        resvg::render(
-            &tree,
-            tiny_skia::Transform::from_scale(s, s),
-            &mut p.as_mut(),
-        );
-        p
-    };
-    g.bench_function("resvg_input_512", |b| b.iter(resvg_512));
-    // With the scaffolds' PNG settings (fast deflate, `Up` filter), so that the pair
-    // compares like with like; resvg's own `encode_png` uses the default level and
-    // costs several renders.
+    g.bench_function("resvg_input_512", |b| {
+        b.iter(|| common::resvg_peer(&tree, 512))
+    });
+    // With the scaffolds' PNG settings, so that the pair compares like with like; resvg's
+    // own `encode_png` uses the default level and costs several renders.
     g.bench_function("resvg_input_512_encoded", |b| {
-        b.iter(|| {
-            let p = resvg_512();
-            let mut out = Vec::new();
-            let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
-            enc.set_color(png::ColorType::Rgba);
-            enc.set_depth(png::BitDepth::Eight);
-            enc.set_compression(png::Compression::Fast);
-            enc.set_filter(png::Filter::Up);
-            let mut w = enc.write_header().unwrap();
-            w.write_image_data(p.data()).unwrap();
-            w.finish().unwrap();
-            out
-        })
+        b.iter(|| common::encode_like_scaffolds(&common::resvg_peer(&tree, 512)))
     });
     g.finish();
 }

@@ -25,46 +25,13 @@ fn main() {
             "svg" => drop(render_svg(&case.model, &case.style, &cam, &opts)),
             "png" => drop(render_pixmap(&case.model, &case.style, &cam, &opts)),
             "both" => drop(render(&case.model, &case.style, &cam, &opts).unwrap()),
-            "resvg" => {
-                let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
-                let s = opts.size as f32 / tree.size().width();
-                resvg::render(
-                    &tree,
-                    tiny_skia::Transform::from_scale(s, s),
-                    &mut p.as_mut(),
-                );
-            }
+            "resvg" => drop(common::resvg_peer(&tree, opts.size)),
             // As the resvg command line does: rendered, then saved as PNG.
-            "resvg-png" => {
-                let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
-                let s = opts.size as f32 / tree.size().width();
-                resvg::render(
-                    &tree,
-                    tiny_skia::Transform::from_scale(s, s),
-                    &mut p.as_mut(),
-                );
-                drop(p.encode_png().unwrap());
-            }
-            // Rendered, then encoded as the scaffold's PNGs are (fast deflate, `Up`
-            // filter; premultiplied bytes as they are: the cost is the same).
-            "resvg-fast" => {
-                let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
-                let s = opts.size as f32 / tree.size().width();
-                resvg::render(
-                    &tree,
-                    tiny_skia::Transform::from_scale(s, s),
-                    &mut p.as_mut(),
-                );
-                let mut out = Vec::new();
-                let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
-                enc.set_color(png::ColorType::Rgba);
-                enc.set_depth(png::BitDepth::Eight);
-                enc.set_compression(png::Compression::Fast);
-                enc.set_filter(png::Filter::Up);
-                let mut w = enc.write_header().unwrap();
-                w.write_image_data(p.data()).unwrap();
-                w.finish().unwrap();
-            }
+            "resvg-png" => drop(common::resvg_peer(&tree, opts.size).encode_png().unwrap()),
+            // Rendered, then encoded as the scaffolds' PNGs are.
+            "resvg-fast" => drop(common::encode_like_scaffolds(&common::resvg_peer(
+                &tree, opts.size,
+            ))),
             _ => panic!("svg, png, both, resvg, resvg-png or resvg-fast"),
         }
     }

@@ -52,13 +52,7 @@ fn main() {
     });
     let tree = usvg::Tree::from_data(&case.svg, &usvg::Options::default()).unwrap();
     let t_resvg = min_of(&|| {
-        let mut p = tiny_skia::Pixmap::new(opts.size, opts.size).unwrap();
-        let s = opts.size as f32 / tree.size().width();
-        resvg::render(
-            &tree,
-            tiny_skia::Transform::from_scale(s, s),
-            &mut p.as_mut(),
-        );
+        common::resvg_peer(&tree, opts.size);
     });
     println!(
         "{}: {} instances, {faces} faces; svg {t_svg:?} ({} bytes), pixmap {t_png:?} (z-buffer \

@@ -133,6 +133,35 @@ pub fn resvg_render(svg: &[u8], w: u32, h: u32) -> tiny_skia::Pixmap {
     pixmap
 }
 
+/// The peer figure of a view's cost: resvg rendering a parsed clipart into `size × size`
+/// pixels (scaled by its width, as the benches have always measured it).
+pub fn resvg_peer(tree: &usvg::Tree, size: u32) -> tiny_skia::Pixmap {
+    let mut p = tiny_skia::Pixmap::new(size, size).unwrap();
+    let s = size as f32 / tree.size().width();
+    resvg::render(
+        tree,
+        tiny_skia::Transform::from_scale(s, s),
+        &mut p.as_mut(),
+    );
+    p
+}
+
+/// A pixmap encoded as the scaffolds' PNGs are (fast deflate, `Up` filter), so that the
+/// peer's cost includes writing its PNG as a view's does (the bytes as they are: the
+/// scaffolds' conversion to straight alpha is left out, a small part of their cost).
+pub fn encode_like_scaffolds(p: &tiny_skia::Pixmap) -> Vec<u8> {
+    let mut out = Vec::new();
+    let mut enc = png::Encoder::new(&mut out, p.width(), p.height());
+    enc.set_color(png::ColorType::Rgba);
+    enc.set_depth(png::BitDepth::Eight);
+    enc.set_compression(png::Compression::Fast);
+    enc.set_filter(png::Filter::Up);
+    let mut w = enc.write_header().unwrap();
+    w.write_image_data(p.data()).unwrap();
+    w.finish().unwrap();
+    out
+}
+
 /// Fraction of covered pixels (alpha > 0 in either) whose premultiplied channels differ
 /// by at most `tol` everywhere, and the count of covered pixels.
 pub fn agreement(a: &tiny_skia::Pixmap, b: &tiny_skia::Pixmap, tol: u8) -> (f64, usize) {
