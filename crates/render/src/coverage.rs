@@ -13,8 +13,9 @@
 //! cleared before the next: a band's cells (a quarter of a megabyte at 512 px) stay in
 //! the cache while edges are walked across them, and a view never touches a buffer the
 //! size of the image, which costs a page fault per 4 kB when fresh. Each edge is walked
-//! once, resuming at the next band exactly where it stopped, so the image is the same,
-//! bit for bit, as accumulating all of it at once.
+//! once, resuming at the next band exactly where it stopped: every contribution is the one
+//! accumulating the whole image at once would add, only the order of the `f32` sums in a
+//! cell may differ (a pixel off by one where a sum ties at one half).
 
 use crate::scene::{point_key, PointKey};
 
@@ -203,7 +204,6 @@ impl Accumulator {
             let y_next = (row + 1.0).min(y_end);
             let dy = y_next - y;
             let x_next = x + dxdy * dy;
-            let d = dy;
             let r = row as usize - y0;
             let base = r * stride;
             let (xa, xb) = if x < x_next {
@@ -218,30 +218,30 @@ impl Accumulator {
             let span = &mut self.span[r];
             *span = (span.0.min(xa_i), span.1.max(xb_i + 2));
             if xb_i <= xa_i + 1 {
-                // Within one cell: split d between it and the next by the mean x.
+                // Within one cell: split dy between it and the next by the mean x.
                 let xm = 0.5 * (xa + xb) - xa_floor;
-                self.add(base + xa_i, d * (1.0 - xm), c);
-                self.add(base + xa_i + 1, d * xm, c);
+                self.add(base + xa_i, dy * (1.0 - xm), c);
+                self.add(base + xa_i + 1, dy * xm, c);
             } else {
-                // Across cells: the trapezoid's area in each, as fractions of d.
+                // Across cells: the trapezoid's area in each, as fractions of dy.
                 let s = 1.0 / (xb - xa);
                 let xa_f = xa - xa_floor;
                 let a0 = 0.5 * s * (1.0 - xa_f) * (1.0 - xa_f);
                 let xb_f = xb - xb_ceil + 1.0;
                 let am = 0.5 * s * xb_f * xb_f;
-                self.add(base + xa_i, d * a0, c);
+                self.add(base + xa_i, dy * a0, c);
                 if xb_i == xa_i + 2 {
-                    self.add(base + xa_i + 1, d * (1.0 - a0 - am), c);
+                    self.add(base + xa_i + 1, dy * (1.0 - a0 - am), c);
                 } else {
                     let a1 = s * (1.5 - xa_f);
-                    self.add(base + xa_i + 1, d * (a1 - a0), c);
+                    self.add(base + xa_i + 1, dy * (a1 - a0), c);
                     for xi in xa_i + 2..xb_i - 1 {
-                        self.add(base + xi, d * s, c);
+                        self.add(base + xi, dy * s, c);
                     }
                     let a2 = a1 + (xb_i - xa_i - 3) as f64 * s;
-                    self.add(base + xb_i - 1, d * (1.0 - a2 - am), c);
+                    self.add(base + xb_i - 1, dy * (1.0 - a2 - am), c);
                 }
-                self.add(base + xb_i, d * am, c);
+                self.add(base + xb_i, dy * am, c);
             }
             x = x_next;
             y = y_next;

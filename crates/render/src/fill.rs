@@ -11,7 +11,7 @@ use tiny_skia::{FillRule, LineCap, LineJoin, Paint, Path, PathBuilder, Pixmap, S
 
 use crate::coverage::{Accumulator, Alpha, Edges};
 use crate::drawing::{Drawing, Group, LayerKind, Shapes};
-use crate::scene::{premultiplied, signed_area, Scene};
+use crate::scene::{lay_over, premultiplied, signed_area, Scene};
 
 /// The PNG of `drawing`, `pw × ph`. A drawing of opaque tones only (no outlines, shading
 /// parts or translucent parts: most Twemoji) is accumulated band by band straight into
@@ -130,16 +130,9 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
     // filled on its own, its tones seam-free, and laid over what is behind it, back to
     // front.
     for g in drawing.groups.iter().filter(|g| !opaque[g.instance]) {
-        let mut layer = Pixmap::new(pw, ph).expect("a non-empty raster");
-        fill_tones([g], scene, pw, ph, layer.data_mut(), Alpha::Premultiplied);
-        pixmap.draw_pixmap(
-            0,
-            0,
-            layer.as_ref(),
-            &tiny_skia::PixmapPaint::default(),
-            Transform::identity(),
-            None,
-        );
+        lay_over(&mut pixmap, |layer| {
+            fill_tones([g], scene, pw, ph, layer, Alpha::Premultiplied)
+        });
     }
     let mut fill = |pixmap: &mut Pixmap, color: clipflip_geom::Rgba, shapes: &Shapes| {
         if let Some(path) = shapes_path(shapes, &px) {

@@ -20,7 +20,7 @@
 use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 use crate::drawing::highlight_width;
-use crate::scene::{premultiplied, Scene, Viewport};
+use crate::scene::{lay_over, premultiplied, Scene, Viewport};
 use crate::style::{RenderOptions, Style, HIGHLIGHT};
 use crate::visibility::visible_edges;
 
@@ -391,16 +391,9 @@ pub(crate) fn render_pixmap(
         let drawn: Vec<bool> = (0..scene.opaque.len())
             .map(|i| i == t || scene.opaque[i])
             .collect();
-        let mut layer = Pixmap::new(pw, ph).expect("a non-empty raster");
-        passes.shade(scene, &drawn, |surf| instance(surf) == t, layer.data_mut());
-        pixmap.draw_pixmap(
-            0,
-            0,
-            layer.as_ref(),
-            &tiny_skia::PixmapPaint::default(),
-            Transform::identity(),
-            None,
-        );
+        lay_over(&mut pixmap, |layer| {
+            passes.shade(scene, &drawn, |surf| instance(surf) == t, layer)
+        });
     }
 
     let outline = style.outline.filter(|_| options.outlines);

@@ -132,6 +132,23 @@ pub(crate) fn premultiplied(c: Rgba) -> [f32; 4] {
     ]
 }
 
+/// Lays a layer over `base` (premultiplied, source-over): a translucent part, which both
+/// rasters fill on its own, `draw` writing its premultiplied pixels into a clear pixmap of
+/// `base`'s size.
+pub(crate) fn lay_over(base: &mut tiny_skia::Pixmap, draw: impl FnOnce(&mut [u8])) {
+    let mut layer =
+        tiny_skia::Pixmap::new(base.width(), base.height()).expect("a non-empty raster");
+    draw(layer.data_mut());
+    base.draw_pixmap(
+        0,
+        0,
+        layer.as_ref(),
+        &tiny_skia::PixmapPaint::default(),
+        tiny_skia::Transform::identity(),
+        None,
+    );
+}
+
 /// The colour a highlighted face takes: half way to red.
 pub(crate) fn tint(c: Rgba) -> Rgba {
     let mix = |a: u8, b: u8| ((u16::from(a) + u16::from(b)) / 2) as u8;

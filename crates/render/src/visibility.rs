@@ -150,9 +150,7 @@ impl Rings {
         r.extend_from_slice(ring);
         self.len += 1;
     }
-}
 
-impl Rings {
     /// Pushes each contour, clipped to `h ≥ 0` when given, and to the box `b` grown by a hair
     /// (not needed when their own box `within` lies inside it).
     fn push_clipped(
