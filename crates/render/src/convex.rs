@@ -26,35 +26,67 @@ use crate::scene::{
 /// or `None` when this method does not apply: `subject` or an occluder not convex, a
 /// negative ring among `clips` (a hole in an occluder, under the non-zero rule), or a
 /// merge whose edges do not pair up. `subject` must be positively oriented. `tol` is the
-/// distance below which points count as on a line.
+/// distance below which points count as on a line. (The renderer sorts the occluders by
+/// [`role`] itself and calls [`difference_of`]; this is both in one call, for the tests.)
+#[cfg(test)]
 pub(crate) fn difference(
     subject: &Contour,
     clips: &[Contour],
     tol: f64,
 ) -> Option<Vec<Vec<Contour>>> {
-    if !is_convex(subject, tol) || signed_area(subject) <= 0.0 {
-        return None;
-    }
     // Every ring first: a negative one is a hole in an occluder (the union under the
     // non-zero rule is then not a union of convex rings), seen before any cut is made.
     let mut occluders = Vec::with_capacity(clips.len());
     for c in clips {
-        let area = signed_area(c);
-        if area < 0.0 {
-            return None;
+        match role(c, tol) {
+            Role::Cut => occluders.push(c),
+            Role::Skip => {}
+            Role::General => return None,
         }
-        // Specks and slivers narrower than the tolerance hide nothing.
-        match convexity(c, tol) {
-            Convexity::Degenerate => {}
-            Convexity::NotConvex if area > tol * tol => return None,
-            Convexity::NotConvex => {}
-            Convexity::Convex => occluders.push(c),
-        }
+    }
+    difference_of(subject, &occluders, tol)
+}
+
+/// What [`difference_of`] makes of an occluder.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum Role {
+    /// Convex and positive: cut along.
+    Cut,
+    /// A speck or a sliver narrower than the tolerance: it hides nothing.
+    Skip,
+    /// Not convex, or negative (a hole in an occluder): only the general boolean can
+    /// take it.
+    General,
+}
+
+/// What [`difference_of`] makes of the occluder `clip`; `tol` as for [`difference`].
+pub(crate) fn role(clip: &Contour, tol: f64) -> Role {
+    let area = signed_area(clip);
+    if area < 0.0 {
+        return Role::General;
+    }
+    match convexity(clip, tol) {
+        Convexity::Convex => Role::Cut,
+        Convexity::Degenerate => Role::Skip,
+        Convexity::NotConvex if area > tol * tol => Role::General,
+        Convexity::NotConvex => Role::Skip,
+    }
+}
+
+/// `subject − ⋃ occluders` as [`difference`] makes it, the occluders all of
+/// [`Role::Cut`].
+pub(crate) fn difference_of(
+    subject: &Contour,
+    occluders: &[&Contour],
+    tol: f64,
+) -> Option<Vec<Vec<Contour>>> {
+    if !is_convex(subject, tol) || signed_area(subject) <= 0.0 {
+        return None;
     }
     let mut pieces: Vec<Contour> = vec![subject.clone()];
     let mut cut = false;
     let mut edges: Vec<[f64; 3]> = Vec::new();
-    for c in occluders {
+    for &c in occluders {
         edges.clear();
         let n = c.len();
         for i in 0..n {

@@ -20,6 +20,7 @@ mod coverage;
 mod drawing;
 mod error;
 mod fill;
+mod grid;
 mod raster;
 mod scene;
 mod simplify;

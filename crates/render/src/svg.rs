@@ -51,6 +51,7 @@ fn path_data(out: &mut String, num: &Num, shapes: &[Vec<Contour>]) {
     // Bytes first, checked as UTF-8 once: the numbers are most of an SVG scaffold.
     let mut d: Vec<u8> = Vec::new();
     for shape in shapes {
+        let shape_start = d.len();
         for (k, c) in shape.iter().enumerate() {
             if c.len() < 3 {
                 continue;
@@ -59,26 +60,64 @@ fn path_data(out: &mut String, num: &Num, shapes: &[Vec<Contour>]) {
             // other, whatever orientation the boolean operation returned.
             let want_positive = k == 0;
             let positive = signed_area(c) > 0.0;
-            let pts: Box<dyn Iterator<Item = &[f64; 2]>> = if positive == want_positive {
-                Box::new(c.iter())
+            let ring_start = d.len();
+            let written = if positive == want_positive {
+                points_data(&mut d, num, c.iter(), true)
             } else {
-                Box::new(c.iter().rev())
+                points_data(&mut d, num, c.iter().rev(), true)
             };
-            points_data(&mut d, num, pts);
+            if written < 3 {
+                // Smaller than the last decimal: nothing to draw. Without its outer ring a
+                // shape's holes would fill, so they go with it.
+                d.truncate(if k == 0 { shape_start } else { ring_start });
+                if k == 0 {
+                    break;
+                }
+                continue;
+            }
             d.push(b'Z');
         }
     }
     out.push_str(std::str::from_utf8(&d).expect("ASCII path data"));
 }
 
-/// `M x y L x y …` for the points, as bytes (numbers are most of an SVG scaffold).
-fn points_data<'a>(d: &mut Vec<u8>, num: &Num, pts: impl Iterator<Item = &'a [f64; 2]>) {
-    for (i, p) in pts.enumerate() {
-        d.push(if i == 0 { b'M' } else { b'L' });
+/// `M x y L x y …` for the points, as bytes (numbers are most of an SVG scaffold), and
+/// how many were written: a point written as the one before it (closer than the last
+/// decimal kept) is left out, and so is a last point written as the first when `closed`
+/// (the path's `Z` goes back there). Curves flattened finely, and the cuts of hidden
+/// surfaces, leave many such points, each a node a designer would have to delete.
+fn points_data<'a>(
+    d: &mut Vec<u8>,
+    num: &Num,
+    pts: impl Iterator<Item = &'a [f64; 2]>,
+    closed: bool,
+) -> usize {
+    // Where the first and the last written point's numbers are in `d`.
+    let (mut first, mut last) = (0..0, 0..0);
+    let mut count = 0;
+    for p in pts {
+        let at = d.len();
+        d.push(if count == 0 { b'M' } else { b'L' });
+        let text = d.len();
         num.0.write_bytes(d, p[0]);
         d.push(b' ');
         num.0.write_bytes(d, p[1]);
+        if count > 0 && d[text..] == d[last.clone()] {
+            d.truncate(at);
+            continue;
+        }
+        last = text..d.len();
+        if count == 0 {
+            first = last.clone();
+        }
+        count += 1;
     }
+    if closed && count > 1 && d[first.clone()] == d[last.clone()] {
+        // Back to `L` of the last point.
+        d.truncate(last.start - 1);
+        count -= 1;
+    }
+    count
 }
 
 /// Writes the SVG scaffold of a drawing.
@@ -177,7 +216,16 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
             );
             let mut d = Vec::new();
             for line in polylines {
-                points_data(&mut d, &num, line.iter());
+                if points_data(&mut d, &num, line.iter(), false) == 1 {
+                    // A stroke shorter than the last decimal: still a dot, as the round
+                    // caps of a zero-length segment draw it.
+                    if let Some(p) = line.first() {
+                        d.push(b'L');
+                        num.0.write_bytes(&mut d, p[0]);
+                        d.push(b' ');
+                        num.0.write_bytes(&mut d, p[1]);
+                    }
+                }
             }
             out.push_str(std::str::from_utf8(&d).expect("ASCII path data"));
             out.push_str("\"/>");
@@ -190,7 +238,45 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
 
 #[cfg(test)]
 mod tests {
-    use super::Num;
+    use super::{path_data, points_data, Num};
+
+    /// Points that the kept decimals cannot tell apart are written once; a shape that
+    /// shrinks below three points is left out with its holes, and the rest stays.
+    #[test]
+    fn points_closer_than_the_last_decimal_are_written_once() {
+        // 512 units: two decimals.
+        let num = Num::new(512.0);
+        let square = vec![
+            [0.0, 0.0],
+            [10.0, 0.0],
+            [10.001, 0.002],
+            [10.0, 10.0],
+            [0.0, 10.0],
+            [0.001, 0.0],
+        ];
+        let hole = vec![[2.0, 2.0], [2.0, 8.0], [8.0, 8.0], [8.0, 2.0]];
+        let speck = vec![[50.0, 50.0], [50.001, 50.0], [50.0, 50.002]];
+        let speck_hole = vec![[50.0, 50.0], [50.0, 50.001], [50.001, 50.0]];
+        let mut out = String::new();
+        path_data(
+            &mut out,
+            &num,
+            &[vec![square, hole], vec![speck, speck_hole]],
+        );
+        assert_eq!(out, "M0 0L10 0L10 10L0 10ZM2 2L2 8L8 8L8 2Z");
+        // An open polyline keeps its last point even where it is the first.
+        let mut d = Vec::new();
+        let n = points_data(
+            &mut d,
+            &num,
+            [[0.0, 0.0], [0.001, 0.0], [1.0, 1.0], [0.0, 0.0]].iter(),
+            false,
+        );
+        assert_eq!(
+            (n, String::from_utf8(d).unwrap().as_str()),
+            (3, "M0 0L1 1L0 0")
+        );
+    }
 
     /// Coarser drawings get fewer decimals: 1/10000 of the size is kept.
     #[test]

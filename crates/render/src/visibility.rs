@@ -5,10 +5,12 @@
 //! the image (both depths are affine in image coordinates). The visible part of `F` is
 //! therefore `proj(F)` minus the union, over every other face, of `proj(G)` clipped to that
 //! half-plane: one polygon difference per face, with no depth sort at all, so it is right
-//! for cyclic overlaps and interpenetrating parts too. The difference is made by cutting
-//! ([`crate::convex`]) when the face and its occluders are convex, as most are, and by the
-//! general boolean (i_overlay) otherwise. Edges are clipped the same way, against the same
-//! half-planes, as segments.
+//! for cyclic overlaps and interpenetrating parts too. For a convex face (most are) the
+//! difference is made by cutting along the convex occluders ([`crate::convex`]), and only
+//! the occluders that are not convex, if any, go through the general boolean (i_overlay),
+//! against what the cuts left; faces that are not convex go through it whole. Faces are
+//! paired through a grid of their boxes ([`crate::grid`]). Edges are clipped the same
+//! way, against the same half-planes, as segments.
 
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
@@ -16,8 +18,9 @@ use i_overlay::core::solver::Solver;
 use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 use i_overlay::float::simplify::SimplifyShape;
 
-use crate::convex;
-use crate::scene::{ring_contains, Contour, Edge, Face, Scene};
+use crate::convex::{self, Role};
+use crate::grid::BoxGrid;
+use crate::scene::{ring_contains, signed_area, Contour, Edge, Face, Scene};
 
 fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
     a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
@@ -140,6 +143,18 @@ impl Rings {
         &self.rings[..self.len]
     }
 
+    /// Keeps the rings for which `keep` holds, in their order.
+    fn retain(&mut self, mut keep: impl FnMut(&[[f64; 2]]) -> bool) {
+        let mut w = 0;
+        for i in 0..self.len {
+            if keep(&self.rings[i]) {
+                self.rings.swap(w, i);
+                w += 1;
+            }
+        }
+        self.len = w;
+    }
+
     /// Adds a copy of `ring`.
     fn push(&mut self, ring: &[[f64; 2]]) {
         if self.len == self.rings.len() {
@@ -258,9 +273,17 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
     let faces = &scene.faces;
     let n_inst = scene.slab.len();
     let instance = |fi: usize| scene.surfaces[faces[fi].surface as usize].instance;
-    // Sweep by x so that the pair test is not quadratic on wide scenes.
+    // Occluders are gathered in the order of the faces' left sides (a fixed order: the
+    // cuts, and so the output's points, follow it), from the faces a grid finds near.
     let mut order: Vec<usize> = (0..faces.len()).collect();
     order.sort_by(|&a, &b| faces[a].bbox[0].total_cmp(&faces[b].bbox[0]));
+    let mut rank = vec![0u32; faces.len()];
+    for (r, &fi) in order.iter().enumerate() {
+        rank[fi] = r as u32;
+    }
+    let boxes: Vec<[f64; 4]> = faces.iter().map(|f| f.bbox).collect();
+    let mut grid = BoxGrid::new(&boxes);
+    let mut near: Vec<u32> = Vec::new();
     let mut members: Vec<Vec<usize>> = vec![Vec::new(); n_inst];
     for fi in 0..faces.len() {
         members[instance(fi)].push(fi);
@@ -331,11 +354,11 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 });
                 clip.push_clipped(sil, None, f.bbox, None);
             }
-            for &gi in &order {
+            grid.near(&f.bbox, &mut near);
+            near.sort_unstable_by_key(|&g| rank[g as usize]);
+            for &gi in &near {
+                let gi = gi as usize;
                 let g = &faces[gi];
-                if g.bbox[0] > f.bbox[2] {
-                    break;
-                }
                 let b = instance(gi);
                 if gi == fi
                     || (b == a && scene.convex[a])
@@ -347,21 +370,61 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 }
                 occluder(scene, g, f, &mut clip);
             }
-            let occluders = clip.as_slice();
-            result[fi] = if occluders.is_empty() {
+            result[fi] = if clip.len == 0 {
                 vec![f.contours.clone()]
             } else if let Some(shapes) = match f.contours.as_slice() {
-                [ring] => convex::difference(ring, occluders, tol),
+                [ring] => one_ring_difference(ring, &mut clip, tol),
                 _ => None,
             } {
                 shapes
             } else {
-                overlay.reinit_with_subj_and_clip(&f.contours, occluders);
+                overlay.reinit_with_subj_and_clip(&f.contours, clip.as_slice());
                 overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
             };
         }
     }
     result
+}
+
+/// The visible part of a face of one ring under the occluders of `clip` by cutting
+/// ([`convex`]), or `None` when that does not apply (the face or an occluder not convex,
+/// a hole among the occluders, cut pieces that do not merge): the general boolean
+/// then takes the face and what is left in `clip`. First drops from `clip`, when the face
+/// is convex, the rings that hide nothing of it.
+fn one_ring_difference(ring: &Contour, clip: &mut Rings, tol: f64) -> Option<Vec<Vec<Contour>>> {
+    if !convex::is_convex(ring, 0.0) {
+        return None;
+    }
+    // A ring wholly on the outer side of one of a convex face's edge lines winds zero
+    // times round every point of the face: it hides nothing, and no difference need see
+    // it. The box clip lets through many such rings beside slanted walls, and the general
+    // boolean's cost grows faster than its input (a curvy part's walls seen from above
+    // lie under dozens of them).
+    clip.retain(|r| !outside_an_edge(ring, r));
+    let mut cuts: Vec<&Contour> = Vec::with_capacity(clip.len);
+    for r in clip.as_slice() {
+        match convex::role(r, tol) {
+            Role::Cut => cuts.push(r),
+            Role::Skip => {}
+            Role::General => return None,
+        }
+    }
+    convex::difference_of(ring, &cuts, tol)
+}
+
+/// Whether every point of `ring` lies on or beyond one edge line of the convex `face`
+/// (either orientation).
+fn outside_an_edge(face: &[[f64; 2]], ring: &[[f64; 2]]) -> bool {
+    let n = face.len();
+    let orient = signed_area(face).signum();
+    (0..n).any(|i| {
+        let (p, q) = (face[i], face[(i + 1) % n]);
+        let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
+        (dx != 0.0 || dy != 0.0)
+            && ring
+                .iter()
+                .all(|v| orient * (dx * (v[1] - p[1]) - dy * (v[0] - p[0])) <= 0.0)
+    })
 }
 
 /// Whether `p` is inside the contours (even–odd over every ring).
@@ -373,14 +436,23 @@ fn inside(contours: &[Contour], p: [f64; 2]) -> bool {
 
 /// The visible stretches `[t0, t1]` of every edge, in the order of `scene.edges`.
 pub(crate) fn visible_edges(scene: &Scene) -> Vec<Vec<[f64; 2]>> {
+    let boxes: Vec<[f64; 4]> = scene.faces.iter().map(|f| f.bbox).collect();
+    let mut grid = BoxGrid::new(&boxes);
+    let mut near = Vec::new();
     scene
         .edges
         .iter()
-        .map(|e| visible_stretches(scene, e))
+        .map(|e| visible_stretches(scene, e, &mut grid, &mut near))
         .collect()
 }
 
-fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
+/// `grid` holds the faces' boxes; `near` is scratch.
+fn visible_stretches(
+    scene: &Scene,
+    e: &Edge,
+    grid: &mut BoxGrid,
+    near: &mut Vec<u32>,
+) -> Vec<[f64; 2]> {
     let eb = [
         e.a[0].min(e.b[0]),
         e.a[1].min(e.b[1]),
@@ -390,7 +462,9 @@ fn visible_stretches(scene: &Scene, e: &Edge) -> Vec<[f64; 2]> {
     let (dx, dy) = (e.b[0] - e.a[0], e.b[1] - e.a[1]);
     let mut hidden: Vec<[f64; 2]> = Vec::new();
     let my = scene.surfaces[e.adj[0] as usize];
-    for g in &scene.faces {
+    // The hidden stretches are sorted and merged below: the faces' order does not matter.
+    grid.near(&eb, near);
+    for g in near.iter().map(|&gi| &scene.faces[gi as usize]) {
         if !overlaps(&eb, &g.bbox) || e.adj.contains(&g.surface) {
             continue;
         }
@@ -549,6 +623,121 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// A convex face under a mix of occluders (convex, not convex, rings with holes, some
+    /// far off) on a coarse grid, so that edges coincide: the visible part, by cutting or
+    /// by the general boolean on the occluders left after the rings that hide nothing are
+    /// dropped, agrees with the general boolean's difference of the face and every
+    /// occluder, in area and at probe points (a point is hidden where the occluders'
+    /// winding number is not zero).
+    #[test]
+    fn mixed_occluders_agree_with_the_general_boolean() {
+        use i_overlay::float::single::SingleFloatOverlay;
+        let mut rng = clipflip_geom::Rng::new(11);
+        let at = |rng: &mut clipflip_geom::Rng| (rng.below(13) as f64) * 0.5 - 1.0;
+        let rect = |x0: f64, y0: f64, x1: f64, y1: f64| -> Contour {
+            vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+        };
+        let (mut cut, mut dropped) = (0, 0);
+        let mut overlay: FloatOverlay<[f64; 2]> =
+            FloatOverlay::new_empty(OverlayOptions::default(), Solver::default(), 64);
+        for case in 0..600 {
+            // A parallelogram, as walls are, or a triangle.
+            let (x, y) = (at(&mut rng), at(&mut rng));
+            let (w, h, s) = (
+                1.0 + rng.below(6) as f64 * 0.5,
+                0.5 + rng.below(4) as f64 * 0.5,
+                rng.below(5) as f64 * 0.5 - 1.0,
+            );
+            let face: Contour = if rng.below(4) == 0 {
+                vec![[x, y], [x + w, y], [x + s, y + h]]
+            } else {
+                vec![[x, y], [x + w, y], [x + w + s, y + h], [x + s, y + h]]
+            };
+            let mut clip = Rings::default();
+            let mut all: Vec<Contour> = Vec::new();
+            for _ in 0..1 + rng.below(6) {
+                let (x0, y0) = (at(&mut rng), at(&mut rng));
+                let (x1, y1) = (
+                    x0 + 0.5 + rng.below(6) as f64 * 0.5,
+                    y0 + 0.5 + rng.below(6) as f64 * 0.5,
+                );
+                match rng.below(4) {
+                    0 => {
+                        let r = rect(x0, y0, x1, y1);
+                        clip.push(&r);
+                        all.push(r);
+                    }
+                    1 => {
+                        // An L: not convex.
+                        let (mx, my) = ((x0 + x1) * 0.5, (y0 + y1) * 0.5);
+                        let l = vec![[x0, y0], [x1, y0], [x1, my], [mx, my], [mx, y1], [x0, y1]];
+                        clip.push(&l);
+                        all.push(l);
+                    }
+                    2 => {
+                        // A frame: a ring with a hole.
+                        let outer = rect(x0 - 0.5, y0 - 0.5, x1 + 0.5, y1 + 0.5);
+                        let mut hole = rect(x0, y0, x1, y1);
+                        hole.reverse();
+                        clip.push(&outer);
+                        clip.push(&hole);
+                        all.extend([outer, hole]);
+                    }
+                    _ => {
+                        // Far off: beside the face, or beyond one of its edge lines.
+                        let r = rect(x0 + 20.0, y0, x1 + 20.0, y1);
+                        clip.push(&r);
+                        all.push(r);
+                    }
+                }
+            }
+            let before = clip.len;
+            let got = match one_ring_difference(&face, &mut clip, 1e-9) {
+                Some(got) => {
+                    cut += 1;
+                    got
+                }
+                None => {
+                    overlay.reinit_with_subj_and_clip(std::slice::from_ref(&face), clip.as_slice());
+                    overlay.overlay(OverlayRule::Difference, FillRule::NonZero)
+                }
+            };
+            dropped += before - clip.len;
+            let want = face.overlay(&all, OverlayRule::Difference, FillRule::NonZero);
+            let area = |shapes: &[Vec<Contour>]| -> f64 {
+                shapes.iter().flatten().map(|c| signed_area(c)).sum()
+            };
+            assert!(
+                (area(&got) - area(&want)).abs() < 1e-7,
+                "case {case}: {} vs {}\nface {face:?}\nclips {all:?}",
+                area(&got),
+                area(&want)
+            );
+            let winding = |rings: &[Contour], p: [f64; 2]| -> i32 {
+                rings
+                    .iter()
+                    .filter(|r| ring_contains(r, p))
+                    .map(|r| if signed_area(r) > 0.0 { 1 } else { -1 })
+                    .sum()
+            };
+            for _ in 0..100 {
+                // Off the grid's lines, so no probe lies on a boundary.
+                let p = [at(&mut rng) + 0.123_456, at(&mut rng) + 0.234_567];
+                let visible = ring_contains(&face, p) && winding(&all, p) == 0;
+                let shown = got.iter().flatten().filter(|r| ring_contains(r, p)).count() % 2 == 1;
+                assert_eq!(
+                    shown, visible,
+                    "case {case} at {p:?}: {got:?}\nclips {all:?}"
+                );
+            }
+        }
+        // Both ways taken often, and rings dropped.
+        assert!(
+            (200..550).contains(&cut) && dropped > 1000,
+            "{cut} of 600 by cutting, {dropped} rings dropped"
+        );
     }
 
     #[test]

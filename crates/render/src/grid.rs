@@ -1,0 +1,225 @@
+//! A uniform grid over axis-aligned boxes, for finding the boxes that may meet a given
+//! one without looking at every box.
+//!
+//! Hidden-surface removal tests every face against the faces whose image boxes overlap
+//! its own. A sweep by the boxes' left sides still visits, for each face, every face that
+//! starts left of its right side: about half of them, so the scan grows with the square
+//! of the face count (24,000 steps for 1,400 overlapping pairs on a 195-face view). The
+//! grid visits only the faces registered in the cells a box covers.
+
+/// Boxes `[x0, y0, x1, y1]` by the cells of a uniform grid they cover, stored flat
+/// (compressed rows: `items[starts[c]..starts[c + 1]]` are the boxes of cell `c`).
+pub(crate) struct BoxGrid {
+    origin: [f64; 2],
+    /// Cells per unit length along x and y.
+    scale: [f64; 2],
+    cols: usize,
+    rows: usize,
+    starts: Vec<u32>,
+    items: Vec<u32>,
+    /// Per box, the query that last reported it (so that a box in several cells is
+    /// reported once).
+    seen: Vec<u32>,
+    query: u32,
+}
+
+impl BoxGrid {
+    /// The grid of `boxes`, with about as many cells as boxes (at most 64 × 64). Boxes
+    /// that are empty or not finite are never reported.
+    pub fn new(boxes: &[[f64; 4]]) -> BoxGrid {
+        let finite =
+            |b: &&[f64; 4]| b.iter().all(|v| v.is_finite()) && b[0] <= b[2] && b[1] <= b[3];
+        let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
+        for b in boxes.iter().filter(finite) {
+            for k in 0..2 {
+                lo[k] = lo[k].min(b[k]);
+                hi[k] = hi[k].max(b[k + 2]);
+            }
+        }
+        let extent = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
+        // Square-ish cells, about one per box.
+        let n = boxes.len().max(1) as f64;
+        let (cols, rows) = match (extent[0] > 0.0, extent[1] > 0.0) {
+            (true, true) => {
+                let aspect = extent[0] / extent[1];
+                let cols = (n * aspect).sqrt().round().clamp(1.0, 64.0);
+                let rows = (n / aspect).sqrt().round().clamp(1.0, 64.0);
+                (cols as usize, rows as usize)
+            }
+            // Every box on one line: cells along it.
+            (true, false) => (n.min(64.0) as usize, 1),
+            (false, true) => (1, n.min(64.0) as usize),
+            (false, false) => (1, 1),
+        };
+        let scale = [
+            if extent[0] > 0.0 {
+                cols as f64 / extent[0]
+            } else {
+                0.0
+            },
+            if extent[1] > 0.0 {
+                rows as f64 / extent[1]
+            } else {
+                0.0
+            },
+        ];
+        let mut grid = BoxGrid {
+            origin: if lo[0].is_finite() { lo } else { [0.0; 2] },
+            scale,
+            cols,
+            rows,
+            starts: vec![0; cols * rows + 1],
+            items: Vec::new(),
+            seen: vec![0; boxes.len()],
+            query: 0,
+        };
+        // Count per cell, then place: two passes over the boxes, no per-cell vectors.
+        for b in boxes.iter().filter(finite) {
+            let ([c0, r0], [c1, r1]) = grid.span(b);
+            for r in r0..=r1 {
+                for c in c0..=c1 {
+                    grid.starts[r * cols + c + 1] += 1;
+                }
+            }
+        }
+        for c in 0..cols * rows {
+            grid.starts[c + 1] += grid.starts[c];
+        }
+        grid.items = vec![0; grid.starts[cols * rows] as usize];
+        let mut fill: Vec<u32> = grid.starts[..cols * rows].to_vec();
+        for (i, b) in boxes.iter().enumerate() {
+            if !finite(&b) {
+                continue;
+            }
+            let ([c0, r0], [c1, r1]) = grid.span(b);
+            for r in r0..=r1 {
+                for c in c0..=c1 {
+                    let slot = &mut fill[r * cols + c];
+                    grid.items[*slot as usize] = i as u32;
+                    *slot += 1;
+                }
+            }
+        }
+        grid
+    }
+
+    /// The cells a box covers, first and last column and row (clamped to the grid).
+    fn span(&self, b: &[f64; 4]) -> ([usize; 2], [usize; 2]) {
+        // `as usize` saturates: below the origin (or not a number) is cell 0.
+        let cell = |v: f64, k: usize, n: usize| {
+            (((v - self.origin[k]) * self.scale[k]).floor() as usize).min(n - 1)
+        };
+        (
+            [cell(b[0], 0, self.cols), cell(b[1], 1, self.rows)],
+            [cell(b[2], 0, self.cols), cell(b[3], 1, self.rows)],
+        )
+    }
+
+    /// Appends to `out` (cleared first) every box, once, registered in a cell that `b`
+    /// covers: a superset of the boxes overlapping `b`, in no particular order.
+    pub fn near(&mut self, b: &[f64; 4], out: &mut Vec<u32>) {
+        out.clear();
+        if !b.iter().all(|v| !v.is_nan()) {
+            return;
+        }
+        self.query = self.query.wrapping_add(1);
+        if self.query == 0 {
+            // Wrapped round: forget every earlier query.
+            self.seen.fill(0);
+            self.query = 1;
+        }
+        let ([c0, r0], [c1, r1]) = self.span(b);
+        for r in r0..=r1 {
+            for c in c0..=c1 {
+                let cell = r * self.cols + c;
+                for &i in &self.items[self.starts[cell] as usize..self.starts[cell + 1] as usize] {
+                    let s = &mut self.seen[i as usize];
+                    if *s != self.query {
+                        *s = self.query;
+                        out.push(i);
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
+        a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+    }
+
+    /// Every box overlapping the query box is reported, once, whatever the boxes' sizes
+    /// (from points to the whole extent) and wherever the query lies (inside, across the
+    /// border, far outside).
+    #[test]
+    fn reports_every_overlapping_box_once() {
+        // A small deterministic generator: the test must not depend on a seed it prints.
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..200 {
+            let n = 1 + case % 60;
+            let boxes: Vec<[f64; 4]> = (0..n)
+                .map(|_| {
+                    let (x, y) = (next() * 100.0, next() * 40.0);
+                    let size = if next() < 0.1 {
+                        0.0
+                    } else {
+                        next().powi(3) * 80.0
+                    };
+                    [x, y, x + size * next(), y + size * next()]
+                })
+                .collect();
+            let mut grid = BoxGrid::new(&boxes);
+            let mut out = Vec::new();
+            for _ in 0..50 {
+                let (x, y) = (next() * 160.0 - 30.0, next() * 100.0 - 30.0);
+                let q = [x, y, x + next() * 30.0, y + next() * 30.0];
+                grid.near(&q, &mut out);
+                let mut got = out.clone();
+                got.sort_unstable();
+                let len = got.len();
+                got.dedup();
+                assert_eq!(got.len(), len, "reported twice");
+                for (i, b) in boxes.iter().enumerate() {
+                    if overlaps(b, &q) {
+                        assert!(
+                            got.binary_search(&(i as u32)).is_ok(),
+                            "missed {b:?} for {q:?}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn odd_boxes_are_skipped_not_fatal() {
+        let boxes = [
+            [0.0, 0.0, 1.0, 1.0],
+            [f64::NAN, 0.0, 1.0, 1.0],
+            [5.0, 5.0, 4.0, 4.0],
+            [f64::NEG_INFINITY, 0.0, 0.0, 1.0],
+        ];
+        let mut grid = BoxGrid::new(&boxes);
+        let mut out = Vec::new();
+        grid.near(&[-10.0, -10.0, 10.0, 10.0], &mut out);
+        assert_eq!(out, [0]);
+        grid.near(&[f64::NAN, 0.0, 1.0, 1.0], &mut out);
+        assert!(out.is_empty());
+        // Every box degenerate in one axis: one row of cells.
+        let flat = [[0.0, 2.0, 1.0, 2.0], [3.0, 2.0, 4.0, 2.0]];
+        let mut grid = BoxGrid::new(&flat);
+        grid.near(&[0.5, 0.0, 3.5, 5.0], &mut out);
+        out.sort_unstable();
+        assert_eq!(out, [0, 1]);
+    }
+}
