@@ -355,6 +355,8 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 clip.push_clipped(sil, None, f.bbox, None);
             }
             grid.near(&f.bbox, &mut near);
+            // The boxes that overlap (the grid's cells hold more), then in order.
+            near.retain(|&g| overlaps(&f.bbox, &faces[g as usize].bbox));
             near.sort_unstable_by_key(|&g| rank[g as usize]);
             for &gi in &near {
                 let gi = gi as usize;
