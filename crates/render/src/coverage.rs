@@ -501,13 +501,8 @@ mod tests {
     /// one are the whole image, byte for byte, in both alpha modes.
     #[test]
     fn bands_are_the_image_on_random_polygons() {
-        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = clipflip_geom::Rng::new(0x9e37_79b9_7f4a_7c15);
+        let mut next = move || rng.unit();
         for case in 0..400 {
             let w = 1 + (next() * 40.0) as u32;
             let h = 1 + (next() * 100.0) as u32;

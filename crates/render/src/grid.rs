@@ -7,6 +7,11 @@
 //! of the face count (24,000 steps for 1,400 overlapping pairs on a 195-face view). The
 //! grid visits only the faces registered in the cells a box covers.
 
+/// Whether two boxes `[x0, y0, x1, y1]` overlap (touching counts).
+pub(crate) fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
+    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
+}
+
 /// Boxes `[x0, y0, x1, y1]` by the cells of a uniform grid they cover, stored flat
 /// (compressed rows: `items[starts[c]..starts[c + 1]]` are the boxes of cell `c`).
 pub(crate) struct BoxGrid {
@@ -148,23 +153,13 @@ impl BoxGrid {
 mod tests {
     use super::*;
 
-    fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
-        a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
-    }
-
     /// Every box overlapping the query box is reported, once, whatever the boxes' sizes
     /// (from points to the whole extent) and wherever the query lies (inside, across the
     /// border, far outside).
     #[test]
     fn reports_every_overlapping_box_once() {
-        // A small deterministic generator: the test must not depend on a seed it prints.
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rng = clipflip_geom::Rng::new(5);
+        let mut next = move || rng.unit();
         for case in 0..200 {
             let n = 1 + case % 60;
             let boxes: Vec<[f64; 4]> = (0..n)

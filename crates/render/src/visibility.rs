@@ -19,12 +19,8 @@ use i_overlay::float::overlay::{FloatOverlay, OverlayOptions};
 use i_overlay::float::simplify::SimplifyShape;
 
 use crate::convex::{self, Role};
-use crate::grid::BoxGrid;
+use crate::grid::{overlaps, BoxGrid};
 use crate::scene::{ring_contains, signed_area, Contour, Edge, Face, Scene};
-
-fn overlaps(a: &[f64; 4], b: &[f64; 4]) -> bool {
-    a[0] <= b[2] && b[0] <= a[2] && a[1] <= b[3] && b[1] <= a[3]
-}
 
 /// Sutherland–Hodgman clip of a ring to `h(x, y) = a x + b y + c ≥ 0`, into `out`
 /// (cleared first, so that buffers are reused). For a ring that is not convex the result
