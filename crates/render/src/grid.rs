@@ -22,6 +22,8 @@ pub(crate) struct BoxGrid {
     rows: usize,
     starts: Vec<u32>,
     items: Vec<u32>,
+    /// Boxes over many cells, reported by every query.
+    large: Vec<u32>,
     /// Per box, the query that last reported it (so that a box in several cells is
     /// reported once).
     seen: Vec<u32>,
@@ -30,57 +32,78 @@ pub(crate) struct BoxGrid {
 
 impl BoxGrid {
     /// The grid of `boxes`, with about as many cells as boxes (at most 64 × 64). Boxes
-    /// that are empty or not finite are never reported.
+    /// with a NaN side, or inverted, are never reported; boxes reaching to infinity
+    /// are, in the cells at the grid's edge.
     pub fn new(boxes: &[[f64; 4]]) -> BoxGrid {
-        let finite =
-            |b: &&[f64; 4]| b.iter().all(|v| v.is_finite()) && b[0] <= b[2] && b[1] <= b[3];
+        let valid = |b: &[f64; 4]| !b.iter().any(|v| v.is_nan()) && b[0] <= b[2] && b[1] <= b[3];
+        // The extent of the finite boxes: the cells cover it, the rest go to the edges.
         let (mut lo, mut hi) = ([f64::INFINITY; 2], [f64::NEG_INFINITY; 2]);
-        for b in boxes.iter().filter(finite) {
+        for b in boxes
+            .iter()
+            .filter(|b| valid(b) && b.iter().all(|v| v.is_finite()))
+        {
             for k in 0..2 {
                 lo[k] = lo[k].min(b[k]);
                 hi[k] = hi[k].max(b[k + 2]);
             }
         }
-        let extent = [(hi[0] - lo[0]).max(0.0), (hi[1] - lo[1]).max(0.0)];
+        let extent = [hi[0] - lo[0], hi[1] - lo[1]];
+        // An axis is divided only when its extent is a positive finite number (it is
+        // not when every box is on one line, or the spread overflows).
+        let divided = |e: f64| e > 0.0 && e.is_finite();
+        let count = |v: f64| {
+            if v.is_nan() {
+                1
+            } else {
+                v.round().clamp(1.0, 64.0) as usize
+            }
+        };
         // Square-ish cells, about one per box.
         let n = boxes.len().max(1) as f64;
-        let (cols, rows) = match (extent[0] > 0.0, extent[1] > 0.0) {
+        let (cols, rows) = match (divided(extent[0]), divided(extent[1])) {
             (true, true) => {
                 let aspect = extent[0] / extent[1];
-                let cols = (n * aspect).sqrt().round().clamp(1.0, 64.0);
-                let rows = (n / aspect).sqrt().round().clamp(1.0, 64.0);
-                (cols as usize, rows as usize)
+                (count((n * aspect).sqrt()), count((n / aspect).sqrt()))
             }
             // Every box on one line: cells along it.
-            (true, false) => (n.min(64.0) as usize, 1),
-            (false, true) => (1, n.min(64.0) as usize),
+            (true, false) => (count(n), 1),
+            (false, true) => (1, count(n)),
             (false, false) => (1, 1),
         };
-        let scale = [
-            if extent[0] > 0.0 {
-                cols as f64 / extent[0]
+        let scale = |k: usize, cells: usize| {
+            if divided(extent[k]) {
+                cells as f64 / extent[k]
             } else {
                 0.0
-            },
-            if extent[1] > 0.0 {
-                rows as f64 / extent[1]
-            } else {
-                0.0
-            },
-        ];
+            }
+        };
         let mut grid = BoxGrid {
-            origin: if lo[0].is_finite() { lo } else { [0.0; 2] },
-            scale,
+            origin: if lo[0].is_finite() && lo[1].is_finite() {
+                lo
+            } else {
+                [0.0; 2]
+            },
+            scale: [scale(0, cols), scale(1, rows)],
             cols,
             rows,
             starts: vec![0; cols * rows + 1],
             items: Vec::new(),
+            large: Vec::new(),
             seen: vec![0; boxes.len()],
             query: 0,
         };
+        // A box over more than a quarter of the cells is tested on every query instead:
+        // registered in each, it would be walked once per cell a query covers.
+        let large_from = (cols * rows / 4).max(16);
+        let covered =
+            |([c0, r0], [c1, r1]): ([usize; 2], [usize; 2])| (c1 - c0 + 1) * (r1 - r0 + 1);
         // Count per cell, then place: two passes over the boxes, no per-cell vectors.
-        for b in boxes.iter().filter(finite) {
-            let ([c0, r0], [c1, r1]) = grid.span(b);
+        for b in boxes.iter().filter(|b| valid(b)) {
+            let span = grid.span(b);
+            if covered(span) > large_from {
+                continue;
+            }
+            let ([c0, r0], [c1, r1]) = span;
             for r in r0..=r1 {
                 for c in c0..=c1 {
                     grid.starts[r * cols + c + 1] += 1;
@@ -93,10 +116,15 @@ impl BoxGrid {
         grid.items = vec![0; grid.starts[cols * rows] as usize];
         let mut fill: Vec<u32> = grid.starts[..cols * rows].to_vec();
         for (i, b) in boxes.iter().enumerate() {
-            if !finite(&b) {
+            if !valid(b) {
                 continue;
             }
-            let ([c0, r0], [c1, r1]) = grid.span(b);
+            let span = grid.span(b);
+            if covered(span) > large_from {
+                grid.large.push(i as u32);
+                continue;
+            }
+            let ([c0, r0], [c1, r1]) = span;
             for r in r0..=r1 {
                 for c in c0..=c1 {
                     let slot = &mut fill[r * cols + c];
@@ -121,12 +149,14 @@ impl BoxGrid {
     }
 
     /// Appends to `out` (cleared first) every box, once, registered in a cell that `b`
-    /// covers: a superset of the boxes overlapping `b`, in no particular order.
+    /// covers, and every large box: a superset of the boxes overlapping `b`, in no
+    /// particular order.
     pub fn near(&mut self, b: &[f64; 4], out: &mut Vec<u32>) {
         out.clear();
-        if !b.iter().all(|v| !v.is_nan()) {
+        if b.iter().any(|v| v.is_nan()) {
             return;
         }
+        out.extend_from_slice(&self.large);
         self.query = self.query.wrapping_add(1);
         if self.query == 0 {
             // Wrapped round: forget every earlier query.
@@ -197,24 +227,62 @@ mod tests {
     }
 
     #[test]
-    fn odd_boxes_are_skipped_not_fatal() {
+    fn odd_boxes_are_reported_or_skipped_not_fatal() {
         let boxes = [
             [0.0, 0.0, 1.0, 1.0],
             [f64::NAN, 0.0, 1.0, 1.0],
             [5.0, 5.0, 4.0, 4.0],
             [f64::NEG_INFINITY, 0.0, 0.0, 1.0],
+            [20.0, 20.0, 21.0, 21.0],
         ];
         let mut grid = BoxGrid::new(&boxes);
         let mut out = Vec::new();
-        grid.near(&[-10.0, -10.0, 10.0, 10.0], &mut out);
-        assert_eq!(out, [0]);
-        grid.near(&[f64::NAN, 0.0, 1.0, 1.0], &mut out);
-        assert!(out.is_empty());
+        let mut near = |grid: &mut BoxGrid, q: [f64; 4]| {
+            grid.near(&q, &mut out);
+            let mut got: Vec<u32> = out
+                .iter()
+                .copied()
+                .filter(|&i| overlaps(&boxes[i as usize], &q))
+                .collect();
+            got.sort_unstable();
+            got
+        };
+        // NaN and inverted boxes never; one reaching to minus infinity where it overlaps.
+        assert_eq!(near(&mut grid, [-10.0, -10.0, 10.0, 10.0]), [0, 3]);
+        assert_eq!(near(&mut grid, [-1e300, 0.5, -1e299, 0.6]), [3]);
+        assert!(near(&mut grid, [f64::NAN, 0.0, 1.0, 1.0]).is_empty());
         // Every box degenerate in one axis: one row of cells.
         let flat = [[0.0, 2.0, 1.0, 2.0], [3.0, 2.0, 4.0, 2.0]];
         let mut grid = BoxGrid::new(&flat);
         grid.near(&[0.5, 0.0, 3.5, 5.0], &mut out);
         out.sort_unstable();
         assert_eq!(out, [0, 1]);
+        // A spread that overflows (1e308 − (−1e308) is infinite), and one far below a
+        // unit: no panic, and every overlapping box found.
+        for boxes in [
+            vec![[-1e308; 4], [1e308; 4], [0.0, 0.0, 1.0, 1.0]],
+            vec![[0.0, 0.0, 1e-300, 1e-300], [2e-300, 0.0, 3e-300, 1e-300]],
+        ] {
+            let mut grid = BoxGrid::new(&boxes);
+            for (i, b) in boxes.iter().enumerate() {
+                grid.near(b, &mut out);
+                assert!(out.contains(&(i as u32)), "{b:?} not near itself");
+            }
+        }
+    }
+
+    /// Boxes that each cover most of the extent are kept apart, not registered in every
+    /// cell: the grid stays as small as the boxes, and they are still reported.
+    #[test]
+    fn large_boxes_are_reported_without_filling_every_cell() {
+        let mut boxes: Vec<[f64; 4]> = (0..1000)
+            .map(|i| [0.0, 0.0, 100.0 + i as f64 * 1e-3, 100.0])
+            .collect();
+        boxes.push([50.0, 50.0, 50.5, 50.5]);
+        let mut grid = BoxGrid::new(&boxes);
+        assert!(grid.items.len() < 10, "{} cell entries", grid.items.len());
+        let mut out = Vec::new();
+        grid.near(&[50.2, 50.2, 50.3, 50.3], &mut out);
+        assert_eq!(out.len(), 1001);
     }
 }

@@ -120,6 +120,19 @@ fn points_data<'a>(
     count
 }
 
+/// `M x y L x y …` for an open polyline (see [`points_data`]). A line shorter than the
+/// last decimal is still written as a zero-length segment: its round caps draw a dot, as
+/// they would have for the line.
+fn polyline_data(d: &mut Vec<u8>, num: &Num, line: &[[f64; 2]]) {
+    if points_data(d, num, line.iter(), false) == 1 {
+        let p = line[0];
+        d.push(b'L');
+        num.0.write_bytes(d, p[0]);
+        d.push(b' ');
+        num.0.write_bytes(d, p[1]);
+    }
+}
+
 /// Writes the SVG scaffold of a drawing.
 pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: &str) -> String {
     let vb = scene.viewport.view_box;
@@ -216,16 +229,7 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
             );
             let mut d = Vec::new();
             for line in polylines {
-                if points_data(&mut d, &num, line.iter(), false) == 1 {
-                    // A stroke shorter than the last decimal: still a dot, as the round
-                    // caps of a zero-length segment draw it.
-                    if let Some(p) = line.first() {
-                        d.push(b'L');
-                        num.0.write_bytes(&mut d, p[0]);
-                        d.push(b' ');
-                        num.0.write_bytes(&mut d, p[1]);
-                    }
-                }
+                polyline_data(&mut d, &num, line);
             }
             out.push_str(std::str::from_utf8(&d).expect("ASCII path data"));
             out.push_str("\"/>");
@@ -238,7 +242,7 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
 
 #[cfg(test)]
 mod tests {
-    use super::{path_data, points_data, Num};
+    use super::{path_data, points_data, polyline_data, Num};
 
     /// Points that the kept decimals cannot tell apart are written once; a shape that
     /// shrinks below three points is left out with its holes, and the rest stays.
@@ -276,6 +280,12 @@ mod tests {
             (n, String::from_utf8(d).unwrap().as_str()),
             (3, "M0 0L1 1L0 0")
         );
+        // An outline shorter than the last decimal stays a dot; an empty one is nothing.
+        let mut d = Vec::new();
+        polyline_data(&mut d, &num, &[[3.0, 4.0], [3.001, 4.002]]);
+        polyline_data(&mut d, &num, &[]);
+        polyline_data(&mut d, &num, &[[5.0, 5.0], [6.0, 5.0]]);
+        assert_eq!(String::from_utf8(d).unwrap(), "M3 4L3 4M5 5L6 5");
     }
 
     /// Coarser drawings get fewer decimals: 1/10000 of the size is kept.

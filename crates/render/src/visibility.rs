@@ -20,7 +20,7 @@ use i_overlay::float::simplify::SimplifyShape;
 
 use crate::convex::{self, Role};
 use crate::grid::{overlaps, BoxGrid};
-use crate::scene::{ring_contains, signed_area, Contour, Edge, Face, Scene};
+use crate::scene::{ring_contains, Contour, Edge, Face, Scene};
 
 /// Sutherland–Hodgman clip of a ring to `h(x, y) = a x + b y + c ≥ 0`, into `out`
 /// (cleared first, so that buffers are reused). For a ring that is not convex the result
@@ -414,7 +414,16 @@ fn one_ring_difference(ring: &Contour, clip: &mut Rings, tol: f64) -> Option<Vec
 /// (either orientation).
 fn outside_an_edge(face: &[[f64; 2]], ring: &[[f64; 2]]) -> bool {
     let n = face.len();
-    let orient = signed_area(face).signum();
+    // The orientation from the area about the face's own first corner: far from the
+    // origin the plain shoelace sum of a thin face loses its sign to rounding.
+    let o = face[0];
+    let twice_area: f64 = (1..n.saturating_sub(1))
+        .map(|i| {
+            let (p, q) = (face[i], face[i + 1]);
+            (p[0] - o[0]) * (q[1] - o[1]) - (q[0] - o[0]) * (p[1] - o[1])
+        })
+        .sum();
+    let orient = twice_area.signum();
     (0..n).any(|i| {
         let (p, q) = (face[i], face[(i + 1) % n]);
         let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
@@ -544,6 +553,7 @@ fn visible_stretches(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::scene::signed_area;
 
     /// Slabs apart in depth stack by the side the camera looks from; slabs that share
     /// depth, or a camera square to the depth axis, leave it to the faces.
@@ -648,11 +658,15 @@ mod tests {
                 0.5 + rng.below(4) as f64 * 0.5,
                 rng.below(5) as f64 * 0.5 - 1.0,
             );
-            let face: Contour = if rng.below(4) == 0 {
+            let mut face: Contour = if rng.below(4) == 0 {
                 vec![[x, y], [x + w, y], [x + s, y + h]]
             } else {
                 vec![[x, y], [x + w, y], [x + w + s, y + h], [x + s, y + h]]
             };
+            // Either orientation: the edge lines' outer sides follow it.
+            if rng.below(3) == 0 {
+                face.reverse();
+            }
             let mut clip = Rings::default();
             let mut all: Vec<Contour> = Vec::new();
             for _ in 0..1 + rng.below(6) {
@@ -692,6 +706,7 @@ mod tests {
                 }
             }
             let before = clip.len;
+            // The cut takes positive faces only; the general boolean either.
             let got = match one_ring_difference(&face, &mut clip, 1e-9) {
                 Some(got) => {
                     cut += 1;
@@ -721,8 +736,12 @@ mod tests {
                     .sum()
             };
             for _ in 0..100 {
-                // Off the grid's lines, so no probe lies on a boundary.
-                let p = [at(&mut rng) + 0.123_456, at(&mut rng) + 0.234_567];
+                // Over everything a face can reach, off the grid's lines, so no probe
+                // lies on a boundary.
+                let p = [
+                    rng.below(25) as f64 * 0.5 - 2.0 + 0.123_456,
+                    rng.below(17) as f64 * 0.5 - 1.0 + 0.234_567,
+                ];
                 let visible = ring_contains(&face, p) && winding(&all, p) == 0;
                 let shown = got.iter().flatten().filter(|r| ring_contains(r, p)).count() % 2 == 1;
                 assert_eq!(
@@ -736,6 +755,26 @@ mod tests {
             (200..550).contains(&cut) && dropped > 1000,
             "{cut} of 600 by cutting, {dropped} rings dropped"
         );
+    }
+
+    /// A face that is not convex keeps every occluder: a ring beyond one of its edge
+    /// lines may still lie over another part of it (here in the L's upper arm, beyond the
+    /// line of the step).
+    #[test]
+    fn a_face_not_convex_keeps_its_occluders() {
+        let l: Contour = vec![
+            [0.0, 0.0],
+            [2.0, 0.0],
+            [2.0, 1.0],
+            [1.0, 1.0],
+            [1.0, 2.0],
+            [0.0, 2.0],
+        ];
+        let mut clip = Rings::default();
+        clip.push(&[[0.0, 1.2], [0.8, 1.2], [0.8, 1.8], [0.0, 1.8]]);
+        assert!(outside_an_edge(&l, &clip.as_slice()[0]));
+        assert!(one_ring_difference(&l, &mut clip, 1e-9).is_none());
+        assert_eq!(clip.len, 1);
     }
 
     #[test]
