@@ -488,6 +488,20 @@ fn drop_collinear(ring: Contour, tol: f64) -> Contour {
     out
 }
 
+/// The L of the 2 × 2 square with its upper right quarter cut away: the simplest ring
+/// that is not convex, for the tests here and in `visibility`.
+#[cfg(test)]
+pub(crate) fn l_shape() -> Contour {
+    vec![
+        [0.0, 0.0],
+        [2.0, 0.0],
+        [2.0, 1.0],
+        [1.0, 1.0],
+        [1.0, 2.0],
+        [0.0, 2.0],
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -613,14 +627,7 @@ mod tests {
 
     #[test]
     fn not_convex_is_left_to_the_general_boolean() {
-        let l = vec![
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ];
+        let l = l_shape();
         assert!(difference(&rect(0.0, 0.0, 3.0, 3.0), std::slice::from_ref(&l), 1e-9).is_none());
         assert!(difference(&l, &[rect(0.5, 0.5, 3.0, 3.0)], 1e-9).is_none());
         let mut hole = rect(1.0, 1.0, 2.0, 2.0);

@@ -762,14 +762,7 @@ mod tests {
     /// line of the step).
     #[test]
     fn a_face_not_convex_keeps_its_occluders() {
-        let l: Contour = vec![
-            [0.0, 0.0],
-            [2.0, 0.0],
-            [2.0, 1.0],
-            [1.0, 1.0],
-            [1.0, 2.0],
-            [0.0, 2.0],
-        ];
+        let l = convex::l_shape();
         let mut clip = Rings::default();
         clip.push(&[[0.0, 1.2], [0.8, 1.2], [0.8, 1.8], [0.0, 1.8]]);
         assert!(outside_an_edge(&l, &clip.as_slice()[0]));
