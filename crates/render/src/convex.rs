@@ -488,6 +488,13 @@ fn drop_collinear(ring: Contour, tol: f64) -> Contour {
     out
 }
 
+/// The axis-aligned rectangle from `(x0, y0)` to `(x1, y1)`, positive, for the tests here
+/// and in `visibility`.
+#[cfg(test)]
+pub(crate) fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Contour {
+    vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
+}
+
 /// The L of the 2 × 2 square with its upper right quarter cut away: the simplest ring
 /// that is not convex, for the tests here and in `visibility`.
 #[cfg(test)]
@@ -505,10 +512,6 @@ pub(crate) fn l_shape() -> Contour {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Contour {
-        vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
-    }
 
     fn area(shapes: &[Vec<Contour>]) -> f64 {
         shapes.iter().flatten().map(|c| signed_area(c)).sum()

@@ -95,19 +95,29 @@ impl BoxGrid {
         // A box over more than a quarter of the cells is tested on every query instead:
         // registered in each, it would be walked once per cell a query covers.
         let large_from = (cols * rows / 4).max(16);
-        let covered =
-            |([c0, r0], [c1, r1]): ([usize; 2], [usize; 2])| (c1 - c0 + 1) * (r1 - r0 + 1);
-        // Count per cell, then place: two passes over the boxes, no per-cell vectors.
-        for b in boxes.iter().filter(|b| valid(b)) {
-            let span = grid.span(b);
-            if covered(span) > large_from {
-                continue;
-            }
-            let ([c0, r0], [c1, r1]) = span;
-            for r in r0..=r1 {
-                for c in c0..=c1 {
-                    grid.starts[r * cols + c + 1] += 1;
+        // Each valid box's cells, once: `None` for the rest (large ones set aside).
+        let spans: Vec<Option<([usize; 2], [usize; 2])>> = boxes
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                if !valid(b) {
+                    return None;
                 }
+                let span @ ([c0, r0], [c1, r1]) = grid.span(b);
+                if (c1 - c0 + 1) * (r1 - r0 + 1) > large_from {
+                    grid.large.push(i as u32);
+                    return None;
+                }
+                Some(span)
+            })
+            .collect();
+        let cells = |([c0, r0], [c1, r1]): ([usize; 2], [usize; 2])| {
+            (r0..=r1).flat_map(move |r| (c0..=c1).map(move |c| r * cols + c))
+        };
+        // Count per cell, then place: two passes, no per-cell vectors.
+        for &span in spans.iter().flatten() {
+            for cell in cells(span) {
+                grid.starts[cell + 1] += 1;
             }
         }
         for c in 0..cols * rows {
@@ -115,22 +125,10 @@ impl BoxGrid {
         }
         grid.items = vec![0; grid.starts[cols * rows] as usize];
         let mut fill: Vec<u32> = grid.starts[..cols * rows].to_vec();
-        for (i, b) in boxes.iter().enumerate() {
-            if !valid(b) {
-                continue;
-            }
-            let span = grid.span(b);
-            if covered(span) > large_from {
-                grid.large.push(i as u32);
-                continue;
-            }
-            let ([c0, r0], [c1, r1]) = span;
-            for r in r0..=r1 {
-                for c in c0..=c1 {
-                    let slot = &mut fill[r * cols + c];
-                    grid.items[*slot as usize] = i as u32;
-                    *slot += 1;
-                }
+        for (i, span) in spans.iter().enumerate() {
+            for cell in span.iter().flat_map(|&s| cells(s)) {
+                grid.items[fill[cell] as usize] = i as u32;
+                fill[cell] += 1;
             }
         }
         grid

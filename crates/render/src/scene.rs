@@ -270,15 +270,17 @@ impl Scene {
                 .instances
                 .iter()
                 .map(|m| {
-                    let ring: Vec<[f64; 2]> = m
-                        .region
-                        .outer()
-                        .points()
-                        .iter()
-                        .map(|p| [p.x, p.y])
-                        .collect();
                     // No tolerance: a dent however slight keeps the face tests.
-                    m.region.holes().is_empty() && crate::convex::is_convex(&ring, 0.0)
+                    m.region.holes().is_empty() && {
+                        let ring: Vec<[f64; 2]> = m
+                            .region
+                            .outer()
+                            .points()
+                            .iter()
+                            .map(|p| [p.x, p.y])
+                            .collect();
+                        crate::convex::is_convex(&ring, 0.0)
+                    }
                 })
                 .collect(),
         };

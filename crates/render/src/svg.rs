@@ -99,9 +99,7 @@ fn points_data<'a>(
         let at = d.len();
         d.push(if count == 0 { b'M' } else { b'L' });
         let text = d.len();
-        num.0.write_bytes(d, p[0]);
-        d.push(b' ');
-        num.0.write_bytes(d, p[1]);
+        point_data(d, num, p);
         if count > 0 && d[text..] == d[last.clone()] {
             d.truncate(at);
             continue;
@@ -125,12 +123,16 @@ fn points_data<'a>(
 /// they would have for the line.
 fn polyline_data(d: &mut Vec<u8>, num: &Num, line: &[[f64; 2]]) {
     if points_data(d, num, line.iter(), false) == 1 {
-        let p = line[0];
         d.push(b'L');
-        num.0.write_bytes(d, p[0]);
-        d.push(b' ');
-        num.0.write_bytes(d, p[1]);
+        point_data(d, num, &line[0]);
     }
+}
+
+/// `x y` of one point.
+fn point_data(d: &mut Vec<u8>, num: &Num, p: &[f64; 2]) {
+    num.0.write_bytes(d, p[0]);
+    d.push(b' ');
+    num.0.write_bytes(d, p[1]);
 }
 
 /// Writes the SVG scaffold of a drawing.

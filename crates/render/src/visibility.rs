@@ -5,10 +5,10 @@
 //! the image (both depths are affine in image coordinates). The visible part of `F` is
 //! therefore `proj(F)` minus the union, over every other face, of `proj(G)` clipped to that
 //! half-plane: one polygon difference per face, with no depth sort at all, so it is right
-//! for cyclic overlaps and interpenetrating parts too. For a convex face (most are) the
-//! difference is made by cutting along the convex occluders ([`crate::convex`]), and only
-//! the occluders that are not convex, if any, go through the general boolean (i_overlay),
-//! against what the cuts left; faces that are not convex go through it whole. Faces are
+//! for cyclic overlaps and interpenetrating parts too. For a convex face (most are), the
+//! occluder rings wholly beyond one of its edge lines are dropped first; the difference is
+//! then made by cutting ([`crate::convex`]) when every occluder left is convex, and by the
+//! general boolean (i_overlay) otherwise, as for faces that are not convex. Faces are
 //! paired through a grid of their boxes ([`crate::grid`]). Edges are clipped the same
 //! way, against the same half-planes, as segments.
 
@@ -398,7 +398,8 @@ fn one_ring_difference(ring: &Contour, clip: &mut Rings, tol: f64) -> Option<Vec
     // it. The box clip lets through many such rings beside slanted walls, and the general
     // boolean's cost grows faster than its input (a curvy part's walls seen from above
     // lie under dozens of them).
-    clip.retain(|r| !outside_an_edge(ring, r));
+    let orient = orientation(ring);
+    clip.retain(|r| !outside_an_edge(ring, orient, r));
     let mut cuts: Vec<&Contour> = Vec::with_capacity(clip.len);
     for r in clip.as_slice() {
         match convex::role(r, tol) {
@@ -410,20 +411,24 @@ fn one_ring_difference(ring: &Contour, clip: &mut Rings, tol: f64) -> Option<Vec
     convex::difference_of(ring, &cuts, tol)
 }
 
-/// Whether every point of `ring` lies on or beyond one edge line of the convex `face`
-/// (either orientation).
-fn outside_an_edge(face: &[[f64; 2]], ring: &[[f64; 2]]) -> bool {
-    let n = face.len();
-    // The orientation from the area about the face's own first corner: far from the
-    // origin the plain shoelace sum of a thin face loses its sign to rounding.
-    let o = face[0];
-    let twice_area: f64 = (1..n.saturating_sub(1))
+/// The sign of a ring's area (1 for counter-clockwise in x-right, y-up terms, −1 the
+/// other way), from the area about its own first corner: far from the origin the plain
+/// shoelace sum of a thin face loses its sign to rounding.
+fn orientation(ring: &[[f64; 2]]) -> f64 {
+    let o = ring[0];
+    let twice_area: f64 = (1..ring.len().saturating_sub(1))
         .map(|i| {
-            let (p, q) = (face[i], face[i + 1]);
+            let (p, q) = (ring[i], ring[i + 1]);
             (p[0] - o[0]) * (q[1] - o[1]) - (q[0] - o[0]) * (p[1] - o[1])
         })
         .sum();
-    let orient = twice_area.signum();
+    twice_area.signum()
+}
+
+/// Whether every point of `ring` lies on or beyond one edge line of the convex `face`,
+/// whose [`orientation`] is `orient`.
+fn outside_an_edge(face: &[[f64; 2]], orient: f64, ring: &[[f64; 2]]) -> bool {
+    let n = face.len();
     (0..n).any(|i| {
         let (p, q) = (face[i], face[(i + 1) % n]);
         let (dx, dy) = (q[0] - p[0], q[1] - p[1]);
@@ -553,6 +558,7 @@ fn visible_stretches(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::convex::rect;
     use crate::scene::signed_area;
 
     /// Slabs apart in depth stack by the side the camera looks from; slabs that share
@@ -613,17 +619,14 @@ mod tests {
                     }
                     fronts.extend(face.contours.iter().cloned());
                     for shape in shapes {
-                        sum += shape
-                            .iter()
-                            .map(|r| crate::scene::signed_area(r))
-                            .sum::<f64>();
+                        sum += shape.iter().map(|r| signed_area(r)).sum::<f64>();
                     }
                 }
                 let union: f64 = fronts
                     .simplify_shape(FillRule::NonZero)
                     .iter()
                     .flatten()
-                    .map(|r| crate::scene::signed_area(r))
+                    .map(|r| signed_area(r))
                     .sum();
                 assert!(
                     (sum.abs() - union.abs()).abs() <= 1e-6 * union.abs(),
@@ -644,9 +647,6 @@ mod tests {
         use i_overlay::float::single::SingleFloatOverlay;
         let mut rng = clipflip_geom::Rng::new(11);
         let at = |rng: &mut clipflip_geom::Rng| (rng.below(13) as f64) * 0.5 - 1.0;
-        let rect = |x0: f64, y0: f64, x1: f64, y1: f64| -> Contour {
-            vec![[x0, y0], [x1, y0], [x1, y1], [x0, y1]]
-        };
         let (mut cut, mut dropped) = (0, 0);
         let mut overlay: FloatOverlay<[f64; 2]> =
             FloatOverlay::new_empty(OverlayOptions::default(), Solver::default(), 64);
@@ -765,7 +765,7 @@ mod tests {
         let l = convex::l_shape();
         let mut clip = Rings::default();
         clip.push(&[[0.0, 1.2], [0.8, 1.2], [0.8, 1.8], [0.0, 1.8]]);
-        assert!(outside_an_edge(&l, &clip.as_slice()[0]));
+        assert!(outside_an_edge(&l, orientation(&l), &clip.as_slice()[0]));
         assert!(one_ring_difference(&l, &mut clip, 1e-9).is_none());
         assert_eq!(clip.len, 1);
     }
