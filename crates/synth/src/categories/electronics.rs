@@ -1,0 +1,5 @@
+//! (to be written)
+
+use super::Category;
+
+pub(super) const CATEGORIES: &[Category] = &[];
