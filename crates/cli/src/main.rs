@@ -30,6 +30,8 @@ enum Command {
     Batch(cmd::batch::Args),
     /// Score builds against a benchmark folder of ground-truth cases.
     Eval(cmd::eval::Args),
+    /// Train the learned guide on generated multi-view clipart.
+    Train(cmd::train::Args),
     /// Serve the web app.
     Serve(cmd::serve::Args),
 }
@@ -64,6 +66,7 @@ fn run() -> anyhow::Result<ExitCode> {
         Command::Guide(a) => cmd::guide::run(a),
         Command::Batch(a) => cmd::batch::run(a),
         Command::Eval(a) => cmd::eval::run(a),
+        Command::Train(a) => cmd::train::run(a),
         Command::Serve(a) => cmd::serve::run(a),
     }
 }

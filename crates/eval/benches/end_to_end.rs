@@ -16,16 +16,16 @@ fn bench(c: &mut Criterion) {
     let options = BuildOptions::default();
     let cases = [
         (
-            "twemoji_chair_builtin",
+            "twemoji_chair_rules",
             fixture("corpus/twemoji/1fa91.svg"),
             None,
-            GuideInput::Builtin,
+            GuideInput::Rules,
         ),
         (
-            "openmoji_car_builtin",
+            "openmoji_car_rules",
             fixture("corpus/openmoji/1F697.svg"),
             None,
-            GuideInput::Builtin,
+            GuideInput::Rules,
         ),
         (
             "kitchen_chair_exact",
@@ -66,7 +66,7 @@ fn bench(c: &mut Criterion) {
     g.finish();
 
     let mut g = c.benchmark_group("new_view");
-    let p = Project::open(&cases[0].1, None, GuideInput::Builtin, &options).unwrap();
+    let p = Project::open(&cases[0].1, None, GuideInput::Rules, &options).unwrap();
     for view in ["upper45", "az30,el20"] {
         let cam = p.camera(view).unwrap();
         g.bench_function(format!("twemoji_chair_{view}"), |b| {

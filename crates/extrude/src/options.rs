@@ -125,7 +125,7 @@ pub struct SolveOptions {
     pub seed: u64,
     /// Point-cloud denoising before attribution ([`crate::denoise`]). `None` (the default):
     /// the samples are used as given, right for samples of an exact mesh and for the
-    /// builtin guide, which smoothing would only blur. The pipeline (`clipflip build`,
+    /// rules guide, which smoothing would only blur. The pipeline (`clipflip build`,
     /// `clipflip eval`, the server) denoises guides read from point clouds (a PLY or XYZ
     /// file without faces, fused depth/normal maps) once when it makes the guide, with
     /// these options or, when `None`, [`DenoiseOptions::default`]; `Some` with

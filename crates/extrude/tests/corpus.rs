@@ -1,4 +1,4 @@
-//! Real clipart: every corpus file, default structure, the builtin guide; the exact layout
+//! Real clipart: every corpus file, default structure, the rules guide; the exact layout
 //! seen from the input view paints like the clipart (every overlapping pair in paint
 //! order), and the greedy layout too.
 

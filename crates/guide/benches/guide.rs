@@ -1,6 +1,6 @@
 //! Guide stage benchmarks: sampling a 100k-triangle mesh, masking 100k samples against a
 //! clipart silhouette, Poisson reconstruction of 20k oriented points on a 128³ grid, and
-//! the builtin guide of a benchmark clipart.
+//! the rules guide of a benchmark clipart.
 
 use std::hint::black_box;
 
@@ -72,9 +72,9 @@ fn poisson(c: &mut Criterion) {
     g.finish();
 }
 
-fn builtin(c: &mut Criterion) {
+fn rules(c: &mut Criterion) {
     let (clipart, structure) = chair();
-    c.bench_function("builtin guide (kitchen chair)", |b| {
+    c.bench_function("rules guide (kitchen chair)", |b| {
         b.iter(|| {
             black_box(
                 guide(
@@ -89,5 +89,5 @@ fn builtin(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, sampling, masking, poisson, builtin);
+criterion_group!(benches, sampling, masking, poisson, rules);
 criterion_main!(benches);

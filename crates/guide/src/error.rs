@@ -37,6 +37,9 @@ pub enum Error {
     /// No guide sample is left after the silhouette mask.
     #[error("no guide sample falls inside the clipart silhouette ({dropped} dropped); is the guide in the right frame (--guide-frame)?")]
     AllMasked { dropped: usize },
+    /// A learned model's weights file is malformed or was made for other features.
+    #[error("learned model: {reason}")]
+    InvalidModel { reason: String },
     /// An option is out of range.
     #[error("invalid option `{name}`: {reason}")]
     InvalidOption { name: &'static str, reason: String },

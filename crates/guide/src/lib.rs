@@ -6,8 +6,10 @@
 //! masked by the clipart silhouette.
 //!
 //! Sources ([`GuideSource`]):
-//! - [`GuideSource::Builtin`] (the default): training-free, from the clipart and its
-//!   structure alone; see [`builtin`] for the design.
+//! - [`GuideSource::Learned`] (the default): the slabs a model trained on generated
+//!   multi-view clipart predicts for every part ([`learned`]).
+//! - [`GuideSource::Rules`]: training-free, from the clipart and its structure alone;
+//!   see [`rules`] for the design.
 //! - [`GuideSource::File`]: a triangle mesh or point cloud in OBJ, PLY, STL, OFF or
 //!   glTF/GLB ([`format`]). Meshes are sampled uniformly over their surface area
 //!   ([`GuideOptions`] gives the density); point clouds are used as they are. The file is
@@ -25,22 +27,23 @@
 //!
 //! The library takes bytes and returns plain data: reading files is the caller's job.
 
-pub mod builtin;
 mod error;
 pub mod format;
+pub mod learned;
 pub mod maps;
 pub mod mesh;
 pub mod poisson;
 mod report;
+pub mod rules;
 mod sample;
 pub mod silhouette;
 pub mod sketch;
 
-pub use builtin::BuiltinOptions;
 pub use error::Error;
 pub use format::Format;
 pub use mesh::{Mesh, PointCloud, Shape};
 pub use report::{part_counts, PartCount};
+pub use rules::RulesOptions;
 pub use sample::{Guide, GuideSample};
 pub use silhouette::Silhouette;
 
@@ -82,8 +85,14 @@ impl std::str::FromStr for GuideFrame {
 /// Where the guide comes from.
 #[derive(Clone, Debug)]
 pub enum GuideSource<'a> {
-    /// The training-free guide computed from the clipart (the default).
-    Builtin(BuiltinOptions),
+    /// The learned model's prediction for this clipart ([`learned::predict`]), sampled on
+    /// every instance's slab: `samples` in all.
+    Learned {
+        prediction: &'a learned::Prediction,
+        samples: usize,
+    },
+    /// The training-free guide computed from the clipart.
+    Rules(RulesOptions),
     /// A mesh or point cloud file. `name` (a file name) tells the format when `format`
     /// is `None` and names the file in errors.
     File {
@@ -103,7 +112,7 @@ pub enum GuideSource<'a> {
 
 impl Default for GuideSource<'_> {
     fn default() -> Self {
-        GuideSource::Builtin(BuiltinOptions::default())
+        GuideSource::Rules(RulesOptions::default())
     }
 }
 
@@ -191,9 +200,11 @@ pub fn guide(
     }
     let frame = structure.frame();
     let samples = match source {
-        GuideSource::Builtin(b) => {
-            builtin::samples_in(clipart, structure, &silhouette, b, opts.seed)?
-        }
+        GuideSource::Learned {
+            prediction,
+            samples,
+        } => learned::samples(clipart, structure, prediction, *samples, opts.seed)?,
+        GuideSource::Rules(b) => rules::samples_in(clipart, structure, &silhouette, b, opts.seed)?,
         GuideSource::File {
             name,
             bytes,

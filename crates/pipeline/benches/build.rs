@@ -1,4 +1,4 @@
-//! A whole build of an icon-sized clipart with the builtin guide (parse, structure,
+//! A whole build of an icon-sized clipart with the rules guide (parse, structure,
 //! guide, solve, model), and with every output file (four views as SVG and 512 px PNG,
 //! GLB, OBJ, PLY), next to resvg rendering the input at 512 px (the target: a build costs
 //! no more than three of those).
@@ -12,10 +12,10 @@ fn bench(c: &mut Criterion) {
     let svg = std::fs::read(root.join("fixtures/corpus/twemoji/1fa91.svg")).unwrap();
     let opts = BuildOptions::default();
     let mut g = c.benchmark_group("build_1fa91");
-    g.bench_function("open_builtin", |b| {
-        b.iter(|| Project::open(&svg, None, GuideInput::Builtin, &opts).unwrap())
+    g.bench_function("open_rules", |b| {
+        b.iter(|| Project::open(&svg, None, GuideInput::Rules, &opts).unwrap())
     });
-    let project = Project::open(&svg, None, GuideInput::Builtin, &opts).unwrap();
+    let project = Project::open(&svg, None, GuideInput::Rules, &opts).unwrap();
     g.bench_function("outputs", |b| b.iter(|| project.outputs().unwrap()));
     let ann = r#"{"version": 1, "parts": {"path0/0": {"thickness": 3}}}"#;
     g.bench_function("annotate", |b| {

@@ -5,7 +5,7 @@
 //! use clipflip_pipeline::{BuildOptions, GuideInput, Project};
 //! # fn main() -> Result<(), clipflip_pipeline::Error> {
 //! let svg = std::fs::read("chair.svg").unwrap();
-//! let mut project = Project::open(&svg, None, GuideInput::Builtin, &BuildOptions::default())?;
+//! let mut project = Project::open(&svg, None, GuideInput::Learned, &BuildOptions::default())?;
 //! // Every output file of `clipflip build`, as (name, bytes).
 //! for out in project.outputs()? {
 //!     println!("{} ({} bytes)", out.name, out.bytes.len());
@@ -32,7 +32,7 @@ mod options;
 mod project;
 
 pub use error::{Error, Input};
-pub use options::{BuildOptions, GuideInput, DEFAULT_VIEWS};
+pub use options::{BuildOptions, GuideInput, LearnedOptions, DEFAULT_VIEWS};
 pub use project::{Output, Project, Timings};
 
 pub use clipflip_extrude::{Attribution, Layout, SolveOptions, Solver};

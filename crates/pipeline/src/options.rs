@@ -1,5 +1,8 @@
 use clipflip_extrude::SolveOptions;
-use clipflip_guide::{BuiltinOptions, Guide, GuideFrame, GuideOptions};
+use std::sync::Arc;
+
+use clipflip_guide::learned::Model as LearnedModel;
+use clipflip_guide::{Guide, GuideFrame, GuideOptions, RulesOptions};
 use clipflip_render::RenderOptions;
 
 /// The target views written when none are asked for: front, right, top and upper45, less
@@ -9,9 +12,12 @@ pub const DEFAULT_VIEWS: [&str; 4] = ["front", "right", "top", "upper45"];
 /// Where the guide comes from (DESIGN.md §3).
 #[derive(Clone, Debug, Default)]
 pub enum GuideInput {
-    /// The training-free guide computed from the clipart (the default).
+    /// The learned guide (the default): the model's slabs for every part, and its
+    /// suggested annotations where the user's say nothing.
     #[default]
-    Builtin,
+    Learned,
+    /// The training-free rules guide computed from the clipart (formerly `builtin`).
+    Rules,
     /// A mesh or point-cloud file's bytes; `name` (its file name) tells the format and
     /// names it in errors.
     File {
@@ -37,8 +43,10 @@ pub struct BuildOptions {
     pub solve: SolveOptions,
     /// Guide sampling; default [`GuideOptions::default`].
     pub guide: GuideOptions,
-    /// The builtin guide's options; default [`BuiltinOptions::default`].
-    pub builtin: BuiltinOptions,
+    /// The rules guide's options; default [`RulesOptions::default`].
+    pub rules: RulesOptions,
+    /// The learned guide's options; default [`LearnedOptions::default`].
+    pub learned: LearnedOptions,
     /// Model tones; default [`clipflip_model::BuildOptions::default`].
     pub model: clipflip_model::BuildOptions,
     /// Scaffold rendering (size 512 px, outlines, shading decals…); default
@@ -50,4 +58,37 @@ pub struct BuildOptions {
     /// Also write `scaffold-<view>-step<k>.svg` for every view, k = 1, 2, … back to
     /// front. Default false.
     pub steps: bool,
+}
+
+/// The learned guide's options.
+#[derive(Clone, Debug, PartialEq)]
+pub struct LearnedOptions {
+    /// The model; `None` (the default) is the one built into the binary
+    /// ([`LearnedModel::builtin`]).
+    pub model: Option<Arc<LearnedModel>>,
+    /// Apply the model's suggested annotations (role, copies, view) where the
+    /// annotations say nothing. Default true.
+    pub suggestions: bool,
+    /// Guide samples on the predicted slabs, in all. Default 6 000, as the rules guide.
+    pub samples: usize,
+}
+
+impl Default for LearnedOptions {
+    fn default() -> LearnedOptions {
+        LearnedOptions {
+            model: None,
+            suggestions: true,
+            samples: 6_000,
+        }
+    }
+}
+
+impl LearnedOptions {
+    /// The model in use.
+    pub fn model(&self) -> &LearnedModel {
+        match &self.model {
+            Some(m) => m,
+            None => LearnedModel::builtin(),
+        }
+    }
 }

@@ -3,6 +3,7 @@ use std::time::{Duration, Instant};
 use clipflip_clipart::{Clipart, ParseOptions};
 use clipflip_extrude::Layout;
 use clipflip_geom::View;
+use clipflip_guide::learned::{self, Features, Prediction, Suggestion, SuggestionValue};
 use clipflip_guide::{Guide, GuideSample, GuideSource, Shape, Silhouette};
 use clipflip_model::Model;
 use clipflip_render::{Camera, RenderOptions, Scaffold, Style};
@@ -52,10 +53,54 @@ impl SilhouetteKey {
     }
 }
 
+/// The learned guide's reading of the clipart: its features (made once) and the
+/// predictions made from them, by the view they assumed (`None`: the predicted one).
+#[derive(Clone, Debug)]
+struct LearnedState {
+    features: Features,
+    predictions: Vec<(Option<View>, Prediction)>,
+    /// The prediction the current structure uses.
+    current: usize,
+}
+
+impl LearnedState {
+    fn new(clipart: &Clipart) -> LearnedState {
+        LearnedState {
+            features: learned::features(clipart),
+            predictions: Vec::new(),
+            current: 0,
+        }
+    }
+
+    /// The prediction assuming `view` (made once per view).
+    fn select(&mut self, model: &learned::Model, view: Option<View>) -> &Prediction {
+        let k = match self.predictions.iter().position(|(v, _)| *v == view) {
+            Some(k) => k,
+            None => {
+                let p = learned::predict(model, &self.features, view);
+                self.predictions.push((view, p));
+                self.predictions.len() - 1
+            }
+        };
+        self.current = k;
+        &self.predictions[k].1
+    }
+
+    fn prediction(&self) -> &Prediction {
+        &self.predictions[self.current].1
+    }
+
+    /// The view the prediction for `view` assumes.
+    fn prediction_view(&mut self, model: &learned::Model, view: Option<View>) -> View {
+        self.select(model, view).view
+    }
+}
+
 /// The guide source, kept parsed between solves.
 #[derive(Clone, Debug)]
 enum GuideCache {
-    Builtin,
+    Learned(Box<LearnedState>),
+    Rules,
     /// A parsed file or fused maps, and the guide last made from it.
     Shape {
         shape: Shape,
@@ -72,13 +117,15 @@ enum GuideCache {
 /// Holds the parsed clipart, the resolved structure, the guide, the layout, the model and
 /// the render style. [`Project::annotate`] re-resolves the structure and re-solves,
 /// reusing the parsed clipart and, while the input view, roll and set of geometry parts
-/// stay the same, the guide samples of a guide file (the builtin guide depends on the
+/// stay the same, the guide samples of a guide file (the rules guide depends on the
 /// whole structure and is remade, which is cheap).
 #[derive(Clone, Debug)]
 pub struct Project {
     options: BuildOptions,
     clipart: Clipart,
     structure: Structure,
+    /// The learned guide's suggested annotations, with whether they were applied.
+    suggestions: Vec<Suggestion>,
     guide_cache: GuideCache,
     guide: Guide,
     layout: Layout,
@@ -100,11 +147,28 @@ impl Project {
         let clipart = Clipart::from_svg(svg, &ParseOptions::default())?;
         let t_clipart = t.elapsed();
         let t = Instant::now();
-        let structure = resolve(annotations, &clipart)?;
-        let t_structure = t.elapsed();
+        let mut learned_state = matches!(guide, GuideInput::Learned).then(|| {
+            let t = Instant::now();
+            let s = LearnedState::new(&clipart);
+            (s, t.elapsed())
+        });
+        let (structure, suggestions, level) = match &mut learned_state {
+            Some((state, _)) => resolve_learned(annotations, &clipart, state, &options.learned, 0)?,
+            None => (
+                resolve(annotations, &clipart)?,
+                Vec::new(),
+                SUGGESTION_LEVELS - 1,
+            ),
+        };
+        let features_time = learned_state.as_ref().map_or(Duration::ZERO, |(_, d)| *d);
+        let t_structure = t.elapsed().saturating_sub(features_time);
         let t = Instant::now();
         let guide_cache = match guide {
-            GuideInput::Builtin => GuideCache::Builtin,
+            GuideInput::Learned => {
+                let (state, _) = learned_state.expect("made above for the learned guide");
+                GuideCache::Learned(Box::new(state))
+            }
+            GuideInput::Rules => GuideCache::Rules,
             GuideInput::Samples(g) => GuideCache::Samples(g),
             GuideInput::File { name, bytes, frame } => GuideCache::Shape {
                 shape: clipflip_guide::format::read_shape(&name, &bytes, None)?,
@@ -128,6 +192,7 @@ impl Project {
             options: options.clone(),
             clipart,
             structure,
+            suggestions,
             guide_cache,
             guide: Guide::default(),
             layout: placeholder_layout(),
@@ -135,8 +200,8 @@ impl Project {
             style: Style::default(),
             timings: Timings::default(),
         };
-        project.timings.guide = t.elapsed();
-        project.rebuild()?;
+        project.timings.guide = t.elapsed() + features_time;
+        project.rebuild_or_fall_back(annotations, level)?;
         project.timings.clipart = t_clipart;
         project.timings.structure = t_structure;
         Ok(project)
@@ -158,6 +223,7 @@ impl Project {
             options: options.clone(),
             clipart,
             structure,
+            suggestions: Vec::new(),
             guide_cache: GuideCache::None,
             guide: Guide::default(),
             layout,
@@ -171,12 +237,22 @@ impl Project {
     /// layout re-solved and the model rebuilt. On error the project is unchanged.
     pub fn annotate(&mut self, annotations: Option<&str>) -> Result<(), Error> {
         let t = Instant::now();
-        let structure = resolve(annotations, &self.clipart)?;
-        let t_structure = t.elapsed();
         let mut next = self.clone();
+        let (structure, suggestions, level) = match &mut next.guide_cache {
+            GuideCache::Learned(state) => {
+                resolve_learned(annotations, &self.clipart, state, &self.options.learned, 0)?
+            }
+            _ => (
+                resolve(annotations, &self.clipart)?,
+                Vec::new(),
+                SUGGESTION_LEVELS - 1,
+            ),
+        };
+        let t_structure = t.elapsed();
         next.structure = structure;
+        next.suggestions = suggestions;
         next.timings.guide = Duration::ZERO;
-        next.rebuild()?;
+        next.rebuild_or_fall_back(annotations, level)?;
         next.timings.structure = t_structure;
         next.timings.clipart = Duration::ZERO;
         *self = next;
@@ -190,6 +266,37 @@ impl Project {
         self.model = model;
         self.layout = layout;
         Ok(())
+    }
+
+    /// [`Project::rebuild`]; when that fails on a structure with suggestions applied
+    /// (`level` of [`resolve_learned`]), again with fewer suggestions, so that a
+    /// suggestion never makes a build fail.
+    fn rebuild_or_fall_back(
+        &mut self,
+        annotations: Option<&str>,
+        mut level: usize,
+    ) -> Result<(), Error> {
+        loop {
+            match self.rebuild() {
+                Ok(()) => return Ok(()),
+                Err(e) if level + 1 < SUGGESTION_LEVELS && suggestion_may_cause(&e) => {
+                    let GuideCache::Learned(state) = &mut self.guide_cache else {
+                        return Err(e);
+                    };
+                    let (structure, suggestions, used) = resolve_learned(
+                        annotations,
+                        &self.clipart,
+                        state,
+                        &self.options.learned,
+                        level + 1,
+                    )?;
+                    self.structure = structure;
+                    self.suggestions = suggestions;
+                    level = used;
+                }
+                Err(e) => return Err(e),
+            }
+        }
     }
 
     /// Guide (unless reusable), solve, model, style.
@@ -226,7 +333,7 @@ impl Project {
     /// [`SolveOptions::denoise`](clipflip_extrude::SolveOptions::denoise), default
     /// [`DenoiseOptions::default`](clipflip_extrude::denoise::DenoiseOptions)), so that
     /// re-solves after an annotation reuse the cleaned samples; exactly sampled meshes and
-    /// the builtin guide are used as they are.
+    /// the rules guide are used as they are.
     fn guide_is_point_cloud(&self) -> bool {
         matches!(
             self.guide_cache,
@@ -243,8 +350,17 @@ impl Project {
         let (clipart, structure, opts) = (&self.clipart, &self.structure, &self.options);
         match &mut self.guide_cache {
             GuideCache::None => Ok(None),
-            GuideCache::Builtin => Ok(Some(clipflip_guide::guide(
-                &GuideSource::Builtin(opts.builtin.clone()),
+            GuideCache::Learned(state) => Ok(Some(clipflip_guide::guide(
+                &GuideSource::Learned {
+                    prediction: state.prediction(),
+                    samples: opts.learned.samples,
+                },
+                clipart,
+                structure,
+                &opts.guide,
+            )?)),
+            GuideCache::Rules => Ok(Some(clipflip_guide::guide(
+                &GuideSource::Rules(opts.rules.clone()),
                 clipart,
                 structure,
                 &opts.guide,
@@ -291,6 +407,48 @@ impl Project {
     }
     pub fn structure(&self) -> &Structure {
         &self.structure
+    }
+    /// The learned guide's suggested annotations (empty for other guides), each with
+    /// whether the structure uses it.
+    pub fn suggestions(&self) -> &[Suggestion] {
+        &self.suggestions
+    }
+    /// The learned guide's prediction in use, if the guide is the learned one.
+    pub fn prediction(&self) -> Option<&Prediction> {
+        match &self.guide_cache {
+            GuideCache::Learned(s) => Some(s.prediction()),
+            _ => None,
+        }
+    }
+    /// The name of the guide source: `learned`, `rules`, `file` (a mesh, a point cloud or
+    /// maps), `samples`, or `none` for a given layout.
+    pub fn guide_source(&self) -> &'static str {
+        match &self.guide_cache {
+            GuideCache::Learned(_) => "learned",
+            GuideCache::Rules => "rules",
+            GuideCache::Shape { .. } => "file",
+            GuideCache::Samples(_) => "samples",
+            GuideCache::None => "none",
+        }
+    }
+    /// `layout.json`: the layout, and a `guide` section naming the guide source and, for
+    /// the learned guide, the suggestions with their confidence and whether they were
+    /// applied, the view and the object depth it predicted.
+    pub fn layout_json(&self) -> String {
+        let mut v = serde_json::to_value(&self.layout).expect("a layout always serialises");
+        let mut guide = serde_json::json!({ "source": self.guide_source() });
+        if let Some(p) = self.prediction() {
+            guide["suggestions"] = serde_json::to_value(&self.suggestions).expect("serialises");
+            guide["view"] = serde_json::json!({
+                "used": self.structure.view.name(),
+                "given": p.view_given,
+                "predicted": p.predicted_view.name(),
+                "confidence": p.view_confidence,
+            });
+            guide["object_depth"] = serde_json::json!(p.depth);
+        }
+        v["guide"] = guide;
+        serde_json::to_string_pretty(&v).expect("serialises")
     }
     /// The guide samples the layout was solved from (empty for a given layout).
     pub fn guide(&self) -> &Guide {
@@ -381,7 +539,7 @@ impl Project {
                 "model.ply",
                 clipflip_model::to_ply(&self.model).into_bytes(),
             ),
-            out("layout.json", self.layout.to_json().into_bytes()),
+            out("layout.json", self.layout_json().into_bytes()),
         ];
         let cams = self.cameras()?;
         let opts = &self.options.render;
@@ -414,6 +572,80 @@ impl Project {
         }
         Ok(files)
     }
+}
+
+/// The structure of the user's annotations with the learned model's suggestions filled in
+/// where they say nothing. A suggestion never makes the build fail: when the structure
+/// does not resolve with every suggestion, copies are dropped first, then roles, then
+/// the view; an error is only ever the user's annotations' own.
+fn resolve_learned(
+    text: Option<&str>,
+    clipart: &Clipart,
+    state: &mut LearnedState,
+    opts: &crate::LearnedOptions,
+    from_level: usize,
+) -> Result<(Structure, Vec<Suggestion>, usize), Error> {
+    let user = match text {
+        Some(t) => Annotations::from_json(t)?,
+        None => Annotations::default(),
+    };
+    let given = match &user.view {
+        None => None,
+        Some(v) => match v.parse::<View>() {
+            Ok(v) => Some(v),
+            // The structure names the bad view.
+            Err(_) => {
+                return Err(Structure::resolve(&user, clipart)
+                    .map(|_| ())
+                    .unwrap_err()
+                    .into())
+            }
+        },
+    };
+    let model = opts.model();
+    let mut suggestions = if opts.suggestions {
+        let p = state.select(model, given);
+        learned::suggest(clipart, p, &user)
+    } else {
+        Vec::new()
+    };
+    for level in from_level.min(SUGGESTION_LEVELS - 1)..SUGGESTION_LEVELS {
+        let keep = |s: &Suggestion| match s.value {
+            SuggestionValue::Copies(_) => level < 1,
+            SuggestionValue::Role(_) => level < 2,
+            SuggestionValue::View(_) => level < 3,
+        };
+        let chosen: Vec<Suggestion> = suggestions.iter().filter(|s| keep(s)).cloned().collect();
+        let merged = learned::apply(&user, &chosen);
+        match Structure::resolve(&merged, clipart) {
+            Ok(structure) => {
+                for s in &mut suggestions {
+                    s.applied = keep(s);
+                }
+                // The per-part predictions assume the view the structure ended up with.
+                let view =
+                    if given.is_some() || structure.view != state.prediction_view(model, given) {
+                        Some(structure.view)
+                    } else {
+                        None
+                    };
+                state.select(model, view);
+                return Ok((structure, suggestions, level));
+            }
+            Err(e) if level == SUGGESTION_LEVELS - 1 => return Err(e.into()),
+            Err(_) => continue,
+        }
+    }
+    unreachable!("the last level returns")
+}
+
+/// Levels of [`resolve_learned`]: every suggestion, no copies, no copies or roles, none.
+const SUGGESTION_LEVELS: usize = 4;
+
+/// Whether a rebuild error may come from a suggestion (the solver or the model could
+/// not meet a structure the suggestions changed), so that fewer suggestions may work.
+fn suggestion_may_cause(e: &Error) -> bool {
+    matches!(e, Error::Solve(_) | Error::Model(_) | Error::Guide(_))
 }
 
 fn resolve(annotations: Option<&str>, clipart: &Clipart) -> Result<Structure, Error> {

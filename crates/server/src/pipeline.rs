@@ -7,7 +7,7 @@
 //! | `GET /api/render?view=NAME` or `?az=A&el=E`, `&format=svg|png`, `&size=N`, `&step=K` | the scaffold |
 //! | `GET /api/steps?view=NAME` or `?az=A&el=E` | the drawing steps, back to front, as instance ids |
 //!
-//! The guide is the builtin one, unless the folder holds `NAME.guide.EXT` beside
+//! The guide is the learned one, unless the folder holds `NAME.guide.EXT` beside
 //! `NAME.svg` (EXT one of obj, ply, stl, off, glb, gltf), which is fitted to the clipart.
 
 use std::collections::HashMap;
@@ -82,7 +82,7 @@ fn ensure(state: &AppState) -> Result<std::sync::MutexGuard<'_, Option<Built>>, 
     Ok(slot)
 }
 
-/// `NAME.guide.EXT` beside the SVG, fitted to the clipart; else the builtin guide.
+/// `NAME.guide.EXT` beside the SVG, fitted to the clipart; else the learned guide.
 fn guide_input(state: &AppState, svg: &str) -> Result<(GuideInput, String), ApiError> {
     let stem = crate::folder::split_ext(svg).0;
     for ext in GUIDE_EXTENSIONS {
@@ -98,7 +98,7 @@ fn guide_input(state: &AppState, svg: &str) -> Result<(GuideInput, String), ApiE
             ));
         }
     }
-    Ok((GuideInput::Builtin, "builtin".to_string()))
+    Ok((GuideInput::Learned, "learned".to_string()))
 }
 
 pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiError> {

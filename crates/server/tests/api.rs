@@ -658,7 +658,7 @@ async fn build_solves_and_re_solves_after_an_annotation_change() {
     let r = post(&p.app, "/api/build", Body::empty()).await;
     assert_eq!(r.status, StatusCode::OK, "{}", r.text());
     let v = r.json();
-    assert_eq!(v["guide"], "builtin");
+    assert_eq!(v["guide"], "learned");
     let inst = v["instances"].as_array().unwrap();
     assert_eq!(inst.len(), 19, "one instance per part of the chair");
     assert!(inst.iter().all(|i| i["d"].as_f64().unwrap() > 0.0));
@@ -750,10 +750,10 @@ async fn a_guide_file_beside_the_svg_is_used_and_a_bad_one_is_named() {
     let r = post(&p.app, "/api/build", Body::empty()).await;
     assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY, "{}", r.text());
     assert!(r.error().starts_with("chair.guide.obj: "), "{}", r.error());
-    // The server is fine after that; without the file the builtin guide is back.
+    // The server is fine after that; without the file the learned guide is back.
     std::fs::remove_file(p.dir.join("chair.guide.obj")).unwrap();
     post(&p.app, "/api/open?file=chair.svg", Body::empty()).await;
     let r = post(&p.app, "/api/build", Body::empty()).await;
     assert_eq!(r.status, StatusCode::OK);
-    assert_eq!(r.json()["guide"], "builtin");
+    assert_eq!(r.json()["guide"], "learned");
 }

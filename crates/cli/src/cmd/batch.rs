@@ -1,5 +1,5 @@
 //! `clipflip batch IN_DIR -o OUT_DIR [--views …] [--jobs N]`: every SVG of a folder
-//! built with the defaults (builtin guide, no annotations) into its own output folder
+//! built with the defaults (learned guide, no annotations) into its own output folder
 //! `OUT_DIR/<file stem>/`, in parallel, with a progress bar.
 //!
 //! A failure never stops the batch: each is listed with its reason, and so is a panic
@@ -239,7 +239,7 @@ fn build_one(file: &Path, out_dir: &Path, options: &BuildOptions) -> Outcome {
         Ok(b) => b,
         Err(e) => return Outcome::Failed(format!("{e:#}")),
     };
-    let project = match Project::open(&svg, None, GuideInput::Builtin, options) {
+    let project = match Project::open(&svg, None, GuideInput::Learned, options) {
         Ok(p) => p,
         Err(BuildError::Clipart(clipflip_clipart::Error::NoParts)) => {
             return Outcome::Skipped(clipflip_clipart::Error::NoParts.to_string())

@@ -1,4 +1,5 @@
-//! `clipflip build FILE.svg [-a A.json] [--guide builtin|FILE|DIR] [--guide-frame fit|world]
+//! `clipflip build FILE.svg [-a A.json] [--guide learned|rules|FILE|DIR] [--model M.json]
+//! [--no-suggestions] [--guide-frame fit|world]
 //! [--solver exact|greedy] [--attribution attributed|paper] [--views right,top,upper45]
 //! [--size 512] [--steps] [--save-guide g.ply] [--report] -o OUT/`
 //!
@@ -24,11 +25,19 @@ pub struct Args {
     /// Annotation file (JSON); default: no annotations.
     #[arg(short, long)]
     pub annotations: Option<PathBuf>,
-    /// The guide: `builtin` (from the clipart alone), a mesh or point cloud (OBJ, PLY,
-    /// STL, OFF, glTF/GLB) or a folder of Lun et al. depth/normal maps (*.png and
-    /// view.off).
-    #[arg(short, long, default_value = "builtin")]
+    /// The guide: `learned` (a model trained on generated clipart, with suggested
+    /// annotations), `rules` (training-free heuristics; `builtin` is its former name), a
+    /// mesh or point cloud (OBJ, PLY, STL, OFF, glTF/GLB) or a folder of Lun et al.
+    /// depth/normal maps (*.png and view.off).
+    #[arg(short, long, default_value = "learned")]
     pub guide: String,
+    /// The learned guide's weights file (from `clipflip train`); default: the model
+    /// built into the binary.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
+    /// Do not apply the learned guide's suggested annotations (role, copies, view).
+    #[arg(long)]
+    pub no_suggestions: bool,
     /// How a guide file or maps relate to the clipart: `fit` (scaled and moved onto the
     /// silhouette) or `world` (already in the world frame).
     #[arg(long, default_value = "fit", value_parser = ["fit", "world"])]
@@ -140,9 +149,14 @@ pub fn run(args: Args) -> Result<ExitCode> {
     };
     let mut inputs: Vec<PathBuf> = vec![args.file.clone()];
     inputs.extend(args.annotations.iter().cloned());
-    let guide_path = (args.guide != "builtin").then(|| PathBuf::from(&args.guide));
+    let keyword = match args.guide.as_str() {
+        "learned" => Some(GuideInput::Learned),
+        "rules" | "builtin" => Some(GuideInput::Rules),
+        _ => None,
+    };
+    let guide_path = keyword.is_none().then(|| PathBuf::from(&args.guide));
     let guide = match &guide_path {
-        None => GuideInput::Builtin,
+        None => keyword.unwrap_or_default(),
         Some(p) if p.is_dir() => {
             let (maps, views, paths) = read_maps(p)?;
             inputs.extend(paths);
@@ -182,6 +196,13 @@ pub fn run(args: Args) -> Result<ExitCode> {
     };
     options.steps = args.steps;
     options.views = args.views.as_deref().map(split_views);
+    options.learned.suggestions = !args.no_suggestions;
+    if let Some(path) = &args.model {
+        inputs.push(path.clone());
+        let m = clipflip_guide::learned::Model::from_json(&files::read_text(path)?)
+            .with_context(|| path.display().to_string())?;
+        options.learned.model = Some(std::sync::Arc::new(m));
+    }
 
     let project = Project::open(&svg, annotations.as_deref(), guide, &options)
         .map_err(|e| name_input(e, &args, guide_path.as_deref()))?;

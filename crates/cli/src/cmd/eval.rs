@@ -1,6 +1,8 @@
-//! `clipflip eval DIR [--guide exact|noisy|builtin] [--solver exact|greedy] [--json]`:
-//! builds every case of a benchmark folder (the format of `shared/benchmark`) and scores
-//! it against its truth as the benchmark's README defines, beside the flat baseline.
+//! `clipflip eval DIR [--guide learned|rules|exact|noisy] [--only-view] [--model FILE]
+//! [--solver exact|greedy] [--json]`: builds every case of a benchmark folder (the format
+//! of `shared/benchmark`) and scores it against its truth as the benchmark's README
+//! defines, beside the flat baseline. `--only-view` builds each case from its view alone
+//! (every other annotation dropped), as a user who gives nothing else would.
 //!
 //! Exit 0 when every case was built and scored, 1 when some case failed (each is listed
 //! with its reason; the others are still scored), 2 for a folder that is not a benchmark.
@@ -29,8 +31,11 @@ pub enum GuideChoice {
     Exact,
     /// The case's `guide_noisy.ply`: a poor point cloud.
     Noisy,
-    /// The training-free guide computed from the clipart.
-    Builtin,
+    /// The learned guide (the default of `clipflip build`), with its suggestions.
+    Learned,
+    /// The training-free rules guide (`builtin` is its former name).
+    #[value(alias = "builtin")]
+    Rules,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -50,8 +55,14 @@ pub struct Args {
     /// A benchmark folder: `index.json` and one folder per case.
     pub dir: PathBuf,
     /// The guide to build with.
-    #[arg(long, value_enum, default_value = "builtin")]
+    #[arg(long, value_enum, default_value = "learned")]
     pub guide: GuideChoice,
+    /// Build each case from its annotations' view alone, every other annotation dropped.
+    #[arg(long)]
+    pub only_view: bool,
+    /// The learned guide's weights file; default: the model built into the binary.
+    #[arg(long)]
+    pub model: Option<PathBuf>,
     /// The layout solver.
     #[arg(long, value_enum, default_value = "exact")]
     pub solver: SolverChoice,
@@ -82,6 +93,12 @@ pub fn run(args: Args) -> Result<ExitCode> {
         AttributionChoice::Attributed => Attribution::Attributed,
         AttributionChoice::Paper => Attribution::Paper,
     };
+    if let Some(path) = &args.model {
+        let m = clipflip_guide::learned::Model::from_json(&io::read_text(path)?)
+            .with_context(|| path.display().to_string())?;
+        options.learned.model = Some(std::sync::Arc::new(m));
+    }
+    let only_view = args.only_view;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.max(1))
         .build()
@@ -89,7 +106,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let reports: Vec<CaseReport> = pool.install(|| {
         index
             .par_iter()
-            .map(|case| evaluate(&args.dir, case, args.guide, &options))
+            .map(|case| evaluate(&args.dir, case, args.guide, only_view, &options))
             .collect()
     });
     let summary = Summary::of(&reports);
@@ -97,6 +114,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         let doc = serde_json::json!({
             "dir": args.dir.display().to_string(),
             "guide": format!("{:?}", args.guide).to_lowercase(),
+            "only_view": only_view,
             "solver": format!("{:?}", args.solver).to_lowercase(),
             "attribution": format!("{:?}", args.attribution).to_lowercase(),
             "cases": reports,
@@ -105,11 +123,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
         println!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         println!(
-            "{}: guide {:?}, solver {:?}, attribution {:?}",
+            "{}: guide {:?}, solver {:?}, attribution {:?}{}",
             args.dir.display(),
             args.guide,
             args.solver,
-            args.attribution
+            args.attribution,
+            if only_view {
+                ", only the view given"
+            } else {
+                ""
+            }
         );
         print!("{}", table(&reports));
     }
@@ -125,6 +148,7 @@ fn evaluate(
     dir: &Path,
     case: &CaseEntry,
     guide: GuideChoice,
+    only_view: bool,
     options: &BuildOptions,
 ) -> CaseReport {
     let view = case.view.parse::<View>().unwrap_or_default();
@@ -145,6 +169,17 @@ fn evaluate(
             .with_context(|| truth_path.display().to_string())?;
         Ok((svg, ann, truth))
     })();
+    let inputs = inputs.and_then(|(svg, ann, truth)| {
+        if !only_view {
+            return Ok((svg, ann, truth));
+        }
+        let a = Annotations::from_json(&ann).context("annotations.json")?;
+        let view_only = Annotations {
+            view: a.view,
+            ..Annotations::default()
+        };
+        Ok((svg, view_only.to_json(), truth))
+    });
     let (svg, ann, truth) = match inputs {
         Ok(x) => x,
         Err(e) => {
@@ -211,7 +246,8 @@ fn reconstruct(
     let input = match guide {
         GuideChoice::Exact => file_guide("guide_exact.obj")?,
         GuideChoice::Noisy => file_guide("guide_noisy.ply")?,
-        GuideChoice::Builtin => GuideInput::Builtin,
+        GuideChoice::Learned => GuideInput::Learned,
+        GuideChoice::Rules => GuideInput::Rules,
     };
     let project = Project::open(svg, Some(ann), input, options).context("build")?;
     let obj = clipflip_model::to_obj(project.model(), "model.mtl");

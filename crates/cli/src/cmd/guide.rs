@@ -10,7 +10,7 @@
 //! Without a clipart the points stay in the source's own frame (no fit, no mask). With a
 //! clipart they are fitted (or not, `--guide-frame world`), masked by its silhouette and
 //! written in the world frame, like the models `build` exports; with only the clipart,
-//! the builtin guide is written. `--mesh` writes the Poisson surface of the points instead.
+//! the rules guide is written. `--mesh` writes the Poisson surface of the points instead.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -22,7 +22,7 @@ use clipflip_guide::format::{
 use clipflip_guide::maps::{fuse, MapOptions};
 use clipflip_guide::poisson::{reconstruct, PoissonOptions};
 use clipflip_guide::{
-    guide, part_counts, BuiltinOptions, GuideFrame, GuideOptions, GuideSample, GuideSource, Shape,
+    guide, part_counts, GuideFrame, GuideOptions, GuideSample, GuideSource, RulesOptions, Shape,
 };
 use clipflip_pipeline::files::Durability;
 
@@ -32,7 +32,7 @@ use crate::io;
 #[derive(clap::Args)]
 pub struct Args {
     /// The clipart (SVG): fits the guide to it and masks it by its silhouette. Alone, it
-    /// gives the builtin guide.
+    /// gives the rules guide.
     pub svg: Option<PathBuf>,
     /// Annotation file (JSON) of the clipart.
     #[arg(short, long, requires = "svg")]
@@ -157,7 +157,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
                     frame,
                 }
             } else {
-                GuideSource::Builtin(BuiltinOptions::default())
+                GuideSource::Rules(RulesOptions::default())
             };
             let opts = GuideOptions {
                 seed: args.seed,

@@ -7,3 +7,4 @@ pub mod guide;
 pub mod parts;
 pub mod serve;
 pub mod sketch;
+pub mod train;

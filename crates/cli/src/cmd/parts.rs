@@ -1,11 +1,15 @@
-//! `clipflip parts FILE.svg [--json] [--annotations A.json]`: the parts of a clipart and,
-//! with annotations, the structure resolved from them.
+//! `clipflip parts FILE.svg [--json] [--annotations A.json] [--suggest [--model M.json]]`:
+//! the parts of a clipart, with annotations the structure resolved from them, and with
+//! `--suggest` the learned guide's suggested annotations (role, copies, view) for every
+//! key the annotations leave unset, each with its confidence.
 
 use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
 use clipflip_clipart::{Clipart, ParseOptions};
+use clipflip_geom::View;
+use clipflip_guide::learned::{self, Model, Prediction, Suggestion, SuggestionValue};
 use clipflip_structure::{Annotations, OrderSource, Role, Structure};
 use serde_json::{json, Value};
 
@@ -21,6 +25,12 @@ pub struct Args {
     /// Annotation file (JSON); also prints the resolved structure.
     #[arg(short, long)]
     pub annotations: Option<PathBuf>,
+    /// Also list the learned guide's suggested annotations, with their confidence.
+    #[arg(long)]
+    pub suggest: bool,
+    /// The learned guide's weights file; default: the model built into the binary.
+    #[arg(long, requires = "suggest")]
+    pub model: Option<PathBuf>,
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
@@ -32,6 +42,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let roles: Vec<Role> = match &structure {
         Some(s) => s.parts.iter().map(|p| p.role).collect(),
         None => vec![Role::Geometry; clipart.parts.len()],
+    };
+    let suggestions = if args.suggest {
+        Some(suggestions(&args, &clipart)?)
+    } else {
+        None
     };
     if args.json {
         let mut doc = json!({
@@ -57,14 +72,78 @@ pub fn run(args: Args) -> Result<ExitCode> {
         if let Some(s) = &structure {
             doc["structure"] = structure_json(s);
         }
+        if let Some((sugg, pred)) = &suggestions {
+            doc["suggestions"] = serde_json::to_value(sugg)?;
+            doc["prediction"] = serde_json::to_value(pred)?;
+        }
         println!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         print_table(&clipart, &roles);
         if let Some(s) = &structure {
             print_structure(s);
         }
+        if let Some((sugg, pred)) = &suggestions {
+            print_suggestions(sugg, pred);
+        }
     }
     Ok(ExitCode::SUCCESS)
+}
+
+/// The learned guide's suggestions for the keys the annotations leave unset, and its
+/// prediction.
+fn suggestions(args: &Args, clipart: &Clipart) -> Result<(Vec<Suggestion>, Prediction)> {
+    let annotations = match &args.annotations {
+        Some(path) => Annotations::from_json(&io::read_text(path)?)
+            .with_context(|| path.display().to_string())?,
+        None => Annotations::default(),
+    };
+    let owned;
+    let model = match &args.model {
+        Some(path) => {
+            owned = Model::from_json(&io::read_text(path)?)
+                .with_context(|| path.display().to_string())?;
+            &owned
+        }
+        None => Model::builtin(),
+    };
+    let view = match &annotations.view {
+        Some(v) => Some(v.parse::<View>().context("annotations: view")?),
+        None => None,
+    };
+    let f = learned::features(clipart);
+    let p = learned::predict(model, &f, view);
+    Ok((learned::suggest(clipart, &p, &annotations), p))
+}
+
+fn print_suggestions(sugg: &[Suggestion], pred: &Prediction) {
+    println!();
+    println!(
+        "learned guide: drawn from {} ({}), object depth {:.2}",
+        pred.view,
+        if pred.view_given {
+            "given".to_string()
+        } else {
+            format!("predicted, {:.0}%", 100.0 * pred.view_confidence)
+        },
+        pred.depth
+    );
+    if sugg.is_empty() {
+        println!("no suggestions: the annotations set every key the model reads");
+        return;
+    }
+    println!("suggestions (source learned):");
+    for s in sugg {
+        let (key, value) = match s.value {
+            SuggestionValue::Role(r) => ("role", role_name(r).to_string()),
+            SuggestionValue::Copies(k) => ("copies", k.to_string()),
+            SuggestionValue::View(v) => ("view", v.name().to_string()),
+        };
+        let target = match &s.part {
+            Some(p) => format!("parts.{p}.{key}"),
+            None => key.to_string(),
+        };
+        println!("  {target} = {value}  ({:.0}%)", 100.0 * s.confidence);
+    }
 }
 
 /// Reads and parses a clipart; errors name the file.

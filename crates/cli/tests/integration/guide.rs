@@ -1,4 +1,4 @@
-//! `clipflip guide`: guide files, maps and the builtin guide, written out.
+//! `clipflip guide`: guide files, maps and the rules guide, written out.
 
 use std::path::Path;
 

@@ -1,12 +1,12 @@
 //! Writes the drawings of a few objects of a category, with their truth and a PNG of
-//! each, for looking at: `cargo run -p clipflip-synth --example dump -- CATEGORY N OUT`.
+//! each, for looking at: `cargo run -p clipflip-synth --example gallery -- CATEGORY N OUT`.
 
 use std::path::Path;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     if args.len() < 4 {
-        eprintln!("usage: dump CATEGORY|all N OUT");
+        eprintln!("usage: gallery CATEGORY|all N OUT");
         std::process::exit(2);
     }
     let n: u64 = args[2].parse().expect("N");

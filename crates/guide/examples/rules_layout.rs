@@ -1,15 +1,15 @@
-//! Prints the builtin guide's layout (every instance's slab and the rule that fixed it)
+//! Prints the rules guide's layout (every instance's slab and the rule that fixed it)
 //! of benchmark case folders, or times it on bare SVG files (default structure):
 //!
 //! ```text
-//! cargo run --release -p clipflip-guide --example builtin_layout -- fixtures/cases/tv_front
-//! cargo run --release -p clipflip-guide --example builtin_layout -- /path/to/*.svg
+//! cargo run --release -p clipflip-guide --example rules_layout -- fixtures/cases/tv_front
+//! cargo run --release -p clipflip-guide --example rules_layout -- /path/to/*.svg
 //! ```
 
 use std::time::Instant;
 
 use clipflip_clipart::{Clipart, ParseOptions};
-use clipflip_guide::builtin::{layout, BuiltinOptions};
+use clipflip_guide::rules::{layout, RulesOptions};
 use clipflip_structure::{Annotations, Structure};
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -25,7 +25,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             };
             let structure = Structure::defaults(&clipart);
             let t = Instant::now();
-            let slabs = layout(&clipart, &structure, &BuiltinOptions::default());
+            let slabs = layout(&clipart, &structure, &RulesOptions::default());
             times.push((t.elapsed().as_secs_f64() * 1e3, arg.clone()));
             assert!(slabs.iter().all(|s| s.z.is_finite() && s.d > 0.0), "{arg}");
             continue;
@@ -34,7 +34,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         let clipart = Clipart::from_svg(&svg, &ParseOptions::default())?;
         let text = std::fs::read_to_string(path.join("annotations.json"))?;
         let structure = Structure::resolve(&Annotations::from_json(&text)?, &clipart)?;
-        for s in layout(&clipart, &structure, &BuiltinOptions::default()) {
+        for s in layout(&clipart, &structure, &RulesOptions::default()) {
             println!(
                 "{} {} {:.3} {:.3} {:?}",
                 path.display(),

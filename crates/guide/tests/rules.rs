@@ -1,10 +1,10 @@
-//! The builtin guide's layout: the depth each kind of part gets from its 2D shape and the
+//! The rules guide's layout: the depth each kind of part gets from its 2D shape and the
 //! paint order, on small cliparts whose reading is unambiguous, and its invariants on
 //! every benchmark case of the repository.
 
 mod common;
 
-use clipflip_guide::builtin::{layout, object_depth, BuiltinOptions, DepthRule, InstanceDepth};
+use clipflip_guide::rules::{layout, object_depth, DepthRule, InstanceDepth, RulesOptions};
 use clipflip_structure::Structure;
 use common::*;
 
@@ -12,8 +12,8 @@ fn slabs(svg: &str, json: &str) -> (Vec<InstanceDepth>, Structure, f64) {
     let c = clipart(svg);
     let s = structure(&c, json);
     let sil = clipflip_guide::Silhouette::new(&c, &s);
-    let depth = object_depth(sil.bbox(), s.view, &BuiltinOptions::default());
-    (layout(&c, &s, &BuiltinOptions::default()), s, depth)
+    let depth = object_depth(sil.bbox(), s.view, &RulesOptions::default());
+    (layout(&c, &s, &RulesOptions::default()), s, depth)
 }
 
 fn get<'a>(slabs: &'a [InstanceDepth], id: &str) -> &'a InstanceDepth {
@@ -180,10 +180,10 @@ fn benchmark_layouts_are_finite_and_consistent_with_the_paint_order() {
             let json = std::fs::read_to_string(path.join("annotations.json")).unwrap();
             let c = clipart(&svg);
             let s = structure(&c, &json);
-            let l = layout(&c, &s, &BuiltinOptions::default());
+            let l = layout(&c, &s, &RulesOptions::default());
             assert_eq!(l.len(), s.instances.len());
             let sil = clipflip_guide::Silhouette::new(&c, &s);
-            let depth = object_depth(sil.bbox(), s.view, &BuiltinOptions::default());
+            let depth = object_depth(sil.bbox(), s.view, &RulesOptions::default());
             for x in &l {
                 assert!(
                     x.z.is_finite() && x.d > 0.0 && x.d <= depth + 1e-6,

@@ -1,8 +1,8 @@
-//! The builtin guide: a training-free guess of the object's 3D shape from the clipart and
+//! The rules guide: a training-free guess of the object's 3D shape from the clipart and
 //! its structure alone.
 //!
 //! # Design
-//! A guide only has to say how deep each part is and where, so the builtin guide first
+//! A guide only has to say how deep each part is and where, so the rules guide first
 //! estimates, for every part instance, a depth slab `[z − d/2, z + d/2]` (the shape the
 //! extrude stage fits: every part is an extrusion of its region), then emits samples on
 //! that slab's surface (front cap, back cap and side walls, at a uniform density). Pure
@@ -16,47 +16,47 @@
 //! 1. **Object depth** `D`, unobservable from one view, from a prior: an object is about
 //!    as deep as its smaller visible extent, `D = κ · s` with `s` the shorter side of the
 //!    silhouette's bounding box (the union of the geometry parts) and `κ` =
-//!    [`BuiltinOptions::depth_ratio`] (0.75) for front and back views,
-//!    [`BuiltinOptions::depth_ratio_side`] (0.9) for left and right views (what is drawn
+//!    [`RulesOptions::depth_ratio`] (0.75) for front and back views,
+//!    [`RulesOptions::depth_ratio_side`] (0.9) for left and right views (what is drawn
 //!    from the side is long, a vehicle, a bed, a barn, and about as wide as it is tall)
-//!    and [`BuiltinOptions::depth_ratio_top`] (0.3) for top and bottom views (what is
+//!    and [`RulesOptions::depth_ratio_top`] (0.3) for top and bottom views (what is
 //!    drawn from above, a desk, a boat, a plane, is mostly low). Every part stays inside
 //!    `[−D/2, D/2]` unless the structure or a stack of details forces it out.
 //! 2. **Shape of each region.** `w` is twice the maximal inscribed radius (a raster
 //!    distance transform refined on the exact outline). A *band* is long (`area ≥ 3 w²`)
 //!    and straight (its length `area / w` at most 1.5 times its bounding box's diagonal,
 //!    so rings are not bands); a *plank* is a band with `area ≥ 4 w²`
-//!    ([`BuiltinOptions::plank`]); a *wire* is a loop (a region with holes narrower than
+//!    ([`RulesOptions::plank`]); a *wire* is a loop (a region with holes narrower than
 //!    a quarter of its bounding box: a wheel's rim, a bicycle frame). Everything else is
 //!    *broad*.
 //! 3. **Relations in paint order** (only between overlapping parts, the structure's order
 //!    pairs, so the cost follows the overlaps): a later part with 90 % of its area
-//!    ([`BuiltinOptions::contained`]) inside a larger earlier one is *drawn on* it; a
+//!    ([`RulesOptions::contained`]) inside a larger earlier one is *drawn on* it; a
 //!    plank reaching across three quarters of an earlier broad part it overlaps *crosses*
 //!    it; a broad part reaching out of an earlier broad part or board at least a quarter
-//!    its size ([`BuiltinOptions::join`]) *joins* it (a roof on its walls, an armrest on a
+//!    its size ([`RulesOptions::join`]) *joins* it (a roof on its walls, an armrest on a
 //!    seat, a blanket on a mattress).
 //! 4. **Own thickness.**
 //!    - A *board seen edge-on* (a shelf, a seat, a table top, a side panel) is a plank at
-//!      most `D/3` thick ([`BuiltinOptions::board_thickness`]) and at least 0.4 of the
-//!      silhouette long along its axis ([`BuiltinOptions::board_length`]), horizontal or
+//!      most `D/3` thick ([`RulesOptions::board_thickness`]) and at least 0.4 of the
+//!      silhouette long along its axis ([`RulesOptions::board_length`]), horizontal or
 //!      standing on the ground, and not drawn on another part, unless it spans that part
 //!      (a shelf in front of the back panel): it spans the object depth `D`.
 //!    - A *detail* (drawn on a part: a window on a wall, a handle on a door, an eye on a
-//!      face) is a relief `min(w, 0.05 D)` thick ([`BuiltinOptions::relief`]).
+//!      face) is a relief `min(w, 0.05 D)` thick ([`RulesOptions::relief`]).
 //!    - A *plate* (a broad part crossed by a plank or holding a board: a backrest behind a
 //!      seat, the back panel of a shelf, a wing under a fuselage) is `min(w, 0.1 D)`
-//!      thick ([`BuiltinOptions::plate`]) and sits at the back of those planks (seen from
+//!      thick ([`RulesOptions::plate`]) and sits at the back of those planks (seen from
 //!      above: at their middle).
 //!    - The object's *main body* (a broad part covering at least 40 % of the
-//!      silhouette, [`BuiltinOptions::body`]: a fridge's cabinet, a barn's walls) is what
+//!      silhouette, [`RulesOptions::body`]: a fridge's cabinet, a barn's walls) is what
 //!      the prior `D` describes: it spans `D`.
 //!    - Everything else is inflated, as deep as it is wide, `d = min(w, D)` (a stroke
 //!      becomes a rod, a wire keeps its stroke as a round cross-section, a broad part
 //!      becomes a body), centred on the clipart plane; a joined part then takes the slab
 //!      of the part it joins.
 //!    - Seen from above, gravity points along the view axis: a detail *stands on* what it
-//!      is drawn on, `0.5 · min(w, D)` high ([`BuiltinOptions::stand`]), and a board drawn
+//!      is drawn on, `0.5 · min(w, D)` high ([`RulesOptions::stand`]), and a board drawn
 //!      on a part is a panel standing on its edge, `D` high (a monitor on a desk).
 //! 5. **Copies** ("multiple objects", `copies = K`) are spread evenly, front to back,
 //!    through the depth of the deepest part holding them (the broad parts and boards
@@ -77,7 +77,7 @@
 //!    (overlapping parts: later paints in front; explicit `in_front` pairs; copies), a
 //!    detail is moved so that its back face rests on the front face of what it is drawn
 //!    on (no gap, no interpenetration: details stack, a pane on a window on a wall), and
-//!    every other movable part's front face goes at least [`BuiltinOptions::gap`] · `D`
+//!    every other movable part's front face goes at least [`RulesOptions::gap`] · `D`
 //!    in front of the front face of each part it covers, so the input view paints like
 //!    the clipart. Parts fixed by rules 4–7 (boards, copies, supports, locks, groups) do
 //!    not move; the solver reconciles them.
@@ -86,7 +86,7 @@
 //! (what their truth looks like: details are thin reliefs on the front face, boards span
 //! the object, back panels are thin) and checked on the 4 public cases of
 //! `fixtures/benchmark` as held out. Through the exact solver (`clipflip eval DIR
-//! --guide builtin`) the builtin guide scores a mean novel-view IoU of 0.76 (volume IoU
+//! --guide builtin`) the rules guide scores a mean novel-view IoU of 0.76 (volume IoU
 //! 0.66) on the generated cases, against 0.36 / 0.50 / 0.63 (0.24 / 0.37 / 0.50) for the
 //! flat baseline at 10 / 20 / 30 % depth, and 0.76 (0.64) on the public cases, against
 //! 0.41 / 0.48 / 0.58 (0.26 / 0.27 / 0.34).
@@ -114,9 +114,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::{Error, GuideSample, Silhouette};
 
-/// Parameters of the builtin guide.
+/// Parameters of the rules guide.
 #[derive(Clone, Debug, PartialEq)]
-pub struct BuiltinOptions {
+pub struct RulesOptions {
     /// `κ` of the object depth prior `D = κ s` for front and back views. Default 0.75.
     pub depth_ratio: f64,
     /// `κ` for left and right views. Default 0.9.
@@ -163,9 +163,9 @@ pub struct BuiltinOptions {
     pub samples: usize,
 }
 
-impl Default for BuiltinOptions {
+impl Default for RulesOptions {
     fn default() -> Self {
-        BuiltinOptions {
+        RulesOptions {
             depth_ratio: 0.75,
             depth_ratio_side: 0.9,
             depth_ratio_top: 0.3,
@@ -228,7 +228,7 @@ impl DepthRule {
     }
 }
 
-/// The builtin guide's slab of one instance, in the view frame.
+/// The rules guide's slab of one instance, in the view frame.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InstanceDepth {
     pub id: String,
@@ -239,7 +239,7 @@ pub struct InstanceDepth {
 
 /// The object depth prior `D` of a clipart whose silhouette has the bounding box `bbox`
 /// (see the module docs).
-pub fn object_depth(bbox: Rect, view: View, opts: &BuiltinOptions) -> f64 {
+pub fn object_depth(bbox: Rect, view: View, opts: &RulesOptions) -> f64 {
     let k = match view {
         View::Top | View::Bottom => opts.depth_ratio_top,
         View::Left | View::Right => opts.depth_ratio_side,
@@ -249,11 +249,7 @@ pub fn object_depth(bbox: Rect, view: View, opts: &BuiltinOptions) -> f64 {
 }
 
 /// Every instance's slab, in the order of [`Structure::instances`].
-pub fn layout(
-    clipart: &Clipart,
-    structure: &Structure,
-    opts: &BuiltinOptions,
-) -> Vec<InstanceDepth> {
+pub fn layout(clipart: &Clipart, structure: &Structure, opts: &RulesOptions) -> Vec<InstanceDepth> {
     layout_in(
         clipart,
         structure,
@@ -267,7 +263,7 @@ fn layout_in(
     clipart: &Clipart,
     structure: &Structure,
     silhouette: &Silhouette,
-    opts: &BuiltinOptions,
+    opts: &RulesOptions,
 ) -> Vec<InstanceDepth> {
     let depth = object_depth(silhouette.bbox(), structure.view, opts);
     let half = depth / 2.0;
@@ -523,7 +519,7 @@ fn layout_in(
         .collect()
 }
 
-/// What the builtin guide reads off one region's 2D shape.
+/// What the rules guide reads off one region's 2D shape.
 #[derive(Clone, Debug)]
 struct Shape {
     /// `w`, twice the maximal inscribed radius.
@@ -532,7 +528,7 @@ struct Shape {
     area: f64,
     /// Long and straight (see [`is_band`]).
     band: bool,
-    /// A band shaped like a plank: area at least [`BuiltinOptions::plank`] `· w²`.
+    /// A band shaped like a plank: area at least [`RulesOptions::plank`] `· w²`.
     plank: bool,
     /// A thin loop: a region with holes whose width is under a quarter of its bounding
     /// box's short side (a wheel's rim, a bicycle frame, a picture frame).
@@ -540,7 +536,7 @@ struct Shape {
 }
 
 impl Shape {
-    fn of(region: &Region, geometry: bool, opts: &BuiltinOptions) -> Shape {
+    fn of(region: &Region, geometry: bool, opts: &RulesOptions) -> Shape {
         let width = if geometry {
             2.0 * max_inscribed_radius(region)
         } else {
@@ -574,7 +570,7 @@ impl Shape {
         depth: f64,
         tol: f64,
         top_view: bool,
-        opts: &BuiltinOptions,
+        opts: &RulesOptions,
     ) -> bool {
         if !self.plank || self.wire || self.width > opts.board_thickness * depth {
             return false;
@@ -615,7 +611,7 @@ impl Relations {
         shapes: &[Shape],
         boards: &[bool],
         top_view: bool,
-        opts: &BuiltinOptions,
+        opts: &RulesOptions,
     ) -> Relations {
         let m = structure.parts.len();
         let mut rel = Relations {
@@ -959,12 +955,12 @@ fn edt_1d_into(f: &[f64], d: &mut Vec<f64>, scratch: &mut Edt) {
     }
 }
 
-/// The builtin guide's samples: every instance's slab surface (front cap, back cap and
+/// The rules guide's samples: every instance's slab surface (front cap, back cap and
 /// walls) at one density, `opts.samples` in all.
 pub fn samples(
     clipart: &Clipart,
     structure: &Structure,
-    opts: &BuiltinOptions,
+    opts: &RulesOptions,
     seed: u64,
 ) -> Result<Vec<GuideSample>, Error> {
     samples_in(
@@ -981,13 +977,13 @@ pub(crate) fn samples_in(
     clipart: &Clipart,
     structure: &Structure,
     silhouette: &Silhouette,
-    opts: &BuiltinOptions,
+    opts: &RulesOptions,
     seed: u64,
 ) -> Result<Vec<GuideSample>, Error> {
     if opts.samples == 0 {
         return Err(Error::InvalidOption {
             name: "samples",
-            reason: "the builtin guide needs at least one sample".into(),
+            reason: "the rules guide needs at least one sample".into(),
         });
     }
     if !(opts.depth_ratio > 0.0
@@ -1000,35 +996,64 @@ pub(crate) fn samples_in(
             reason: "depth ratios must be > 0 and the gap ≥ 0".into(),
         });
     }
-    let slabs = layout_in(clipart, structure, silhouette, opts);
+    let slabs: Vec<(f64, f64)> = layout_in(clipart, structure, silhouette, opts)
+        .iter()
+        .map(|s| (s.z, s.d))
+        .collect();
+    let geometry: Vec<bool> = structure
+        .instances
+        .iter()
+        .map(|i| structure.parts[i.part].role == Role::Geometry)
+        .collect();
+    let mut rng = Rng::new(seed);
+    Ok(slab_surface_samples(
+        clipart,
+        structure,
+        &slabs,
+        &geometry,
+        opts.samples,
+        &mut rng,
+    ))
+}
+
+/// About `total` samples on the surfaces of the instances' slabs `(z, d)` (in the order
+/// of [`Structure::instances`]), spread by surface area, at least
+/// [`MIN_INSTANCE_SAMPLES`] per instance; instances with `geometry[i] == false` get
+/// none. Shared by the rules and the learned guides.
+pub(crate) fn slab_surface_samples(
+    clipart: &Clipart,
+    structure: &Structure,
+    slabs: &[(f64, f64)],
+    geometry: &[bool],
+    total: usize,
+    rng: &mut Rng,
+) -> Vec<GuideSample> {
     let area: Vec<f64> = structure
         .instances
         .iter()
-        .zip(&slabs)
-        .map(|(inst, s)| {
+        .zip(slabs)
+        .map(|(inst, &(_, d))| {
             let r = &clipart.parts[inst.part].region;
-            2.0 * r.area() + r.perimeter() * s.d
+            2.0 * r.area() + r.perimeter() * d
         })
         .collect();
-    let total: f64 = area.iter().sum();
-    let mut rng = Rng::new(seed);
-    let mut out = Vec::with_capacity(opts.samples);
-    for ((inst, s), a) in structure.instances.iter().zip(&slabs).zip(&area) {
-        if structure.parts[inst.part].role != Role::Geometry || total <= 0.0 {
+    let sum: f64 = area.iter().sum();
+    let mut out = Vec::with_capacity(total);
+    for (((inst, &(z, d)), a), &g) in structure
+        .instances
+        .iter()
+        .zip(slabs)
+        .zip(&area)
+        .zip(geometry)
+    {
+        if !g || sum <= 0.0 {
             continue;
         }
-        let count = ((opts.samples as f64) * a / total).round() as usize;
+        let count = ((total as f64) * a / sum).round() as usize;
         let region = &clipart.parts[inst.part].region;
-        slab_samples(
-            region,
-            s.z,
-            s.d,
-            count.max(MIN_INSTANCE_SAMPLES),
-            &mut rng,
-            &mut out,
-        );
+        slab_samples(region, z, d, count.max(MIN_INSTANCE_SAMPLES), rng, &mut out);
     }
-    Ok(out)
+    out
 }
 
 /// The fewest samples an instance gets, however small: enough for its front, back and

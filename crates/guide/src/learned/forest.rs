@@ -1,0 +1,217 @@
+//! Tree ensembles as the weights file stores them, and their evaluation.
+//!
+//! The training command fits gradient-boosted trees with `forust-ml` (the XGBoost
+//! algorithm) and writes each ensemble in this small, crate-independent form, so the
+//! runtime needs no learning library and a weights file is plain data that can be
+//! checked, diffed and rebuilt bit for bit. Evaluation is the trees' own rule: at a
+//! split, a missing (NaN) value goes to the node's `missing` child, a value below the
+//! threshold to `left`, any other to `right`; the prediction is `base` plus the leaves'
+//! values, and for a classifier the logistic of that sum.
+
+use serde::{Deserialize, Serialize};
+
+/// A regression tree in columns (compact in the weights file); node 0 is the root. A
+/// leaf has `feature == -1` and carries `value`; a split sends a row to `left` when its
+/// `feature` column is below `threshold`, to `missing` when the value is NaN, else to
+/// `right`. Thresholds and values are single precision, as the trainer fits them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Tree {
+    #[serde(rename = "f")]
+    pub feature: Vec<i32>,
+    #[serde(rename = "t")]
+    pub threshold: Vec<f32>,
+    #[serde(rename = "l")]
+    pub left: Vec<u32>,
+    #[serde(rename = "r")]
+    pub right: Vec<u32>,
+    #[serde(rename = "m")]
+    pub missing: Vec<u32>,
+    #[serde(rename = "v")]
+    pub value: Vec<f32>,
+}
+
+impl Tree {
+    pub fn len(&self) -> usize {
+        self.feature.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.feature.is_empty()
+    }
+
+    /// Appends a leaf; returns its index.
+    pub fn push_leaf(&mut self, value: f32) -> u32 {
+        self.push(-1, 0.0, 0, 0, 0, value)
+    }
+
+    /// Appends a split; returns its index.
+    pub fn push_split(
+        &mut self,
+        feature: i32,
+        threshold: f32,
+        left: u32,
+        right: u32,
+        missing: u32,
+    ) -> u32 {
+        self.push(feature, threshold, left, right, missing, 0.0)
+    }
+
+    fn push(&mut self, f: i32, t: f32, l: u32, r: u32, m: u32, v: f32) -> u32 {
+        self.feature.push(f);
+        self.threshold.push(t);
+        self.left.push(l);
+        self.right.push(r);
+        self.missing.push(m);
+        self.value.push(v);
+        (self.feature.len() - 1) as u32
+    }
+
+    fn eval(&self, row: &[f64]) -> f64 {
+        let mut k = 0usize;
+        // Bounded: `validate` checks children come after their parent.
+        for _ in 0..self.feature.len() {
+            let f = self.feature[k];
+            if f < 0 {
+                return f64::from(self.value[k]);
+            }
+            let v = row.get(f as usize).copied().unwrap_or(f64::NAN);
+            k = if v.is_nan() {
+                self.missing[k]
+            } else if v < f64::from(self.threshold[k]) {
+                self.left[k]
+            } else {
+                self.right[k]
+            } as usize;
+        }
+        0.0
+    }
+}
+
+/// What an ensemble's sum means.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum Link {
+    /// The sum is the prediction.
+    Identity,
+    /// The sum is a log-odds; the prediction is its logistic, a probability.
+    Logistic,
+}
+
+/// A boosted ensemble over rows of `features` columns.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Ensemble {
+    pub features: usize,
+    pub link: Link,
+    pub base: f64,
+    pub trees: Vec<Tree>,
+}
+
+impl Ensemble {
+    /// The raw sum over the trees.
+    pub fn margin(&self, row: &[f64]) -> f64 {
+        self.base + self.trees.iter().map(|t| t.eval(row)).sum::<f64>()
+    }
+
+    /// The prediction: the margin through the link.
+    pub fn predict(&self, row: &[f64]) -> f64 {
+        let m = self.margin(row);
+        match self.link {
+            Link::Identity => m,
+            Link::Logistic => 1.0 / (1.0 + (-m).exp()),
+        }
+    }
+
+    /// Checks that every child index is in range and every split names a column, so
+    /// evaluation cannot index out of bounds. Returns the first problem found.
+    pub fn validate(&self) -> Result<(), String> {
+        for (ti, t) in self.trees.iter().enumerate() {
+            let n = t.feature.len();
+            if n == 0 {
+                return Err(format!("tree {ti} has no nodes"));
+            }
+            if [
+                t.threshold.len(),
+                t.left.len(),
+                t.right.len(),
+                t.missing.len(),
+                t.value.len(),
+            ]
+            .iter()
+            .any(|&l| l != n)
+            {
+                return Err(format!("tree {ti}: columns of different lengths"));
+            }
+            for ni in 0..n {
+                let f = t.feature[ni];
+                if f < 0 {
+                    if !t.value[ni].is_finite() {
+                        return Err(format!("tree {ti} node {ni}: leaf value is not finite"));
+                    }
+                    continue;
+                }
+                if f as usize >= self.features {
+                    return Err(format!(
+                        "tree {ti} node {ni}: feature {f} of {}",
+                        self.features
+                    ));
+                }
+                for c in [t.left[ni], t.right[ni], t.missing[ni]] {
+                    if c as usize >= n || c as usize <= ni {
+                        return Err(format!("tree {ti} node {ni}: child {c} out of order"));
+                    }
+                }
+            }
+        }
+        if !self.base.is_finite() {
+            return Err("base is not finite".into());
+        }
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn stump(threshold: f32) -> Tree {
+        let mut t = Tree::default();
+        t.push_split(0, threshold, 1, 2, 2);
+        t.push_leaf(-1.0);
+        t.push_leaf(1.0);
+        t
+    }
+
+    #[test]
+    fn stumps_split_below_the_threshold_left_and_missing_as_told() {
+        let e = Ensemble {
+            features: 1,
+            link: Link::Identity,
+            base: 0.5,
+            trees: vec![stump(2.0), stump(3.0)],
+        };
+        e.validate().unwrap();
+        assert_eq!(e.predict(&[1.0]), -1.5);
+        assert_eq!(e.predict(&[2.5]), 0.5);
+        assert_eq!(e.predict(&[3.0]), 2.5);
+        assert_eq!(e.predict(&[f64::NAN]), 2.5);
+        let l = Ensemble {
+            link: Link::Logistic,
+            base: 0.0,
+            ..e
+        };
+        assert!((l.predict(&[2.5]) - 0.5).abs() < 1e-12);
+    }
+
+    #[test]
+    fn malformed_trees_are_refused() {
+        let mut t = stump(1.0);
+        t.left[0] = 0;
+        let e = Ensemble {
+            features: 1,
+            link: Link::Identity,
+            base: 0.0,
+            trees: vec![t],
+        };
+        assert!(e.validate().is_err());
+    }
+}

@@ -1,0 +1,329 @@
+//! Training ClipFlip's learned guide.
+//!
+//! [`train`] is the one command's work: generate the dataset ([`dataset::generate`],
+//! `clipflip-synth` drawings read back through the clipart parser), fit every head of
+//! the model ([`fit`]) and return the [`Model`], whose JSON is the weights file. The
+//! same options give the same bytes: the generator is seeded, the dataset's order is
+//! fixed, and each head is fitted on one thread.
+//!
+//! [`evaluate`] measures a model on drawings it never saw, by category group: whole
+//! groups held out of training (train on the others), or fresh objects of the trained
+//! groups (in distribution).
+
+pub mod dataset;
+pub mod fit;
+
+use std::collections::BTreeMap;
+
+use clipflip_guide::learned::{
+    features, Ensemble, Link, Model, TrainingInfo, ViewClass, FORMAT, FORMAT_VERSION, HEADS,
+};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+pub use dataset::{DataOptions, GeometryTarget, Sample};
+pub use fit::{FitError, TreeParams};
+
+/// Everything `clipflip train` can be asked.
+#[derive(Clone, Debug, PartialEq)]
+pub struct TrainOptions {
+    pub data: DataOptions,
+    pub trees: TreeParams,
+    /// Category groups left out of training.
+    pub hold_out: Vec<String>,
+}
+
+impl Default for TrainOptions {
+    fn default() -> TrainOptions {
+        TrainOptions {
+            data: DataOptions::default(),
+            trees: TreeParams::default(),
+            hold_out: Vec::new(),
+        }
+    }
+}
+
+/// Why training failed.
+#[derive(Debug, thiserror::Error)]
+pub enum Error {
+    #[error("unknown category group `{0}` (groups: {1})")]
+    UnknownGroup(String, String),
+    #[error("no drawing to train on (every group held out?)")]
+    Empty,
+    #[error(transparent)]
+    Fit(#[from] FitError),
+}
+
+/// Checks that every held-out group exists.
+pub fn check_groups(groups: &[String]) -> Result<(), Error> {
+    let known = clipflip_synth::categories::groups();
+    for g in groups {
+        if !known.contains(&g.as_str()) {
+            return Err(Error::UnknownGroup(g.clone(), known.join(", ")));
+        }
+    }
+    Ok(())
+}
+
+/// Generates the training set and fits the model.
+pub fn train(opts: &TrainOptions) -> Result<Model, Error> {
+    check_groups(&opts.hold_out)?;
+    let samples = dataset::generate(&opts.data, |c| !opts.hold_out.iter().any(|g| g == c.group));
+    if samples.is_empty() {
+        return Err(Error::Empty);
+    }
+    let mut model = fit_model(&samples, &opts.trees)?;
+    let mut cats: Vec<String> = clipflip_synth::categories()
+        .iter()
+        .filter(|c| !opts.hold_out.iter().any(|g| g == c.group))
+        .map(|c| c.name.to_string())
+        .collect();
+    cats.sort();
+    let mut settings = BTreeMap::new();
+    settings.insert("trainer".into(), "forust-ml 0.8 gradient boosting".into());
+    settings.insert("trees".into(), opts.trees.trees.to_string());
+    settings.insert("depth".into(), opts.trees.depth.to_string());
+    settings.insert("learning_rate".into(), opts.trees.learning_rate.to_string());
+    settings.insert("l2".into(), opts.trees.l2.to_string());
+    settings.insert(
+        "min_leaf_weight".into(),
+        opts.trees.min_leaf_weight.to_string(),
+    );
+    settings.insert("bins".into(), opts.trees.bins.to_string());
+    settings.insert("three_quarter".into(), opts.data.three_quarter.to_string());
+    model.training = TrainingInfo {
+        seed: opts.data.seed,
+        objects: opts.data.objects,
+        drawings: samples.len() as u64,
+        categories: cats,
+        held_out: opts.hold_out.clone(),
+        settings,
+    };
+    Ok(model)
+}
+
+/// Fits every head on `samples`.
+pub fn fit_model(samples: &[Sample], p: &TreeParams) -> Result<Model, Error> {
+    let part_cols = features::part_row_names().len();
+    let object_cols = features::object_row_names().len();
+    let view_cols = features::OBJECT_FEATURES.len();
+    let mut part_rows: Vec<&[f64]> = Vec::new();
+    let mut role_y = Vec::new();
+    let mut geo_rows: Vec<&[f64]> = Vec::new();
+    let (mut c2, mut c3, mut fr, mut bk, mut th) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let mut obj_rows: Vec<&[f64]> = Vec::new();
+    let mut depth_y = Vec::new();
+    let mut view_rows: Vec<&[f64]> = Vec::new();
+    let mut view_y: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
+    for s in samples {
+        for ((row, &sh), g) in s.part_rows.iter().zip(&s.shading).zip(&s.geometry) {
+            part_rows.push(row);
+            role_y.push(f64::from(u8::from(sh)));
+            if let Some(g) = g {
+                geo_rows.push(row);
+                c2.push(f64::from(u8::from(g.copies >= 2)));
+                c3.push(f64::from(u8::from(g.copies >= 3)));
+                fr.push(g.front);
+                bk.push(g.back);
+                th.push(g.thickness);
+            }
+        }
+        obj_rows.push(&s.object_row);
+        depth_y.push(s.depth_log);
+        view_rows.push(&s.view_row);
+        for v in ViewClass::ALL {
+            view_y[v.index()].push(f64::from(u8::from(s.view == v)));
+        }
+    }
+    type Job<'a> = (&'static str, &'a [&'a [f64]], usize, &'a [f64], Link);
+    let jobs: Vec<Job> = vec![
+        ("role", &part_rows, part_cols, &role_y, Link::Logistic),
+        ("copies2", &geo_rows, part_cols, &c2, Link::Logistic),
+        ("copies3", &geo_rows, part_cols, &c3, Link::Logistic),
+        ("front", &geo_rows, part_cols, &fr, Link::Identity),
+        ("back", &geo_rows, part_cols, &bk, Link::Identity),
+        ("thickness", &geo_rows, part_cols, &th, Link::Identity),
+        ("depth", &obj_rows, object_cols, &depth_y, Link::Identity),
+        (
+            "view_front",
+            &view_rows,
+            view_cols,
+            &view_y[0],
+            Link::Logistic,
+        ),
+        (
+            "view_side",
+            &view_rows,
+            view_cols,
+            &view_y[1],
+            Link::Logistic,
+        ),
+        (
+            "view_top",
+            &view_rows,
+            view_cols,
+            &view_y[2],
+            Link::Logistic,
+        ),
+    ];
+    debug_assert_eq!(jobs.len(), HEADS.len());
+    let fitted: Vec<Result<(String, Ensemble), FitError>> = jobs
+        .par_iter()
+        .map(|(name, rows, cols, y, link)| {
+            fit::fit(name, rows, *cols, y, *link, p).map(|e| (name.to_string(), e))
+        })
+        .collect();
+    let mut heads = BTreeMap::new();
+    for f in fitted {
+        let (k, e) = f?;
+        heads.insert(k, e);
+    }
+    Ok(Model {
+        format: FORMAT.to_string(),
+        version: FORMAT_VERSION,
+        part_features: features::part_row_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        object_features: features::object_row_names()
+            .iter()
+            .map(|s| s.to_string())
+            .collect(),
+        training: TrainingInfo::default(),
+        heads,
+    })
+}
+
+/// How well a model reads drawings, for one set of them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Scores {
+    pub drawings: usize,
+    pub parts: usize,
+    /// Shading suggestions (probability ≥ 0.5): precision and recall against the truth.
+    pub shading_precision: f64,
+    pub shading_recall: f64,
+    pub shading_truth: usize,
+    /// Copies (1, 2, 3+) right, over geometry parts; recall and precision of "2 or more".
+    pub copies_accuracy: f64,
+    pub copies_recall: f64,
+    pub copies_precision: f64,
+    /// Mean 1D IoU of the predicted span `[back, front]` with the true one (geometry
+    /// parts, depth-relative, with the true object depth).
+    pub slab_iou: f64,
+    /// Mean absolute error of front and back, in object depths.
+    pub face_error: f64,
+    /// Median of |ln(predicted D / true D)|.
+    pub depth_log_error: f64,
+    /// Share of drawings whose view class is right.
+    pub view_accuracy: f64,
+}
+
+/// Scores of `model` on `samples`, overall and per group and per category.
+pub fn evaluate(model: &Model, samples: &[Sample]) -> BTreeMap<String, Scores> {
+    let mut out = BTreeMap::new();
+    out.insert("all".to_string(), scores(model, samples.iter().collect()));
+    let mut groups: BTreeMap<String, Vec<&Sample>> = BTreeMap::new();
+    for s in samples {
+        groups
+            .entry(format!("group {}", s.group))
+            .or_default()
+            .push(s);
+        groups
+            .entry(format!("category {}", s.category))
+            .or_default()
+            .push(s);
+        if s.three_quarter {
+            groups
+                .entry("three-quarter views".into())
+                .or_default()
+                .push(s);
+        }
+    }
+    for (k, v) in groups {
+        out.insert(k, scores(model, v));
+    }
+    out
+}
+
+fn scores(model: &Model, samples: Vec<&Sample>) -> Scores {
+    let h = |n: &str| &model.heads[n];
+    let (mut tp, mut fp, mut fneg) = (0usize, 0usize, 0usize);
+    let (mut c_ok, mut c_n, mut c_tp, mut c_fp, mut c_fn) =
+        (0usize, 0usize, 0usize, 0usize, 0usize);
+    let (mut iou, mut face, mut geo) = (0.0, 0.0, 0usize);
+    let mut depth_err = Vec::new();
+    let mut view_ok = 0usize;
+    let mut parts = 0usize;
+    for s in &samples {
+        for ((row, &sh), g) in s.part_rows.iter().zip(&s.shading).zip(&s.geometry) {
+            parts += 1;
+            let ps = h("role").predict(row) >= 0.5;
+            match (ps, sh) {
+                (true, true) => tp += 1,
+                (true, false) => fp += 1,
+                (false, true) => fneg += 1,
+                _ => {}
+            }
+            if let Some(g) = g {
+                let p2 = h("copies2").predict(row) >= 0.5;
+                let p3 = h("copies3").predict(row) >= 0.5;
+                let k = if p3 {
+                    3
+                } else if p2 {
+                    2
+                } else {
+                    1
+                };
+                c_n += 1;
+                c_ok += usize::from(k == g.copies.min(3));
+                match (k >= 2, g.copies >= 2) {
+                    (true, true) => c_tp += 1,
+                    (true, false) => c_fp += 1,
+                    (false, true) => c_fn += 1,
+                    _ => {}
+                }
+                let f = h("front").predict(row).clamp(0.0, 1.0);
+                let b = h("back").predict(row).clamp(0.0, 1.0).min(f);
+                let inter = (f.min(g.front) - b.max(g.back)).max(0.0);
+                let union = (f.max(g.front) - b.min(g.back)).max(1e-9);
+                iou += inter / union;
+                face += 0.5 * ((f - g.front).abs() + (b - g.back).abs());
+                geo += 1;
+            }
+        }
+        depth_err.push((h("depth").predict(&s.object_row) - s.depth_log).abs());
+        let pv = [h("view_front"), h("view_side"), h("view_top")]
+            .iter()
+            .map(|e| e.predict(&s.view_row))
+            .enumerate()
+            .max_by(|a, b| a.1.total_cmp(&b.1))
+            .map_or(0, |x| x.0);
+        view_ok += usize::from(pv == s.view.index());
+    }
+    depth_err.sort_by(f64::total_cmp);
+    let ratio = |a: usize, b: usize| {
+        if b == 0 {
+            f64::NAN
+        } else {
+            a as f64 / b as f64
+        }
+    };
+    Scores {
+        drawings: samples.len(),
+        parts,
+        shading_precision: ratio(tp, tp + fp),
+        shading_recall: ratio(tp, tp + fneg),
+        shading_truth: tp + fneg,
+        copies_accuracy: ratio(c_ok, c_n),
+        copies_recall: ratio(c_tp, c_tp + c_fn),
+        copies_precision: ratio(c_tp, c_tp + c_fp),
+        slab_iou: if geo > 0 { iou / geo as f64 } else { f64::NAN },
+        face_error: if geo > 0 { face / geo as f64 } else { f64::NAN },
+        depth_log_error: depth_err
+            .get(depth_err.len() / 2)
+            .copied()
+            .unwrap_or(f64::NAN),
+        view_accuracy: ratio(view_ok, samples.len()),
+    }
+}
