@@ -3,7 +3,7 @@
 //!
 //! | method and path | answer |
 //! |---|---|
-//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings |
+//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings, and for the learned guide its suggested annotations (each with `part`, `key`, `value`, `confidence`, `source`, `applied`), the view it used and the structure as built (suggestions applied) |
 //! | `GET /api/render?view=NAME` or `?az=A&el=E`, `&format=svg|png`, `&size=N`, `&step=K` | the scaffold |
 //! | `GET /api/steps?view=NAME` or `?az=A&el=E` | the drawing steps, back to front, as instance ids |
 //!
@@ -111,10 +111,25 @@ pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiEr
         let tm = p.timings();
         let layout = serde_json::to_value(p.layout())
             .map_err(|e| ApiError::internal(format!("cannot write the layout: {e}")))?;
+        let st = p.structure();
+        let built_structure = json!({
+            "view": st.view,
+            "parts": st.parts.iter().map(|q| json!({"id": q.id, "role": q.role, "copies": q.copies})).collect::<Vec<_>>(),
+            "instances": st.instances.iter().map(|i| i.id.clone()).collect::<Vec<_>>(),
+        });
+        let view = p.prediction().map(|pr| json!({
+            "used": st.view,
+            "given": pr.view_given,
+            "predicted": pr.predicted_view,
+            "confidence": pr.view_confidence,
+        }));
         Ok(json(json!({
             "layout": layout,
             "instances": layout["instances"],
             "guide": built.guide,
+            "suggestions": p.suggestions(),
+            "view": view,
+            "structure": built_structure,
             "samples": p.guide().samples.len(),
             "warnings": p.model().warnings,
             "ms": {
