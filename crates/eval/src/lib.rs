@@ -8,7 +8,8 @@
 //! - [`flat_baseline`]: the baseline to beat, every part extruded by one depth.
 //! - [`Assembly`]: closed triangle meshes, one per part instance, read from OBJ bytes.
 //! - [`cases`]: the generator of the project's own ground-truth cases, in the format of
-//!   the public benchmark.
+//!   the public benchmark; [`synthetic`]: cases from the clipart generator of the
+//!   learned guide, by category.
 //!
 //! Plain data in and out: OBJ bytes or [`Assembly`] values; files are the caller's.
 
@@ -23,6 +24,7 @@ mod report;
 mod score;
 mod silhouette;
 mod suite;
+pub mod synthetic;
 
 pub use assembly::{Aabb, Assembly, Solid, Vec3};
 pub use baseline::{drawing_size, flat_baseline, BASELINE_DEPTHS};
@@ -31,7 +33,7 @@ pub use clipflip_geom::Rng;
 pub use error::Error;
 pub use extrude::{box_solid, extrude_region};
 pub use inside::{winding_number, InsideTest};
-pub use report::{table, BaselineScores, CaseReport, Means, Summary};
+pub use report::{by_key, table, BaselineScores, CaseReport, Means, Summary};
 pub use score::{score, volume_iou, ScoreOptions, Scores, ViewScore};
 pub use silhouette::{silhouette, Mask, Window};
 pub use suite::{parse_index, CaseEntry};

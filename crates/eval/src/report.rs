@@ -23,6 +23,10 @@ pub struct CaseReport {
     pub name: String,
     pub view: View,
     #[serde(skip_serializing_if = "Option::is_none")]
+    pub category: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub group: Option<String>,
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub scores: Option<Scores>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
@@ -186,7 +190,51 @@ pub fn table(reports: &[CaseReport]) -> String {
     if s.failed > 0 {
         let _ = writeln!(out, "{} case(s) failed", s.failed);
     }
+    for (label, key) in [("group", true), ("category", false)] {
+        let by = by_key(reports, key);
+        if by.len() < 2 {
+            continue;
+        }
+        let _ = writeln!(out, "by {label}:");
+        for (k, m) in by {
+            let _ = writeln!(
+                out,
+                "  {:<20} {:>3} cases  novel_mean {:.3}  volume {:.3}",
+                k, m.cases, m.novel_mean, m.volume
+            );
+        }
+    }
     out
+}
+
+/// The scored cases' means by group (`group == true`) or by category.
+pub fn by_key(reports: &[CaseReport], group: bool) -> Vec<(String, Means)> {
+    let mut keys: Vec<String> = reports
+        .iter()
+        .filter_map(|r| {
+            if group {
+                r.group.clone()
+            } else {
+                r.category.clone()
+            }
+        })
+        .collect();
+    keys.sort();
+    keys.dedup();
+    keys.into_iter()
+        .map(|k| {
+            let m = Means::of(
+                reports
+                    .iter()
+                    .filter(|r| {
+                        let rk = if group { &r.group } else { &r.category };
+                        rk.as_deref() == Some(k.as_str())
+                    })
+                    .filter_map(|r| r.scores.as_ref()),
+            );
+            (k, m)
+        })
+        .collect()
 }
 
 #[cfg(test)]
@@ -220,6 +268,8 @@ mod tests {
         };
         let reports = vec![
             CaseReport {
+                category: None,
+                group: None,
                 name: "a".into(),
                 view: View::Front,
                 scores: Some(scores(0.9, 0.8)),
@@ -227,6 +277,8 @@ mod tests {
                 baseline: base(0.3),
             },
             CaseReport {
+                category: None,
+                group: None,
                 name: "b".into(),
                 view: View::Front,
                 scores: Some(scores(0.7, 0.6)),
@@ -234,6 +286,8 @@ mod tests {
                 baseline: base(0.5),
             },
             CaseReport {
+                category: None,
+                group: None,
                 name: "c".into(),
                 view: View::Front,
                 scores: None,

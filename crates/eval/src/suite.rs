@@ -17,6 +17,9 @@ pub struct CaseEntry {
     /// The kind of object (furniture, vehicle…); our own cases say, the public ones do not.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub category: Option<String>,
+    /// The category's group (generated cases), for scores by group.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub group: Option<String>,
 }
 
 /// Parses `index.json`: an array of [`CaseEntry`]. A case name must be a plain folder

@@ -217,6 +217,7 @@ impl<'r> Builder<'r> {
     }
 
     /// A ring (a tube) along `axis`: outer radius `r`, hole radius `r_in`.
+    #[allow(clippy::too_many_arguments)]
     pub fn tube(
         &mut self,
         name: &str,

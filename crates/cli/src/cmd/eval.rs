@@ -155,6 +155,8 @@ fn evaluate(
     let mut report = CaseReport {
         name: case.name.clone(),
         view,
+        category: case.category.clone(),
+        group: case.group.clone(),
         scores: None,
         error: None,
         baseline: Vec::new(),
