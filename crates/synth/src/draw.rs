@@ -25,6 +25,7 @@ use crate::camera::Camera;
 use crate::object::Object;
 use crate::palette::Mat;
 use crate::plane::Shape2;
+use crate::order::{self, Surface};
 use crate::shading;
 use crate::solid::{Projected, Solid};
 use crate::svg;
@@ -100,6 +101,9 @@ pub(crate) struct Element {
     /// Geometry: the object parts of its instances, in the order of `instances`.
     pub parts: Vec<usize>,
     pub mat: Option<Mat>,
+    /// Geometry: the part of its outline no later geometry covers (what the line layer
+    /// strokes), once the paint order is known.
+    pub visible: Option<Shape2>,
 }
 
 /// How the camera's image was put on the canvas: SVG `(x, y) = scale · image + translate`,
@@ -181,6 +185,7 @@ pub fn draw(object: &Object, camera: &Camera, style: &Style, seed: u64) -> Drawi
             round: part.solid.is_round_in(camera),
             parts: vec![i],
             mat: Some(part.mat),
+            visible: None,
         });
     }
 
@@ -196,16 +201,41 @@ pub fn draw(object: &Object, camera: &Camera, style: &Style, seed: u64) -> Drawi
             .then(b.area.total_cmp(&a.area))
             .then(a.parts.cmp(&b.parts))
     });
+    // Where outlines overlap, the surfaces decide (a window on the face of a box seen
+    // from three quarters is in front of the box though the box's corner is nearer).
+    let surfaces: Vec<Surface> = elements
+        .iter()
+        .map(|e| Surface::new(object, &e.parts, camera, scale, t))
+        .collect();
+    let mut relations = Vec::new();
+    for i in 0..elements.len() {
+        for j in i + 1..elements.len() {
+            let tol = 1e-3 * elements[i].area.min(elements[j].area);
+            match order::in_front(&elements[i].shape, &surfaces[i], &elements[j].shape, &surfaces[j], tol) {
+                Some(true) => relations.push((i, j)),
+                Some(false) => relations.push((j, i)),
+                None => {}
+            }
+        }
+    }
+    let sequence = order::topological(elements.len(), &relations);
+    let mut slots: Vec<Option<Element>> = elements.into_iter().map(Some).collect();
+    let mut elements: Vec<Element> = sequence
+        .iter()
+        .map(|&k| slots[k].take().expect("each element once"))
+        .collect();
     let mut later = Shape2::default();
     let mut keep = vec![true; elements.len()];
     for k in (0..elements.len()).rev() {
-        let e = &elements[k];
-        let visible = e.shape.difference(&later).area();
-        if visible < 0.03 * e.area || visible < (0.008 * canvas).powi(2) {
+        let e = &mut elements[k];
+        let visible = e.shape.difference(&later);
+        let va = visible.area();
+        if va < 0.03 * e.area || va < (0.008 * canvas).powi(2) {
             keep[k] = false;
             continue;
         }
         later = later.union(&e.shape);
+        e.visible = Some(visible);
     }
     let geometry: Vec<Element> = elements
         .into_iter()

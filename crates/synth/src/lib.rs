@@ -27,6 +27,7 @@ pub mod categories;
 mod draw;
 pub mod mesh;
 pub mod object;
+mod order;
 pub mod palette;
 pub mod plane;
 mod shading;

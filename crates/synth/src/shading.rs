@@ -31,6 +31,7 @@ fn element(shape: Shape2, fill: Rgba, what: &str) -> Element {
         round: false,
         parts: Vec::new(),
         mat: None,
+        visible: None,
     }
 }
 

@@ -100,7 +100,13 @@ pub(crate) fn write(elements: &[Element], ids: &[Option<String>], style: &Style)
             "fill=\"none\" stroke=\"#000000\" stroke-linecap=\"round\" stroke-linejoin=\"round\" stroke-width=\"{w}\""
         );
         for e in elements.iter().filter(|e| e.role == ElementRole::Geometry) {
-            shape_element(&mut out, &e.outline, &paint, None);
+            // The visible outline only: lines of hidden edges do not show through.
+            match &e.visible {
+                Some(v) if v.area() < 0.999 * e.area => {
+                    shape_element(&mut out, &Projected::Shape(v.clone()), &paint, None)
+                }
+                _ => shape_element(&mut out, &e.outline, &paint, None),
+            }
             out.push('\n');
         }
         out.push_str("</g>\n");
