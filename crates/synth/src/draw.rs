@@ -23,9 +23,9 @@ use clipflip_geom::{Rgba, Rng};
 
 use crate::camera::Camera;
 use crate::object::Object;
+use crate::order::{self, Surface};
 use crate::palette::Mat;
 use crate::plane::Shape2;
-use crate::order::{self, Surface};
 use crate::shading;
 use crate::solid::{Projected, Solid};
 use crate::svg;
@@ -211,7 +211,13 @@ pub fn draw(object: &Object, camera: &Camera, style: &Style, seed: u64) -> Drawi
     for i in 0..elements.len() {
         for j in i + 1..elements.len() {
             let tol = 1e-3 * elements[i].area.min(elements[j].area);
-            match order::in_front(&elements[i].shape, &surfaces[i], &elements[j].shape, &surfaces[j], tol) {
+            match order::in_front(
+                &elements[i].shape,
+                &surfaces[i],
+                &elements[j].shape,
+                &surfaces[j],
+                tol,
+            ) {
                 Some(true) => relations.push((i, j)),
                 Some(false) => relations.push((j, i)),
                 None => {}

@@ -25,13 +25,23 @@ pub(crate) struct Surface {
 }
 
 impl Surface {
-    pub(crate) fn new(object: &Object, parts: &[usize], camera: &Camera, scale: f64, t: P2) -> Surface {
+    pub(crate) fn new(
+        object: &Object,
+        parts: &[usize],
+        camera: &Camera,
+        scale: f64,
+        t: P2,
+    ) -> Surface {
         let mut tris = Vec::new();
         for &p in parts {
             for tri in triangles(&object.parts[p].solid) {
                 let c = tri.map(|q| {
                     let i = camera.image(q);
-                    [scale * i[0] + t[0], scale * i[1] + t[1], scale * camera.depth(q)]
+                    [
+                        scale * i[0] + t[0],
+                        scale * i[1] + t[1],
+                        scale * camera.depth(q),
+                    ]
                 });
                 let b = [
                     c[0][0].min(c[1][0]).min(c[2][0]),

@@ -105,6 +105,12 @@ fn jitter(rng: &mut Rng, c: Rgba) -> Rgba {
     c.scaled(f)
 }
 
+/// Euclidean distance of two colours in RGB.
+pub fn distance(a: Rgba, b: Rgba) -> f64 {
+    let d = |x: u8, y: u8| f64::from(x) - f64::from(y);
+    (d(a.r, b.r).powi(2) + d(a.g, b.g).powi(2) + d(a.b, b.b).powi(2)).sqrt()
+}
+
 /// `c` mixed towards `to` by `t` in `[0, 1]`.
 pub fn mix(c: Rgba, to: Rgba, t: f64) -> Rgba {
     let m = |a: u8, b: u8| {
@@ -134,17 +140,23 @@ impl Palette {
             pick(rng, &BRIGHT)
         };
         let mut accent = pick(rng, &BRIGHT);
-        if accent == main {
-            accent = main.scaled(0.7);
-        }
         let wood = pick(rng, &WOOD);
+        // Glass and accents must read against the main colour (a blue car's windows are
+        // lighter than its body).
+        let mut glass = pick(rng, &GLASS);
+        if distance(glass, main) < 60.0 {
+            glass = mix(glass, Rgba::WHITE, 0.45);
+        }
+        if distance(accent, main) < 60.0 {
+            accent = accent.scaled(0.7);
+        }
         Palette {
             main,
             second,
             accent,
             dark: pick(rng, &DARK),
             light: pick(rng, &LIGHT),
-            glass: pick(rng, &GLASS),
+            glass,
             metal: pick(rng, &METALS),
             wood,
             wood_dark: wood.scaled(rng.range(0.6, 0.8)),
