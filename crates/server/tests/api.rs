@@ -684,6 +684,125 @@ async fn build_solves_and_re_solves_after_an_annotation_change() {
 }
 
 #[tokio::test]
+async fn build_returns_the_suggestions_the_view_and_the_structure_as_built() {
+    let p = project("suggestions");
+    let r = post(&p.app, "/api/build", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = r.json();
+    // The suggestions: whatever the bundled model says (it is retrained), well formed.
+    let suggestions = v["suggestions"]
+        .as_array()
+        .expect("suggestions is an array");
+    for s in suggestions {
+        let key = s["key"].as_str().expect("a key");
+        assert!(["role", "copies", "view"].contains(&key), "{s}");
+        assert_eq!(
+            s["part"].is_null(),
+            key == "view",
+            "only the view names no part: {s}"
+        );
+        let c = s["confidence"].as_f64().expect("a confidence");
+        assert!((0.0..=1.0).contains(&c), "{s}");
+        assert_eq!(s["source"], "learned");
+        assert!(s["applied"].is_boolean(), "{s}");
+        match key {
+            "role" => assert!(s["value"].is_string(), "{s}"),
+            "copies" => assert!(s["value"].as_u64().is_some_and(|n| n >= 2), "{s}"),
+            _ => assert!(s["value"].is_string(), "{s}"),
+        }
+    }
+    // The view the build used, the model's, and that the annotations gave none.
+    let view = &v["view"];
+    assert_eq!(view["given"], false, "{view}");
+    assert!(
+        view["used"].is_string() && view["predicted"].is_string(),
+        "{view}"
+    );
+    assert!((0.0..=1.0).contains(&view["confidence"].as_f64().unwrap()));
+    // The structure as built, with the applied suggestions in it.
+    let st = &v["structure"];
+    assert_eq!(st["view"], view["used"]);
+    let parts = st["parts"].as_array().expect("structure.parts");
+    assert!(parts.len() > 8, "the chair's parts");
+    let part = |id: &str| {
+        parts
+            .iter()
+            .find(|q| q["id"] == id)
+            .unwrap_or_else(|| panic!("no part {id} in the structure"))
+    };
+    for q in parts {
+        assert!(q["id"].is_string() && q["role"].is_string() && q["copies"].as_u64().is_some());
+    }
+    for s in suggestions.iter().filter(|s| s["applied"] == true) {
+        match s["key"].as_str().unwrap() {
+            "view" => assert_eq!(st["view"], s["value"]),
+            key => assert_eq!(part(s["part"].as_str().unwrap())[key], s["value"], "{s}"),
+        }
+    }
+    let mut built: Vec<&str> = st["instances"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i.as_str().unwrap())
+        .collect();
+    let mut solved: Vec<&str> = v["instances"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["id"].as_str().unwrap())
+        .collect();
+    built.sort_unstable();
+    solved.sort_unstable();
+    assert_eq!(built, solved, "the structure's instances are the layout's");
+
+    // Explicit annotations win: every suggested key set to the opposite (what Reject in
+    // the app writes), and a view; no suggestion about them comes back.
+    let mut a = json!({"version": 1, "view": "top", "parts": {}});
+    for s in suggestions {
+        match s["key"].as_str().unwrap() {
+            "role" => a["parts"][s["part"].as_str().unwrap()]["role"] = json!("geometry"),
+            "copies" => a["parts"][s["part"].as_str().unwrap()]["copies"] = json!(1),
+            _ => {}
+        }
+    }
+    let r = put(&p.app, "/api/annotations", a.to_string()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = post(&p.app, "/api/build", Body::empty()).await.json();
+    assert_eq!(v["view"]["given"], true);
+    assert_eq!(v["view"]["used"], "top");
+    assert_eq!(v["structure"]["view"], "top");
+    let again = v["suggestions"].as_array().unwrap();
+    assert!(again.iter().all(|s| s["key"] != "view"), "{again:?}");
+    for s in suggestions.iter().filter(|s| s["key"] != "view") {
+        assert!(
+            !again
+                .iter()
+                .any(|t| t["part"] == s["part"] && t["key"] == s["key"]),
+            "{s} was answered explicitly: {again:?}"
+        );
+        let id = s["part"].as_str().unwrap();
+        let q = v["structure"]["parts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|q| q["id"] == id)
+            .unwrap();
+        match s["key"].as_str().unwrap() {
+            "role" => assert_eq!(q["role"], "geometry"),
+            _ => assert_eq!(q["copies"], 1),
+        }
+    }
+    // An explicit default (`copies: 1`, role `geometry`, view `front`) is accepted too.
+    let a = json!({"version": 1, "view": "front", "parts": {"path1": {"role": "geometry", "copies": 1}}});
+    let r = put(&p.app, "/api/annotations", a.to_string()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    assert_eq!(r.json()["annotations"], a, "kept as written");
+    let v = post(&p.app, "/api/build", Body::empty()).await.json();
+    assert_eq!(v["structure"]["view"], "front");
+    assert_eq!(v["view"]["given"], true);
+}
+
+#[tokio::test]
 async fn render_gives_svg_and_png_for_named_views_orbits_and_steps() {
     let p = project("render");
     let front = get(&p.app, "/api/render?view=front").await;

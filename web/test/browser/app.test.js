@@ -347,6 +347,197 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
   });
 });
 
+// ----- suggested annotations -------------------------------------------------------------
+//
+// The learned guide's suggestions, on the side-drawn car of the benchmark cases (wheels that
+// stand for two, a headlight that could pass for a glint). The bundled model is retrained
+// from time to time, so the first test takes whatever suggestions the build returns (and
+// skips what it cannot do with them); the second adds part suggestions to the build's
+// answer, so that accepting, rejecting and undoing a role and copies is always covered.
+
+/** Whether the annotations set a suggestion's key. */
+function said(a, s) {
+  return s.key === 'view' ? a.view !== undefined : a.parts?.[s.part]?.[s.key] !== undefined;
+}
+const opposite = { role: 'geometry', copies: 1, view: 'front' };
+const rowOf = (p, s) => p.locator(`#suggestions li.sugg[data-key="${s.part ?? ''}#${s.key}"]`);
+
+test('suggested annotations: accept, reject, undo', { timeout: 180_000 }, async (t) => {
+  const sdir = projectFolder({ 'car.svg': 'fixtures/cases/car_right/clipart.svg' });
+  const srv = await startServer(sdir);
+  const ctx = await launchBrowser();
+  const p = ctx.pages()[0] ?? (await ctx.newPage());
+  const errors = [];
+  p.on('pageerror', (e) => errors.push(String(e)));
+  p.on('console', (m) => m.type() === 'error' && errors.push(m.text()));
+  const saved = async () => (await (await p.request.get(new URL('/api/annotations', srv.url).href)).json()).annotations;
+  const settled = () => p.waitForFunction(() => window.clipflip.annotationQueue.idle() && window.clipflip.buildQueue.idle() && window.clipflip.layout !== null, null, { timeout: 20_000 });
+  /** Clicks and waits for the annotations to be saved and the layout re-solved. */
+  const click = async (locator) => {
+    const put = p.waitForResponse((r) => r.url().includes('/api/annotations') && r.request().method() === 'PUT');
+    const build = p.waitForResponse((r) => r.url().includes('/api/build'));
+    await locator.click();
+    assert.equal((await put).status(), 200);
+    await build;
+    await settled();
+  };
+  const undo = async () => {
+    const put = p.waitForResponse((r) => r.url().includes('/api/annotations') && r.request().method() === 'PUT');
+    const build = p.waitForResponse((r) => r.url().includes('/api/build'));
+    await p.keyboard.press('Control+z');
+    assert.equal((await put).status(), 200);
+    await build;
+    await settled();
+  };
+  try {
+    await p.goto(srv.url);
+    await p.waitForSelector('body[data-ready="true"]');
+    const pipeline = await p.evaluate(() => window.clipflip.project.pipeline);
+    if (!pipeline) {
+      t.skip('this build has no scaffold renderer, so no build and no suggestions');
+      return;
+    }
+    await settled();
+
+    await t.test('the suggestions of the bundled model', async (st) => {
+      const build = await p.evaluate(() => window.clipflip.layout);
+      assert.ok(Array.isArray(build.suggestions), 'the build answers with suggestions');
+      assert.ok(build.structure && Array.isArray(build.structure.parts), 'and with the structure as built');
+      const suggestions = build.suggestions;
+      if (!suggestions.length) {
+        st.skip('the bundled model made no suggestion for car_right (is it a stub?)');
+        return;
+      }
+      assert.equal(await p.locator('#suggestions li.sugg').count(), suggestions.length);
+      for (const s of suggestions) {
+        const row = rowOf(p, s);
+        assert.match(await row.locator('.sugg-conf').textContent(), /^\d{1,3}%$/);
+        assert.equal(await row.locator('.sugg-part').textContent(), s.part ?? 'view');
+        if (s.key === 'view') assert.match(await row.locator('.sugg-what').textContent(), new RegExp(`drawn from the ${s.value}`));
+        if (s.key === 'copies') assert.match(await row.locator('.sugg-what').textContent(), new RegExp(`${s.value} copies`));
+        if (s.key === 'role') assert.match(await row.locator('.sugg-what').textContent(), new RegExp(s.value));
+        assert.equal(await row.evaluate((r) => r.classList.contains('conflicted')), s.applied === false);
+      }
+      const view = suggestions.find((s) => s.key === 'view');
+      if (view) {
+        const shown = await p.locator('#view-select option:checked').textContent();
+        assert.match(shown, new RegExp(`^${view.value} \\(suggested, \\d+%`), shown);
+      }
+      // Accept the first: its value is written explicitly; undo takes it back.
+      const before = await saved();
+      const first = suggestions[0];
+      await click(rowOf(p, first).locator('button[data-choice="accept"]'));
+      const accepted = await saved();
+      assert.deepEqual(first.key === 'view' ? accepted.view : accepted.parts[first.part][first.key], first.value);
+      assert.equal(await rowOf(p, first).count(), 0, 'an accepted suggestion leaves the list');
+      await undo();
+      assert.deepEqual(await saved(), before);
+      await p.waitForSelector(`#suggestions li.sugg[data-key="${first.part ?? ''}#${first.key}"]`);
+      // Reject one that has an opposite (a suggested front view has none).
+      const rejectable = suggestions.find((s) => !(s.key === 'view' && s.value === 'front'));
+      if (!rejectable) {
+        assert.equal(await rowOf(p, first).locator('button[data-choice="reject"]').isDisabled(), true, 'a suggested front view cannot be rejected');
+        st.diagnostic('no suggestion to reject: the only one is a front view (the second test rejects injected ones)');
+        return;
+      }
+      await click(rowOf(p, rejectable).locator('button[data-choice="reject"]'));
+      const rejected = await saved();
+      assert.deepEqual(rejectable.key === 'view' ? rejected.view : rejected.parts[rejectable.part][rejectable.key], opposite[rejectable.key]);
+      await undo();
+      assert.deepEqual(await saved(), before);
+    });
+
+    await t.test('part suggestions: the panel, the marks, accept, reject and undo', async () => {
+      // Part suggestions the learned guide makes for a side-drawn car (made up here, so the
+      // test does not depend on the model), added to the server's own where the annotations
+      // leave the key unset, as the server does. One of them did not fit the build.
+      const extra = [
+        { part: 'light', key: 'role', value: 'shading', confidence: 0.58, source: 'learned', applied: true },
+        { part: 'wheel_f', key: 'copies', value: 2, confidence: 0.81, source: 'learned', applied: true },
+        { part: 'hub_f', key: 'copies', value: 2, confidence: 0.66, source: 'learned', applied: true },
+        { part: 'wheel_r', key: 'copies', value: 2, confidence: 0.55, source: 'learned', applied: false },
+      ];
+      const keyOf = (s) => `${s.part ?? ''}#${s.key}`;
+      await p.route('**/api/build', async (route) => {
+        const res = await route.fetch();
+        const body = await res.json();
+        const a = await saved();
+        const mine = new Set(extra.map(keyOf));
+        body.suggestions = [...(body.suggestions ?? []).filter((s) => !mine.has(keyOf(s))), ...extra.filter((s) => !said(a, s))];
+        await route.fulfill({ response: res, json: body });
+      });
+      try {
+        await p.reload();
+        await p.waitForSelector('body[data-ready="true"]');
+        await settled();
+        await p.waitForSelector('#suggestions li.sugg[data-key="light#role"]');
+        const start = await saved();
+        // The rows: swatch, part, words, confidence, and the conflicted one greyed.
+        const light = rowOf(p, extra[0]);
+        assert.equal(await light.locator('.sugg-what').textContent(), 'shading (highlight)', 'a light part over the red body');
+        assert.equal(await light.locator('.sugg-conf').textContent(), '58%');
+        assert.equal(await light.locator('.swatch-dot').evaluate((e) => getComputedStyle(e).backgroundColor), 'rgb(255, 245, 157)');
+        assert.equal(await rowOf(p, extra[1]).locator('.sugg-what').textContent(), '2 copies');
+        const conflicted = rowOf(p, extra[3]);
+        assert.match(await conflicted.getAttribute('class'), /conflicted/);
+        assert.match(await conflicted.locator('.sugg-note').textContent(), /conflicted/);
+        // The reference area: hatched shading, ×2 badges, and hovering a row lights its part.
+        assert.match(await p.locator('#reference path.part[data-id="light"]').getAttribute('class'), /suggested-shading/);
+        assert.equal(await p.locator('.copies-badge[data-part="wheel_f"]').textContent(), '×2');
+        assert.match(await p.locator('.copies-badge[data-part="wheel_r"]').getAttribute('class'), /conflicted/);
+        await rowOf(p, extra[1]).hover();
+        await p.waitForFunction(() => document.querySelector('#reference path.part[data-id="wheel_f"]').classList.contains('hover'));
+        // Hovering a part lights its row.
+        await p.locator('#reference path.part[data-id="light"]').hover();
+        await p.waitForFunction(() => document.querySelector('#suggestions li[data-key="light#role"]').classList.contains('hover'));
+        await p.screenshot({ path: screenshotPath('suggestions.png') });
+        await p.mouse.move(5, 5);
+
+        // Accept the wheel's copies, reject the headlight as shading: each saved explicitly.
+        await click(rowOf(p, extra[1]).locator('button[data-choice="accept"]'));
+        assert.equal((await saved()).parts.wheel_f.copies, 2);
+        assert.equal(await rowOf(p, extra[1]).count(), 0);
+        assert.equal(await p.locator('.copies-badge[data-part="wheel_f"]').count(), 0);
+        const ids = await p.evaluate(() => window.clipflip.layout.instances.map((i) => i.id));
+        assert.ok(ids.includes('wheel_f@1'), `the accepted copy is built: ${ids.join(' ')}`);
+        await click(rowOf(p, extra[0]).locator('button[data-choice="reject"]'));
+        const after = await saved();
+        assert.deepEqual(after.parts.light, { role: 'geometry' });
+        assert.deepEqual(after.parts.wheel_f, { copies: 2 });
+        assert.doesNotMatch(await p.locator('#reference path.part[data-id="light"]').getAttribute('class'), /suggested-shading/);
+        // The inspector shows a suggested role as such and writes the default explicitly.
+        await p.locator('#reference path.part[data-id="hub_f"]').click();
+        assert.equal(await p.locator('#copies').inputValue(), '2');
+        await p.locator('#reference').click({ position: { x: 3, y: 3 } });
+
+        // Undo: the rejection, then the acceptance; the rows come back.
+        await undo();
+        assert.deepEqual((await saved()).parts, { wheel_f: { copies: 2 } });
+        await p.waitForSelector('#suggestions li.sugg[data-key="light#role"]');
+        await undo();
+        assert.deepEqual(await saved(), start);
+        await p.waitForSelector('#suggestions li.sugg[data-key="wheel_f#copies"]');
+        await p.waitForSelector('.copies-badge[data-part="wheel_f"]');
+        // Redo brings the acceptance back.
+        const put = p.waitForResponse((r) => r.url().includes('/api/annotations') && r.request().method() === 'PUT');
+        await p.keyboard.press('Control+Shift+z');
+        assert.equal((await put).status(), 200);
+        await settled();
+        assert.equal((await saved()).parts.wheel_f.copies, 2);
+      } finally {
+        await p.unroute('**/api/build');
+      }
+    });
+
+    await t.test('no errors in the page', () => {
+      assert.deepEqual(errors, []);
+    });
+  } finally {
+    await ctx.close();
+    await srv.stop();
+  }
+});
+
 test.after(async () => {
   await context?.close();
   await server?.stop();

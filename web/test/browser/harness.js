@@ -8,10 +8,14 @@ import { chromium } from 'playwright-core';
 
 export const ROOT = join(dirname(fileURLToPath(import.meta.url)), '..', '..', '..');
 
-/** A temporary project folder with the chair clipart (Twemoji 1fa91). */
-export function projectFolder() {
+/**
+ * A temporary project folder with the chair clipart (Twemoji 1fa91), or with the files
+ * given (name in the folder → path from the repository's root).
+ * @param {Record<string, string>} [files]
+ */
+export function projectFolder(files = { 'chair.svg': 'fixtures/corpus/twemoji/1fa91.svg' }) {
   const dir = mkdtempSync(join(tmpdir(), 'clipflip-browser-'));
-  copyFileSync(join(ROOT, 'fixtures/corpus/twemoji/1fa91.svg'), join(dir, 'chair.svg'));
+  for (const [name, from] of Object.entries(files)) copyFileSync(join(ROOT, from), join(dir, name));
   return dir;
 }
 

@@ -37,24 +37,39 @@ export function partOf(a, id) {
   return a?.parts?.[id] ?? {};
 }
 
-/** Role of parts; `geometry` is the default and is not written. @param {Annotations} a @param {string[]} ids @param {'geometry'|'shading'|'ignore'} role */
-export function setRole(a, ids, role) {
+/**
+ * How an edit writes a default value. Normally a default (role `geometry`, 1 copy, view
+ * `front`) is not written, so the file stays as small as what the user said; `explicit`
+ * writes it all the same, which is how the user says "not what the model suggests"
+ * (a suggested annotation is applied only where the annotations say nothing).
+ * @typedef {{explicit?: boolean}} WriteOptions
+ */
+
+/**
+ * Role of parts; `geometry` is the default and is not written unless `opts.explicit`.
+ * @param {Annotations} a @param {string[]} ids @param {'geometry'|'shading'|'ignore'} role @param {WriteOptions} [opts]
+ */
+export function setRole(a, ids, role, opts = {}) {
   const out = clone(a);
   for (const id of ids) {
     const e = entry(out, id);
-    if (role === 'geometry') delete e.role;
+    if (role === 'geometry' && !opts.explicit) delete e.role;
     else e.role = role;
   }
   return tidy(out);
 }
 
-/** Number of copies (1 is the default). Instance locks of copies that no longer exist go. */
-export function setCopies(/** @type {Annotations} */ a, /** @type {string[]} */ ids, /** @type {number} */ n) {
+/**
+ * Number of copies (1 is the default, not written unless `opts.explicit`). Instance locks
+ * of copies that no longer exist go.
+ * @param {Annotations} a @param {string[]} ids @param {number} n @param {WriteOptions} [opts]
+ */
+export function setCopies(a, ids, n, opts = {}) {
   const out = clone(a);
   const copies = Math.max(1, Math.round(n));
   for (const id of ids) {
     const e = entry(out, id);
-    if (copies === 1) delete e.copies;
+    if (copies === 1 && !opts.explicit) delete e.copies;
     else e.copies = copies;
     for (const key of Object.keys(out.parts ?? {})) {
       const m = key.match(/^(.*)@(\d+)$/);
@@ -116,10 +131,14 @@ export function addInFront(/** @type {Annotations} */ a, /** @type {string} */ f
   return tidy(out);
 }
 
-/** The input view of the clipart. @param {Annotations} a @param {string} view */
-export function setView(a, view) {
+/**
+ * The input view of the clipart: `front` (the default) is not written unless
+ * `opts.explicit`; an empty view or null removes it (the guide's own choice).
+ * @param {Annotations} a @param {string | null} view @param {WriteOptions} [opts]
+ */
+export function setView(a, view, opts = {}) {
   const out = clone(a);
-  if (view === 'front') delete out.view;
+  if (!view || (view === 'front' && !opts.explicit)) delete out.view;
   else out.view = view;
   return tidy(out);
 }

@@ -12,6 +12,7 @@ import { unionBox } from './geometry.js';
 import { SelectTool } from './tools/select-tool.js';
 import { DragShapeTool, FreehandTool } from './tools/shape-tools.js';
 import { exportSvg } from './export.js';
+import { decide } from './suggestions.js';
 
 /** @typedef {import('./store.js').Rec} Rec */
 /** @typedef {import('./geometry.js').Pt} Pt */
@@ -317,6 +318,19 @@ export class Editor {
   /** Replaces the annotations as one undo step. @param {object} data @param {string} [name] */
   setAnnotations(data, name = 'annotations') {
     this.act(name, () => this.store.put([{ id: ANNOTATIONS_ID, type: 'annotations', data }]));
+  }
+
+  /**
+   * Accepts or rejects a suggested annotation (from the server's build) as one undo
+   * step: the suggested value, or its opposite, is written explicitly. Returns whether
+   * anything changed (rejecting a suggested front view writes nothing).
+   * @param {import('./suggestions.js').Suggestion} suggestion @param {import('./suggestions.js').Choice} choice
+   */
+  decideSuggestion(suggestion, choice) {
+    const d = decide(this.annotations(), suggestion, choice);
+    if (!d) return false;
+    this.setAnnotations(d.annotations, d.name);
+    return true;
   }
 
   /** Loads annotations from the server without an undo step. @param {object} data */

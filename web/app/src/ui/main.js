@@ -34,7 +34,7 @@ export class App {
         this.status(`${project.drawing_file} not loaded: ${/** @type {Error} */ (e).message}`, true);
       }
     }
-    /** @type {any} the solved layout, from /api/build */
+    /** @type {any} the solved layout, from /api/build, with the learned guide's `suggestions`, `view` and `structure` */
     this.layout = null;
     /** @type {any} the structure error, {error, key, parts} */
     this.error = null;
@@ -82,6 +82,17 @@ export class App {
   hoverPart(id) {
     this.hovered = id;
     this.reference.updateHover();
+    this.panels.updateHover();
+  }
+
+  /**
+   * Accepts or rejects a suggested annotation of the last build: one undo step, then the
+   * annotations are sent and the layout re-solved like any other annotation change.
+   * @param {import('../core/suggestions.js').Suggestion} suggestion @param {import('../core/suggestions.js').Choice} choice
+   */
+  decideSuggestion(suggestion, choice) {
+    if (this.hovered === suggestion.part) this.hoverPart(null);
+    return this.editor.decideSuggestion(suggestion, choice);
   }
 
   /** @param {string[]} ids */
@@ -139,6 +150,7 @@ export class App {
       this.showScaffold();
       this.side.update();
       this.reference.update();
+      this.panels.suggestions();
     } catch (e) {
       this.status(`Build failed: ${/** @type {Error} */ (e).message}`, true);
     }

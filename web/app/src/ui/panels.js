@@ -1,6 +1,7 @@
 // @ts-check
-/** The tool bar, colours, arrange buttons and the layers list. */
+/** The tool bar, the suggested annotations, colours, arrange buttons and the layers list. */
 import { h, s } from './dom.js';
+import * as S from '../core/suggestions.js';
 
 /** @param {boolean} open */
 function eyeIcon(open) {
@@ -12,6 +13,13 @@ function eyeIcon(open) {
 }
 
 const BASICS = ['#000000', '#292f33', '#66757f', '#ccd6dd', '#ffffff'];
+
+/** What rejecting a suggestion writes, in words. @param {S.Suggestion} sg */
+function rejection(sg) {
+  if (sg.key === 'role') return 'a solid part';
+  if (sg.key === 'copies') return '1 copy';
+  return 'drawn from the front';
+}
 
 export class Panels {
   /** @param {import('./main.js').App} app */
@@ -34,6 +42,8 @@ export class Panels {
       if (Number.isFinite(v) && v >= 0) ed.setStyle({ strokeWidth: v });
     });
     this.palette = [...new Set([...app.project.clipart.palette, ...BASICS])];
+    /** The suggestions list as last drawn (it is rebuilt only when it changes). */
+    this.suggestionsKey = '';
     ed.listen(() => this.draw());
     this.draw();
   }
@@ -62,6 +72,80 @@ export class Panels {
     const width = /** @type {HTMLInputElement} */ (document.getElementById('stroke-width'));
     if (document.activeElement !== width) width.value = String(Math.round(style.strokeWidth * 100) / 100);
     this.layers();
+    this.suggestions();
+  }
+
+  /**
+   * The suggested annotations of the last build still open (the annotations leave their
+   * key unset): the part's swatch and id, what is suggested, the confidence, Accept and
+   * Reject. Each click is one undo step, then the usual save and re-solve.
+   */
+  suggestions() {
+    const app = this.app;
+    const ann = app.editor.annotations();
+    const open = S.open(app.layout?.suggestions, ann);
+    const key = JSON.stringify([open, app.layout?.guide ?? null]);
+    if (key === this.suggestionsKey) return;
+    this.suggestionsKey = key;
+    const list = /** @type {HTMLElement} */ (document.getElementById('suggestions'));
+    const count = /** @type {HTMLElement} */ (document.getElementById('suggestions-count'));
+    count.textContent = open.length ? String(open.length) : '';
+    const parts = new Map(app.project.clipart.parts.map((/** @type {any} */ p) => [p.id, p]));
+    if (!open.length) {
+      const layout = app.layout;
+      const none = !app.project.pipeline ? 'None: this build has no solver.'
+        : !layout ? 'Solving…'
+        : layout.guide && layout.guide !== 'learned' ? `None: the guide is ${layout.guide}, which suggests nothing.`
+        : 'None: the annotations say it all, or the model has nothing to add.';
+      list.replaceChildren(h('li', { class: 'hint empty', text: none }));
+      return;
+    }
+    const rows = open.map((sg) => {
+      const part = sg.part ? parts.get(sg.part) : null;
+      const shade = sg.key === 'role' && sg.value === 'shading' && part
+        ? S.shadeKind(part.fill, S.fillUnder(app.project.clipart.parts, part.id, app.reference.boxes()))
+        : null;
+      const what = S.describe(sg, { shade });
+      const conflicted = sg.applied === false;
+      const decide = (/** @type {S.Choice} */ choice) => app.decideSuggestion(sg, choice);
+      const canReject = S.rejectable(sg);
+      const li = h('li', {
+        class: `sugg${conflicted ? ' conflicted' : ''}`,
+        'data-key': S.keyOf(sg),
+        'data-part': sg.part ?? '',
+        'data-suggestion': sg.key,
+        title: `${S.explain(sg)}${conflicted ? ' (not used: it conflicted with the annotations)' : ''}`,
+        onpointerenter: () => app.hoverPart(sg.part ?? null),
+        onpointerleave: () => app.hoverPart(null),
+      }, [
+        sg.key === 'view'
+          ? h('span', { class: 'swatch-dot view', 'aria-hidden': 'true', text: '◐' })
+          : h('span', { class: 'swatch-dot', style: { background: part?.fill && part.fill !== 'none' ? part.fill : 'transparent' } }),
+        h('span', { class: 'sugg-part', text: sg.part ?? 'view' }),
+        h('span', { class: 'sugg-conf', title: 'The model’s confidence', text: S.percent(sg.confidence) }),
+        h('span', { class: 'sugg-what', text: what }),
+        conflicted ? h('span', { class: 'sugg-note', text: 'conflicted: not used in the build' }) : null,
+        h('span', { class: 'sugg-acts' }, [
+          h('button', { class: 'small accept', 'data-choice': 'accept', title: `Accept: annotate ${what}`, 'aria-label': `Accept ${what}${sg.part ? ` for ${sg.part}` : ''}`, text: 'Accept', onclick: () => decide('accept') }),
+          h('button', {
+            class: 'small reject', 'data-choice': 'reject', text: 'Reject', disabled: !canReject,
+            title: canReject ? `Reject: annotate ${rejection(sg)}` : 'Front is the default view: pick the view under Drawn from',
+            'aria-label': `Reject ${what}${sg.part ? ` for ${sg.part}` : ''}`, onclick: () => decide('reject'),
+          }),
+        ]),
+      ]);
+      return li;
+    });
+    list.replaceChildren(...rows);
+    this.updateHover();
+  }
+
+  /** The row of the hovered part is highlighted too. */
+  updateHover() {
+    for (const li of document.querySelectorAll('#suggestions li.sugg')) {
+      const part = /** @type {HTMLElement} */ (li).dataset.part;
+      li.classList.toggle('hover', !!part && part === this.app.hovered);
+    }
   }
 
   /** @param {string} id @param {'fill' | 'stroke'} key @param {string} current */

@@ -1,11 +1,13 @@
 // @ts-check
 /**
  * The reference area: the clipart with its parts (hover highlights, click selects, Shift
- * adds), the inspector that annotates the selected parts, and the structure errors shown
- * next to the parts at fault.
+ * adds; parts the model suggests as shading are hatched, suggested copies carry a badge),
+ * the inspector that annotates the selected parts, and the structure errors shown next to
+ * the parts at fault.
  */
 import { h, s, frameThrottle } from './dom.js';
 import * as A from '../core/annotations.js';
+import * as S from '../core/suggestions.js';
 
 const VIEWS = ['front', 'back', 'left', 'right', 'top', 'bottom'];
 
@@ -22,7 +24,16 @@ export class ReferenceArea {
     const c = app.project.clipart;
     const [x0, y0, x1, y1] = c.view_box;
     this.svg.setAttribute('viewBox', `${x0} ${y0} ${x1 - x0} ${y1 - y0}`);
+    // The hatch of parts suggested as shading, about 5 screen pixels apart.
+    const k = Math.max(x1 - x0, y1 - y0) / 80;
+    const hatch = s('pattern', { id: 'suggest-hatch', patternUnits: 'userSpaceOnUse', width: k, height: k, patternTransform: 'rotate(45)' });
+    hatch.append(s('rect', { x: 0, y: 0, width: k * 0.35, height: k, class: 'hatch-line' }));
+    const defs = s('defs');
+    defs.append(hatch);
+    this.svg.append(defs);
     this.svg.append(s('image', { href: '/api/clipart.svg', x: x0, y: y0, width: x1 - x0, height: y1 - y0, preserveAspectRatio: 'none' }));
+    /** @type {Map<string, import('../core/suggestions.js').Box> | null} the parts' boxes in clipart units, once known */
+    this.partBoxes = null;
     /** @type {Map<string, SVGElement>} */
     this.paths = new Map();
     const parts = s('g', { class: 'parts' });
@@ -68,26 +79,82 @@ export class ReferenceArea {
     this.draw();
   }
 
+  /** The parts' boxes in clipart units (for what a shading part is painted over). */
+  boxes() {
+    if (this.partBoxes) return this.partBoxes;
+    /** @type {Map<string, import('../core/suggestions.js').Box>} */
+    const out = new Map();
+    for (const [id, el] of this.paths) {
+      try {
+        const b = /** @type {SVGGraphicsElement} */ (/** @type {unknown} */ (el)).getBBox();
+        if (b.width || b.height) out.set(id, { x0: b.x, y0: b.y, x1: b.x + b.width, y1: b.y + b.height });
+      } catch {
+        // Not rendered yet: try again next time.
+      }
+    }
+    if (out.size) this.partBoxes = out;
+    return out;
+  }
+
   draw() {
     const fault = this.drawParts();
     this.drawFaults(fault);
+    this.drawBadges();
     this.drawInspector(this.app.editor.annotations());
   }
 
-  /** The parts' classes: role, selection, fault, hover. */
+  /** The suggestions of the last build still open, by part. */
+  marks() {
+    return S.byPart(this.app.layout?.suggestions, this.app.editor.annotations());
+  }
+
+  /** The parts' classes: role, suggestions, selection, fault, hover. */
   drawParts() {
     const app = this.app;
     const ann = app.editor.annotations();
     const fault = new Set(app.error?.parts ?? []);
+    const marks = this.marks();
     for (const [id, el] of this.paths) {
       const role = A.partOf(ann, id).role ?? 'geometry';
+      const m = marks.get(id);
       el.classList.toggle('selected', this.selection.includes(id));
       el.classList.toggle('shading', role === 'shading');
       el.classList.toggle('ignore', role === 'ignore');
+      el.classList.toggle('suggested-shading', m?.role?.value === 'shading');
+      el.classList.toggle('suggestion-conflict', m?.role?.applied === false || m?.copies?.applied === false);
+      el.classList.toggle('suggested-copies', !!m?.copies);
       el.classList.toggle('fault', fault.has(id));
       el.classList.toggle('hover', app.hovered === id);
     }
     return fault;
+  }
+
+  /** A `×N` badge at the bottom-right corner of each part suggested as N copies (stacked upwards where they would overlap). */
+  drawBadges() {
+    for (const l of this.box.querySelectorAll('.copies-badge')) l.remove();
+    const outer = this.box.getBoundingClientRect();
+    /** @type {[number, number][]} the badges placed, top-left corners */
+    const placed = [];
+    const [W, H] = [28, 16];
+    for (const [id, m] of this.marks()) {
+      const el = this.paths.get(id);
+      if (!m.copies || !el) continue;
+      const r = el.getBoundingClientRect();
+      if (!r.width && !r.height) continue;
+      const badge = h('div', {
+        class: `copies-badge${m.copies.applied ? '' : ' conflicted'}`,
+        'data-part': id,
+        title: `${id}: ${m.copies.value} copies suggested${m.copies.applied ? '' : ' (not used: it conflicted)'}`,
+        text: `×${m.copies.value}`,
+      });
+      const left = Math.max(0, Math.min(outer.width - W, r.right - outer.left - 12));
+      let top = Math.max(0, Math.min(outer.height - H, r.bottom - outer.top - 10));
+      while (top > 0 && placed.some(([x, y]) => Math.abs(x - left) < W && Math.abs(y - top) < H)) top = Math.max(0, top - H);
+      placed.push([left, top]);
+      badge.style.left = `${left}px`;
+      badge.style.top = `${top}px`;
+      this.box.append(badge);
+    }
   }
 
   /** Error labels beside the parts at fault, and the message below the inspector. @param {Set<string>} fault */
@@ -111,6 +178,46 @@ export class ReferenceArea {
     }
   }
 
+  /**
+   * The "Drawn from" control. When the annotations give no view and the guide predicts
+   * one, the first entry is that view, marked suggested (choosing it again leaves the
+   * view to the guide); any other choice is written explicitly, `front` too, so that it
+   * wins over the suggestion.
+   * @param {any} ann
+   */
+  viewRow(ann) {
+    const app = this.app;
+    const info = app.layout?.view ?? null;
+    const sg = S.find(app.layout?.suggestions, ann, null, 'view');
+    const given = ann.view !== undefined && ann.view !== null;
+    const predicted = sg?.value ?? info?.predicted ?? null;
+    const confidence = sg?.confidence ?? info?.confidence ?? null;
+    /** @type {HTMLElement[]} */
+    const options = [];
+    if (predicted) {
+      const pct = confidence !== null ? S.percent(confidence) : null;
+      const unused = sg && sg.applied === false ? ', not used' : '';
+      options.push(h('option', {
+        value: '', 'data-suggested': predicted, selected: !given,
+        text: given ? `suggested: ${predicted}${pct ? ` (${pct})` : ''}` : `${predicted} (suggested${pct ? `, ${pct}` : ''}${unused})`,
+      }));
+    }
+    for (const v of VIEWS) {
+      options.push(h('option', { value: v, text: v, selected: given ? ann.view === v || (v === 'right' && ann.view === 'side') : !predicted && v === 'front' }));
+    }
+    const view = h('select', {
+      id: 'view-select', 'aria-label': 'Input view',
+      onchange: (/** @type {Event} */ e) => {
+        const v = /** @type {HTMLSelectElement} */ (e.target).value;
+        app.setAnnotations(A.setView(ann, v || null, { explicit: !!predicted }), 'view');
+      },
+    }, options);
+    const note = given && info && info.predicted && info.predicted !== (ann.view === 'side' ? 'right' : ann.view)
+      ? h('span', { class: 'hint', text: `the model thinks ${info.predicted}` })
+      : null;
+    return h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Drawn from' }), view, note]);
+  }
+
   /** @param {any} ann */
   drawInspector(ann) {
     const app = this.app;
@@ -118,12 +225,11 @@ export class ReferenceArea {
     const parts = new Map(app.project.clipart.parts.map((/** @type {any} */ p) => [p.id, p]));
     const rows = [];
     const set = (/** @type {any} */ next, /** @type {string} */ name) => app.setAnnotations(next, name);
+    const suggestions = app.layout?.suggestions ?? [];
     if (sel.length === 0) {
       rows.push(h('h3', { text: 'Annotations' }));
       rows.push(h('p', { class: 'hint', text: 'Click a part to set its role, copies and locks; Shift+click several for groups and depth order.' }));
-      const view = h('select', { 'aria-label': 'Input view', onchange: (/** @type {Event} */ e) => set(A.setView(ann, /** @type {HTMLSelectElement} */ (e.target).value), 'view') },
-        VIEWS.map((v) => h('option', { value: v, text: v, selected: (ann.view ?? 'front') === v || (v === 'right' && ann.view === 'side') })));
-      rows.push(h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Drawn from' }), view]));
+      rows.push(this.viewRow(ann));
     } else {
       const first = parts.get(sel[0]);
       const title = sel.length === 1 ? sel[0] : `${sel.length} parts`;
@@ -131,21 +237,36 @@ export class ReferenceArea {
         ...sel.slice(0, 6).map((id) => h('span', { class: 'swatch-dot', style: { background: parts.get(id)?.fill ?? 'transparent' } })),
         h('span', { id: 'inspector-title', text: title }),
       ]));
-      const roles = sel.map((id) => A.partOf(ann, id).role ?? 'geometry');
+      // What the build used: the annotation, else an applied suggestion. Where a
+      // suggestion is open, a default is written explicitly, or the suggestion would
+      // come back on the next build.
+      const suggested = (/** @type {string} */ id, /** @type {'role' | 'copies'} */ key) => {
+        const sg = S.find(suggestions, ann, id, key);
+        return sg && sg.applied !== false ? sg : null;
+      };
+      const withSuggestion = (/** @type {'role' | 'copies'} */ key) => sel.filter((id) => S.find(suggestions, ann, id, key));
+      const withoutSuggestion = (/** @type {'role' | 'copies'} */ key) => sel.filter((id) => !S.find(suggestions, ann, id, key));
+      const roles = sel.map((id) => A.partOf(ann, id).role ?? suggested(id, 'role')?.value ?? 'geometry');
       const role = roles.every((r) => r === roles[0]) ? roles[0] : null;
+      const roleSuggested = sel.some((id) => suggested(id, 'role'));
       rows.push(h('div', { class: 'row' }, [
         h('span', { class: 'lbl', text: 'Role' }),
         h('span', { class: 'seg', role: 'radiogroup', 'aria-label': 'Role' }, ['geometry', 'shading', 'ignore'].map((r) =>
-          h('button', { 'data-role': r, role: 'radio', 'aria-checked': String(role === r), text: r, onclick: () => set(A.setRole(ann, sel, /** @type {any} */ (r)), `role ${r}`) }))),
+          h('button', {
+            'data-role': r, role: 'radio', 'aria-checked': String(role === r), text: r,
+            onclick: () => set(A.setRole(A.setRole(ann, withSuggestion('role'), /** @type {any} */ (r), { explicit: true }), withoutSuggestion('role'), /** @type {any} */ (r)), `role ${r}`),
+          }))),
+        roleSuggested ? h('span', { class: 'hint suggested-note', text: 'suggested' }) : null,
       ]));
-      const copies = A.partOf(ann, sel[0]).copies ?? 1;
+      const copiesSuggestion = suggested(sel[0], 'copies');
+      const copies = A.partOf(ann, sel[0]).copies ?? copiesSuggestion?.value ?? 1;
       const copiesInput = h('input', { id: 'copies', type: 'number', min: 1, max: 64, step: 1, value: copies, 'aria-label': 'Copies' });
       copiesInput.addEventListener('change', () => {
         const n = Number(/** @type {HTMLInputElement} */ (copiesInput).value);
-        if (Number.isFinite(n) && n >= 1) set(A.setCopies(ann, sel, n), 'copies');
+        if (Number.isFinite(n) && n >= 1) set(A.setCopies(A.setCopies(ann, withSuggestion('copies'), n, { explicit: true }), withoutSuggestion('copies'), n), 'copies');
       });
       rows.push(h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Copies' }), copiesInput,
-        h('span', { class: 'hint', text: 'identical objects behind each other (legs, wheels)' })]));
+        h('span', { class: 'hint', text: copiesSuggestion ? `suggested (${S.percent(copiesSuggestion.confidence)})` : 'identical objects behind each other (legs, wheels)' })]));
       if (sel.length === 1 && first) {
         for (const field of /** @type {const} */ (['thickness', 'depth'])) {
           const locked = A.partOf(ann, sel[0])[field];
