@@ -34,6 +34,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         std::fs::write(dir.join("clipart.svg"), &c.clipart_svg)?;
         std::fs::write(dir.join("annotations.json"), &c.annotations_json)?;
         std::fs::write(dir.join("truth.obj"), &c.truth_obj)?;
+        // The truth is also a perfect guide, the upper bound of what extrusion can do.
+        std::fs::write(dir.join("guide_exact.obj"), &c.truth_obj)?;
     }
     std::fs::write(out.join("index.json"), synthetic_index_json(&cases))?;
     println!("{} cases written to {}", cases.len(), out.display());

@@ -21,6 +21,7 @@ mod error;
 mod extrude;
 mod inside;
 mod report;
+pub mod retrieval;
 mod score;
 mod silhouette;
 mod suite;

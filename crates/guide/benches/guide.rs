@@ -89,5 +89,45 @@ fn rules(c: &mut Criterion) {
     });
 }
 
-criterion_group!(benches, sampling, masking, poisson, rules);
+/// The learned guide on the Twemoji chair (19 parts): features, the prior (the rules
+/// layout it stacks on), the trees, and the samples on the predicted slabs.
+fn learned(c: &mut Criterion) {
+    use clipflip_guide::learned::{self, Model};
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let svg = std::fs::read(root.join("fixtures/corpus/twemoji/1fa91.svg")).unwrap();
+    let clipart = clipflip_clipart::Clipart::from_svg(&svg, &Default::default()).unwrap();
+    let structure = clipflip_structure::Structure::defaults(&clipart);
+    let model = Model::builtin();
+    let mut g = c.benchmark_group("learned guide (Twemoji chair)");
+    g.bench_function("features", |b| {
+        b.iter(|| black_box(learned::features(&clipart)))
+    });
+    let f = learned::features(&clipart);
+    g.bench_function("prior", |b| {
+        b.iter(|| black_box(learned::prior(&clipart, learned::ViewClass::Front, f.scale)))
+    });
+    g.bench_function("predict (prior and trees)", |b| {
+        b.iter(|| black_box(learned::predict(model, &clipart, &f, None)))
+    });
+    let p = learned::predict(model, &clipart, &f, None);
+    g.bench_function("samples", |b| {
+        b.iter(|| {
+            black_box(
+                guide(
+                    &GuideSource::Learned {
+                        prediction: &p,
+                        samples: 6000,
+                    },
+                    &clipart,
+                    &structure,
+                    &GuideOptions::default(),
+                )
+                .unwrap(),
+            )
+        })
+    });
+    g.finish();
+}
+
+criterion_group!(benches, sampling, masking, poisson, rules, learned);
 criterion_main!(benches);

@@ -20,7 +20,7 @@ fn main() {
         ..DataOptions::default()
     };
     let train = dataset::generate(&data, |c| !hold.iter().any(|g| g == c.group));
-    let rows: usize = train.iter().map(|s| s.part_rows.len()).sum();
+    let rows: usize = train.iter().map(|s| s.parts()).sum();
     eprintln!(
         "train: {} drawings, {} part rows in {:.1?}",
         train.len(),

@@ -2,7 +2,7 @@
 //! a row of the learned guide's features with its truth.
 
 use clipflip_clipart::{Clipart, ParseOptions};
-use clipflip_guide::learned::{features, ViewClass};
+use clipflip_guide::learned::{features, prior, Features, Prior, ViewClass};
 use clipflip_synth::{categories, dataset_drawings, Category, DatasetOptions, ElementRole};
 use rayon::prelude::*;
 
@@ -16,6 +16,8 @@ pub struct GeometryTarget {
     /// One copy's thickness, as a fraction of the object depth.
     pub thickness: f64,
     pub copies: usize,
+    /// For a part drawn on a geometry host: its front minus the host's, over the depth.
+    pub above: Option<f64>,
 }
 
 /// One drawing's rows and truth.
@@ -28,15 +30,23 @@ pub struct Sample {
     pub view: ViewClass,
     /// Drawn from a three-quarter view.
     pub three_quarter: bool,
-    /// Per part: its feature row (with the true view) and its truth.
-    pub part_rows: Vec<Vec<f64>>,
+    /// Training weight: how often clipart shows this category from this view
+    /// ([`clipflip_synth::view_weight`]; 1 for three-quarter views).
+    pub weight: f64,
+    /// The clipart's features, and the rules guide's prior for the true view.
+    pub features: Features,
+    pub prior: Prior,
+    /// Per part, its truth.
     pub shading: Vec<bool>,
     pub geometry: Vec<Option<GeometryTarget>>,
-    /// The object-depth head's row (with the true view) and the view head's row.
-    pub object_row: Vec<f64>,
-    pub view_row: Vec<f64>,
-    /// `ln(D / S)`: the object's depth over the silhouette's size.
+    /// `ln(D / D₀)`: the object's depth over the rules guide's prior.
     pub depth_log: f64,
+}
+
+impl Sample {
+    pub fn parts(&self) -> usize {
+        self.shading.len()
+    }
 }
 
 /// Which drawings a dataset holds.
@@ -97,22 +107,32 @@ fn sample(cat: &Category, object: u64, d: &clipflip_synth::Drawing) -> Option<Sa
     }
     let f = features(&clipart);
     let view = ViewClass::of(d.truth.camera.view);
+    let pr = prior(&clipart, view, f.scale);
     let depth = d.truth.depth;
-    let mut part_rows = Vec::with_capacity(clipart.parts.len());
     let mut shading = Vec::with_capacity(clipart.parts.len());
-    let mut geometry = Vec::with_capacity(clipart.parts.len());
+    let mut geometry: Vec<Option<GeometryTarget>> = Vec::with_capacity(clipart.parts.len());
     for (i, p) in clipart.parts.iter().enumerate() {
         let t = d.truth.elements.get(p.element_index)?;
-        part_rows.push(f.part_row(i, view));
         shading.push(t.role == ElementRole::Shading);
-        geometry.push(t.span().map(|(b, fr)| GeometryTarget {
-            front: fr / depth + 0.5,
-            back: b / depth + 0.5,
-            thickness: t.instances.iter().map(|s| s.d).sum::<f64>()
-                / t.instances.len() as f64
-                / depth,
-            copies: t.copies(),
-        }));
+        let g = t.span().map(|(b, fr)| {
+            let front = fr / depth + 0.5;
+            let above = match f.hosts[i] {
+                Some((h, share)) if share >= clipflip_guide::learned::features::INSIDE => {
+                    geometry[h].map(|host| front - host.front)
+                }
+                _ => None,
+            };
+            GeometryTarget {
+                front,
+                back: b / depth + 0.5,
+                thickness: t.instances.iter().map(|s| s.d).sum::<f64>()
+                    / t.instances.len() as f64
+                    / depth,
+                copies: t.copies(),
+                above,
+            }
+        });
+        geometry.push(g);
     }
     Some(Sample {
         category: cat.name,
@@ -120,11 +140,15 @@ fn sample(cat: &Category, object: u64, d: &clipflip_synth::Drawing) -> Option<Sa
         object,
         view,
         three_quarter: d.truth.camera.turn != 0.0 || d.truth.camera.raise != 0.0,
-        part_rows,
+        weight: if d.truth.camera.turn != 0.0 || d.truth.camera.raise != 0.0 {
+            1.0
+        } else {
+            clipflip_synth::view_weight(cat.group, d.truth.camera.view)
+        },
+        depth_log: (depth / pr.depth).ln(),
+        prior: pr,
+        features: f,
         shading,
         geometry,
-        object_row: f.object_row(view),
-        view_row: f.view_row(),
-        depth_log: (depth / f.scale).ln(),
     })
 }

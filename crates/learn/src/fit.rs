@@ -21,10 +21,12 @@ pub struct TreeParams {
     pub learning_rate: f32,
     /// L2 penalty on leaf values. Default 1.
     pub l2: f32,
-    /// Smallest hessian sum in a leaf (rows, for squared loss). Default 5.
+    /// Smallest hessian sum in a leaf (rows, for squared loss). Default 20.
     pub min_leaf_weight: f32,
     /// Histogram bins per feature. Default 128.
     pub bins: u16,
+    /// Share of the columns each tree may split on (drawn from `seed`). Default 0.6.
+    pub colsample: f64,
 }
 
 impl Default for TreeParams {
@@ -34,8 +36,9 @@ impl Default for TreeParams {
             depth: 6,
             learning_rate: 0.1,
             l2: 1.0,
-            min_leaf_weight: 5.0,
+            min_leaf_weight: 20.0,
             bins: 128,
+            colsample: 0.6,
         }
     }
 }
@@ -49,25 +52,31 @@ pub enum FitError {
     Trainer { head: String, message: String },
 }
 
-/// Fits one head on `rows` (all of `cols` columns) to `y`.
+/// Fits one head on `n` rows of `cols` columns (`row(i, buf)` appends row i) to `y`,
+/// row i weighing `w[i]`.
+#[allow(clippy::too_many_arguments)]
 pub fn fit(
     head: &str,
-    rows: &[&[f64]],
+    n: usize,
     cols: usize,
+    row: &(dyn Fn(usize, &mut Vec<f64>) + Sync),
     y: &[f64],
+    w: &[f64],
     link: Link,
     p: &TreeParams,
 ) -> Result<Ensemble, FitError> {
-    if rows.is_empty() {
+    if n == 0 {
         return Err(FitError::NoRows {
             head: head.to_string(),
         });
     }
-    let n = rows.len();
     // Column-major, as forust takes it.
     let mut data = vec![0.0; n * cols];
-    for (i, r) in rows.iter().enumerate() {
-        for (c, &v) in r.iter().enumerate().take(cols) {
+    let mut buf = Vec::with_capacity(cols);
+    for i in 0..n {
+        buf.clear();
+        row(i, &mut buf);
+        for (c, &v) in buf.iter().enumerate().take(cols) {
             data[c * n + i] = v;
         }
     }
@@ -86,9 +95,10 @@ pub fn fit(
         .set_nbins(p.bins)
         .set_parallel(false)
         .set_initialize_base_score(true)
+        .set_colsample_bytree(p.colsample)
         .set_seed(0);
     booster
-        .fit_unweighted(&matrix, y, None)
+        .fit(&matrix, y, w, None)
         .map_err(|e| FitError::Trainer {
             head: head.to_string(),
             message: e.to_string(),

@@ -16,7 +16,8 @@ pub mod fit;
 use std::collections::BTreeMap;
 
 use clipflip_guide::learned::{
-    features, Ensemble, Link, Model, TrainingInfo, ViewClass, FORMAT, FORMAT_VERSION, HEADS,
+    features, predict_with, view_probabilities, Ensemble, Link, Model, TrainingInfo, ViewClass,
+    FACE, FORMAT, FORMAT_VERSION, HEADS,
 };
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -31,6 +32,8 @@ pub struct TrainOptions {
     pub trees: TreeParams,
     /// Category groups left out of training.
     pub hold_out: Vec<String>,
+    /// [`Model::depth_shrink`]. Default 0.5.
+    pub depth_shrink: f64,
 }
 
 impl Default for TrainOptions {
@@ -39,6 +42,7 @@ impl Default for TrainOptions {
             data: DataOptions::default(),
             trees: TreeParams::default(),
             hold_out: Vec::new(),
+            depth_shrink: 0.5,
         }
     }
 }
@@ -73,6 +77,7 @@ pub fn train(opts: &TrainOptions) -> Result<Model, Error> {
         return Err(Error::Empty);
     }
     let mut model = fit_model(&samples, &opts.trees)?;
+    model.depth_shrink = opts.depth_shrink;
     let mut cats: Vec<String> = clipflip_synth::categories()
         .iter()
         .filter(|c| !opts.hold_out.iter().any(|g| g == c.group))
@@ -90,6 +95,7 @@ pub fn train(opts: &TrainOptions) -> Result<Model, Error> {
         opts.trees.min_leaf_weight.to_string(),
     );
     settings.insert("bins".into(), opts.trees.bins.to_string());
+    settings.insert("colsample".into(), opts.trees.colsample.to_string());
     settings.insert("three_quarter".into(), opts.data.three_quarter.to_string());
     model.training = TrainingInfo {
         seed: opts.data.seed,
@@ -102,76 +108,107 @@ pub fn train(opts: &TrainOptions) -> Result<Model, Error> {
     Ok(model)
 }
 
+/// Which row of which sample a training row is.
+#[derive(Clone, Copy)]
+enum RowOf {
+    Part(usize, usize),
+    Object(usize),
+    View(usize),
+}
+
 /// Fits every head on `samples`.
 pub fn fit_model(samples: &[Sample], p: &TreeParams) -> Result<Model, Error> {
     let part_cols = features::part_row_names().len();
     let object_cols = features::object_row_names().len();
     let view_cols = features::OBJECT_FEATURES.len();
-    let mut part_rows: Vec<&[f64]> = Vec::new();
+    let mut all_parts = Vec::new();
     let mut role_y = Vec::new();
-    let mut geo_rows: Vec<&[f64]> = Vec::new();
-    let (mut c2, mut c3, mut fr, mut bk, mut th) =
-        (Vec::new(), Vec::new(), Vec::new(), Vec::new(), Vec::new());
-    let mut obj_rows: Vec<&[f64]> = Vec::new();
+    let mut geo = Vec::new();
+    let (mut c2, mut c3, mut th) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut af, mut ab) = (Vec::new(), Vec::new());
+    let (mut fronts, mut span_f, mut backs, mut span_b) =
+        (Vec::new(), Vec::new(), Vec::new(), Vec::new());
+    let (mut middle, mut centre, mut span) = (Vec::new(), Vec::new(), Vec::new());
+    let (mut hosted, mut above) = (Vec::new(), Vec::new());
+    let mut objects = Vec::new();
     let mut depth_y = Vec::new();
-    let mut view_rows: Vec<&[f64]> = Vec::new();
+    let mut views = Vec::new();
     let mut view_y: [Vec<f64>; 3] = [Vec::new(), Vec::new(), Vec::new()];
-    for s in samples {
-        for ((row, &sh), g) in s.part_rows.iter().zip(&s.shading).zip(&s.geometry) {
-            part_rows.push(row);
+    for (si, s) in samples.iter().enumerate() {
+        for (pi, (&sh, g)) in s.shading.iter().zip(&s.geometry).enumerate() {
+            all_parts.push(RowOf::Part(si, pi));
             role_y.push(f64::from(u8::from(sh)));
             if let Some(g) = g {
-                geo_rows.push(row);
+                geo.push(RowOf::Part(si, pi));
                 c2.push(f64::from(u8::from(g.copies >= 2)));
                 c3.push(f64::from(u8::from(g.copies >= 3)));
-                fr.push(g.front);
-                bk.push(g.back);
-                th.push(g.thickness);
+                let sp = (g.front - g.back).max(1e-3);
+                let (at_f, at_b) = (g.front >= 1.0 - FACE, g.back <= FACE);
+                af.push(f64::from(u8::from(at_f)));
+                ab.push(f64::from(u8::from(at_b)));
+                match (at_f, at_b) {
+                    (true, false) => {
+                        fronts.push(RowOf::Part(si, pi));
+                        span_f.push(sp.ln());
+                    }
+                    (false, true) => {
+                        backs.push(RowOf::Part(si, pi));
+                        span_b.push(sp.ln());
+                    }
+                    (false, false) => {
+                        middle.push(RowOf::Part(si, pi));
+                        centre.push(0.5 * (g.front + g.back));
+                        span.push(sp.ln());
+                    }
+                    (true, true) => {}
+                }
+                th.push((g.thickness / sp).clamp(1e-3, 1.0).ln());
+                if let Some(a) = g.above {
+                    hosted.push(RowOf::Part(si, pi));
+                    above.push(a);
+                }
             }
         }
-        obj_rows.push(&s.object_row);
+        objects.push(RowOf::Object(si));
         depth_y.push(s.depth_log);
-        view_rows.push(&s.view_row);
+        views.push(RowOf::View(si));
         for v in ViewClass::ALL {
             view_y[v.index()].push(f64::from(u8::from(s.view == v)));
         }
     }
-    type Job<'a> = (&'static str, &'a [&'a [f64]], usize, &'a [f64], Link);
+    let row = |r: RowOf, buf: &mut Vec<f64>| match r {
+        RowOf::Part(si, pi) => buf.extend(samples[si].features.part_row(pi, &samples[si].prior)),
+        RowOf::Object(si) => buf.extend(samples[si].features.object_row(&samples[si].prior)),
+        RowOf::View(si) => buf.extend(samples[si].features.view_row()),
+    };
+    let weight = |r: &RowOf| match *r {
+        RowOf::Part(si, _) | RowOf::Object(si) | RowOf::View(si) => samples[si].weight,
+    };
+    type Job<'a> = (&'static str, &'a [RowOf], usize, &'a [f64], Link);
     let jobs: Vec<Job> = vec![
-        ("role", &part_rows, part_cols, &role_y, Link::Logistic),
-        ("copies2", &geo_rows, part_cols, &c2, Link::Logistic),
-        ("copies3", &geo_rows, part_cols, &c3, Link::Logistic),
-        ("front", &geo_rows, part_cols, &fr, Link::Identity),
-        ("back", &geo_rows, part_cols, &bk, Link::Identity),
-        ("thickness", &geo_rows, part_cols, &th, Link::Identity),
-        ("depth", &obj_rows, object_cols, &depth_y, Link::Identity),
-        (
-            "view_front",
-            &view_rows,
-            view_cols,
-            &view_y[0],
-            Link::Logistic,
-        ),
-        (
-            "view_side",
-            &view_rows,
-            view_cols,
-            &view_y[1],
-            Link::Logistic,
-        ),
-        (
-            "view_top",
-            &view_rows,
-            view_cols,
-            &view_y[2],
-            Link::Logistic,
-        ),
+        ("role", &all_parts, part_cols, &role_y, Link::Logistic),
+        ("copies2", &geo, part_cols, &c2, Link::Logistic),
+        ("copies3", &geo, part_cols, &c3, Link::Logistic),
+        ("at_front", &geo, part_cols, &af, Link::Logistic),
+        ("at_back", &geo, part_cols, &ab, Link::Logistic),
+        ("span_front", &fronts, part_cols, &span_f, Link::Identity),
+        ("span_back", &backs, part_cols, &span_b, Link::Identity),
+        ("centre", &middle, part_cols, &centre, Link::Identity),
+        ("span", &middle, part_cols, &span, Link::Identity),
+        ("thickness", &geo, part_cols, &th, Link::Identity),
+        ("above", &hosted, part_cols, &above, Link::Identity),
+        ("depth", &objects, object_cols, &depth_y, Link::Identity),
+        ("view_front", &views, view_cols, &view_y[0], Link::Logistic),
+        ("view_side", &views, view_cols, &view_y[1], Link::Logistic),
+        ("view_top", &views, view_cols, &view_y[2], Link::Logistic),
     ];
     debug_assert_eq!(jobs.len(), HEADS.len());
     let fitted: Vec<Result<(String, Ensemble), FitError>> = jobs
         .par_iter()
         .map(|(name, rows, cols, y, link)| {
-            fit::fit(name, rows, *cols, y, *link, p).map(|e| (name.to_string(), e))
+            let fill = |i: usize, buf: &mut Vec<f64>| row(rows[i], buf);
+            let w: Vec<f64> = rows.iter().map(weight).collect();
+            fit::fit(name, rows.len(), *cols, &fill, y, &w, *link, p).map(|e| (name.to_string(), e))
         })
         .collect();
     let mut heads = BTreeMap::new();
@@ -191,6 +228,8 @@ pub fn fit_model(samples: &[Sample], p: &TreeParams) -> Result<Model, Error> {
             .map(|s| s.to_string())
             .collect(),
         training: TrainingInfo::default(),
+        depth_shrink: 1.0,
+        unsure: clipflip_guide::learned::UNSURE,
         heads,
     })
 }
@@ -209,9 +248,9 @@ pub struct Scores {
     pub copies_recall: f64,
     pub copies_precision: f64,
     /// Mean 1D IoU of the predicted span `[back, front]` with the true one (geometry
-    /// parts, depth-relative, with the true object depth).
+    /// parts, in user units: the object depth's error counts).
     pub slab_iou: f64,
-    /// Mean absolute error of front and back, in object depths.
+    /// Mean absolute error of front and back, in true object depths.
     pub face_error: f64,
     /// Median of |ln(predicted D / true D)|.
     pub depth_log_error: f64,
@@ -247,7 +286,6 @@ pub fn evaluate(model: &Model, samples: &[Sample]) -> BTreeMap<String, Scores> {
 }
 
 fn scores(model: &Model, samples: Vec<&Sample>) -> Scores {
-    let h = |n: &str| &model.heads[n];
     let (mut tp, mut fp, mut fneg) = (0usize, 0usize, 0usize);
     let (mut c_ok, mut c_n, mut c_tp, mut c_fp, mut c_fn) =
         (0usize, 0usize, 0usize, 0usize, 0usize);
@@ -256,50 +294,50 @@ fn scores(model: &Model, samples: Vec<&Sample>) -> Scores {
     let mut view_ok = 0usize;
     let mut parts = 0usize;
     for s in &samples {
-        for ((row, &sh), g) in s.part_rows.iter().zip(&s.shading).zip(&s.geometry) {
+        let probs = view_probabilities(model, &s.features);
+        let best = (0..3)
+            .max_by(|&a, &b| probs[a].total_cmp(&probs[b]))
+            .unwrap_or(0);
+        let predicted = ViewClass::ALL[best];
+        let p = predict_with(
+            model,
+            &s.features,
+            &s.prior,
+            Some(s.view.view()),
+            probs,
+            predicted,
+            predicted,
+        );
+        let depth = s.depth_log.exp() * s.prior.depth;
+        for ((pp, &sh), g) in p.parts.iter().zip(&s.shading).zip(&s.geometry) {
             parts += 1;
-            let ps = h("role").predict(row) >= 0.5;
-            match (ps, sh) {
+            match (pp.shading >= 0.5, sh) {
                 (true, true) => tp += 1,
                 (true, false) => fp += 1,
                 (false, true) => fneg += 1,
                 _ => {}
             }
             if let Some(g) = g {
-                let p2 = h("copies2").predict(row) >= 0.5;
-                let p3 = h("copies3").predict(row) >= 0.5;
-                let k = if p3 {
-                    3
-                } else if p2 {
-                    2
-                } else {
-                    1
-                };
                 c_n += 1;
-                c_ok += usize::from(k == g.copies.min(3));
-                match (k >= 2, g.copies >= 2) {
+                c_ok += usize::from(pp.copies == g.copies.min(3));
+                match (pp.copies >= 2, g.copies >= 2) {
                     (true, true) => c_tp += 1,
                     (true, false) => c_fp += 1,
                     (false, true) => c_fn += 1,
                     _ => {}
                 }
-                let f = h("front").predict(row).clamp(0.0, 1.0);
-                let b = h("back").predict(row).clamp(0.0, 1.0).min(f);
-                let inter = (f.min(g.front) - b.max(g.back)).max(0.0);
-                let union = (f.max(g.front) - b.min(g.back)).max(1e-9);
+                // Both in user units, the truth's object centred on 0.
+                let (tf, tb) = ((g.front - 0.5) * depth, (g.back - 0.5) * depth);
+                let inter = (pp.front.min(tf) - pp.back.max(tb)).max(0.0);
+                let union = (pp.front.max(tf) - pp.back.min(tb)).max(1e-9);
                 iou += inter / union;
-                face += 0.5 * ((f - g.front).abs() + (b - g.back).abs());
+                face += 0.5 * ((pp.front - tf).abs() + (pp.back - tb).abs()) / depth;
                 geo += 1;
             }
         }
-        depth_err.push((h("depth").predict(&s.object_row) - s.depth_log).abs());
-        let pv = [h("view_front"), h("view_side"), h("view_top")]
-            .iter()
-            .map(|e| e.predict(&s.view_row))
-            .enumerate()
-            .max_by(|a, b| a.1.total_cmp(&b.1))
-            .map_or(0, |x| x.0);
-        view_ok += usize::from(pv == s.view.index());
+        depth_err.push((p.depth / depth).ln().abs());
+        let predicted = ViewClass::of(p.predicted_view);
+        view_ok += usize::from(predicted == s.view);
     }
     depth_err.sort_by(f64::total_cmp);
     let ratio = |a: usize, b: usize| {

@@ -1,7 +1,7 @@
-//! A whole build of an icon-sized clipart with the rules guide (parse, structure,
-//! guide, solve, model), and with every output file (four views as SVG and 512 px PNG,
-//! GLB, OBJ, PLY), next to resvg rendering the input at 512 px (the target: a build costs
-//! no more than three of those).
+//! A whole build of an icon-sized clipart with the learned guide (the default) and with
+//! the rules guide (parse, structure, guide, solve, model; the learned build's target is
+//! at most 1.2× the rules build), and every output file (four views as SVG and 512 px
+//! PNG, GLB, OBJ, PLY).
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
@@ -12,6 +12,9 @@ fn bench(c: &mut Criterion) {
     let svg = std::fs::read(root.join("fixtures/corpus/twemoji/1fa91.svg")).unwrap();
     let opts = BuildOptions::default();
     let mut g = c.benchmark_group("build_1fa91");
+    g.bench_function("open_learned", |b| {
+        b.iter(|| Project::open(&svg, None, GuideInput::Learned, &opts).unwrap())
+    });
     g.bench_function("open_rules", |b| {
         b.iter(|| Project::open(&svg, None, GuideInput::Rules, &opts).unwrap())
     });

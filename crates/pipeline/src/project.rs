@@ -73,11 +73,16 @@ impl LearnedState {
     }
 
     /// The prediction assuming `view` (made once per view).
-    fn select(&mut self, model: &learned::Model, view: Option<View>) -> &Prediction {
+    fn select(
+        &mut self,
+        model: &learned::Model,
+        clipart: &Clipart,
+        view: Option<View>,
+    ) -> &Prediction {
         let k = match self.predictions.iter().position(|(v, _)| *v == view) {
             Some(k) => k,
             None => {
-                let p = learned::predict(model, &self.features, view);
+                let p = learned::predict(model, clipart, &self.features, view);
                 self.predictions.push((view, p));
                 self.predictions.len() - 1
             }
@@ -91,8 +96,13 @@ impl LearnedState {
     }
 
     /// The view the prediction for `view` assumes.
-    fn prediction_view(&mut self, model: &learned::Model, view: Option<View>) -> View {
-        self.select(model, view).view
+    fn prediction_view(
+        &mut self,
+        model: &learned::Model,
+        clipart: &Clipart,
+        view: Option<View>,
+    ) -> View {
+        self.select(model, clipart, view).view
     }
 }
 
@@ -604,7 +614,7 @@ fn resolve_learned(
     };
     let model = opts.model();
     let mut suggestions = if opts.suggestions {
-        let p = state.select(model, given);
+        let p = state.select(model, clipart, given);
         learned::suggest(clipart, p, &user)
     } else {
         Vec::new()
@@ -623,13 +633,14 @@ fn resolve_learned(
                     s.applied = keep(s);
                 }
                 // The per-part predictions assume the view the structure ended up with.
-                let view =
-                    if given.is_some() || structure.view != state.prediction_view(model, given) {
-                        Some(structure.view)
-                    } else {
-                        None
-                    };
-                state.select(model, view);
+                let view = if given.is_some()
+                    || structure.view != state.prediction_view(model, clipart, given)
+                {
+                    Some(structure.view)
+                } else {
+                    None
+                };
+                state.select(model, clipart, view);
                 return Ok((structure, suggestions, level));
             }
             Err(e) if level == SUGGESTION_LEVELS - 1 => return Err(e.into()),

@@ -31,6 +31,10 @@ use crate::solid::{Projected, Solid};
 use crate::svg;
 use crate::truth::{ElementRole, ElementTruth, Slab, Truth};
 
+/// Share of the drawn area above which an element is one of the object's main masses,
+/// whose extent along the view axis is the object's depth.
+const MAJOR: f64 = 0.05;
+
 /// How one drawing is drawn. [`Style::random`] draws the mix the training set uses.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Style {
@@ -48,6 +52,10 @@ pub struct Style {
     pub ground_shadow: bool,
     /// Elements carry ids (the part names), as the benchmark's cliparts do.
     pub ids: bool,
+    /// Details (parts drawn within earlier ones) smaller than this share of the drawing's
+    /// square (its longer side squared) are left out: simple clipart draws the main
+    /// masses only.
+    pub min_part: f64,
 }
 
 impl Default for Style {
@@ -60,6 +68,7 @@ impl Default for Style {
             side_tones: true,
             ground_shadow: false,
             ids: true,
+            min_part: 0.0,
         }
     }
 }
@@ -82,6 +91,7 @@ impl Style {
             side_tones: rng.unit() < 0.75,
             ground_shadow: rng.unit() < 0.08,
             ids: rng.unit() < 0.3,
+            min_part: [0.0, 0.0, 0.0, 0.004, 0.015, 0.04][rng.below(6)],
         }
     }
 }
@@ -230,9 +240,23 @@ pub fn draw(object: &Object, camera: &Camera, style: &Style, seed: u64) -> Drawi
         .iter()
         .map(|&k| slots[k].take().expect("each element once"))
         .collect();
-    let mut later = Shape2::default();
     let mut keep = vec![true; elements.len()];
+    if style.min_part > 0.0 {
+        let small = style.min_part * (canvas * (1.0 - 2.0 * style.margin)).powi(2);
+        let mut earlier = Shape2::default();
+        for (k, e) in elements.iter().enumerate() {
+            if e.area < small && e.shape.difference(&earlier).area() < 0.1 * e.area {
+                keep[k] = false;
+                continue;
+            }
+            earlier = earlier.union(&e.shape);
+        }
+    }
+    let mut later = Shape2::default();
     for k in (0..elements.len()).rev() {
+        if !keep[k] {
+            continue;
+        }
         let e = &mut elements[k];
         let visible = e.shape.difference(&later);
         let va = visible.area();
@@ -249,13 +273,23 @@ pub fn draw(object: &Object, camera: &Camera, style: &Style, seed: u64) -> Drawi
         .filter_map(|(e, k)| k.then_some(e))
         .collect();
 
-    // Depth extent of the drawn object.
-    let (lo, hi) = geometry
-        .iter()
-        .flat_map(|e| e.instances.iter())
-        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
-            (lo.min(w[0]), hi.max(w[1]))
-        });
+    // Depth extent of the drawn object: of its main masses, the elements covering at
+    // least [`MAJOR`] of the drawn area, so that a door knob or a mirror standing out of
+    // a body does not set the object's depth (details stand out of it a little).
+    let total: f64 = geometry.iter().map(|e| e.area).sum();
+    let extent = |major: bool| {
+        geometry
+            .iter()
+            .filter(|e| !major || e.area >= MAJOR * total)
+            .flat_map(|e| e.instances.iter())
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), w| {
+                (lo.min(w[0]), hi.max(w[1]))
+            })
+    };
+    let (lo, hi) = match extent(true) {
+        (lo, hi) if lo.is_finite() && hi > lo => (lo, hi),
+        _ => extent(false),
+    };
     let centre = if lo.is_finite() { 0.5 * (lo + hi) } else { 0.0 };
 
     // 4. Shading after its element.

@@ -36,7 +36,7 @@ mod svg;
 pub mod truth;
 
 pub use camera::{Camera, CameraSpec};
-pub use categories::{categories, category, Category};
+pub use categories::{categories, category, view_weight, Category};
 pub use draw::{draw, Drawing, Framing, Style};
 pub use object::{Builder, Face, Object, Part};
 pub use palette::{Mat, Palette, Theme};

@@ -93,7 +93,9 @@ pub struct Truth {
     pub camera: CameraSpec,
     /// The viewBox side (the drawing is square, `0 0 canvas canvas`).
     pub canvas: f64,
-    /// The object's extent along the view axis, over the drawn geometry, SVG units.
+    /// The object's depth: the extent along the view axis of its main masses (drawn
+    /// elements covering at least 5 % of the drawn area), SVG units. Details may stand
+    /// out of it a little.
     pub depth: f64,
     /// Every shape element, in paint order.
     pub elements: Vec<ElementTruth>,

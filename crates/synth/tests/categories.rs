@@ -37,14 +37,19 @@ fn every_category_draws_parseable_clipart_whose_truth_matches() {
                             "{what}: {} slab {s:?}",
                             e.what
                         );
-                        assert!(
-                            s.front() <= d.truth.depth / 2.0 + 1e-6
-                                && s.back() >= -d.truth.depth / 2.0 - 1e-6,
-                            "{what}: {} outside the depth",
-                            e.what
-                        );
                     }
                 }
+                // The depth is the extent of the main masses: some part reaches each end.
+                let half = d.truth.depth / 2.0;
+                let slabs = || geometry.iter().flat_map(|e| e.instances.iter());
+                assert!(
+                    slabs().any(|s| (s.front() - half).abs() < 1e-6),
+                    "{what}: no front"
+                );
+                assert!(
+                    slabs().any(|s| (s.back() + half).abs() < 1e-6),
+                    "{what}: no back"
+                );
                 for p in &clipart.parts {
                     let t = d.truth.elements.get(p.element_index).unwrap_or_else(|| {
                         panic!(

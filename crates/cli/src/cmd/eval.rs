@@ -13,6 +13,7 @@ use std::process::ExitCode;
 use anyhow::{bail, Context, Result};
 use clap::ValueEnum;
 use clipflip_clipart::{Clipart, ParseOptions};
+use clipflip_eval::retrieval::RetrievalIndex;
 use clipflip_eval::{
     drawing_size, flat_baseline, parse_index, score, table, Assembly, BaselineScores, CaseEntry,
     CaseReport, ScoreOptions, Scores, Summary, BASELINE_DEPTHS,
@@ -36,6 +37,9 @@ pub enum GuideChoice {
     /// The training-free rules guide (`builtin` is its former name).
     #[value(alias = "builtin")]
     Rules,
+    /// The paper's retrieval baseline: the generated object whose silhouette is nearest
+    /// the clipart's (same view), fitted onto it.
+    Retrieval,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, ValueEnum)]
@@ -99,6 +103,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         options.learned.model = Some(std::sync::Arc::new(m));
     }
     let only_view = args.only_view;
+    let retrieval = (args.guide == GuideChoice::Retrieval).then(pool_index);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(args.jobs.max(1))
         .build()
@@ -106,7 +111,16 @@ pub fn run(args: Args) -> Result<ExitCode> {
     let reports: Vec<CaseReport> = pool.install(|| {
         index
             .par_iter()
-            .map(|case| evaluate(&args.dir, case, args.guide, only_view, &options))
+            .map(|case| {
+                evaluate(
+                    &args.dir,
+                    case,
+                    args.guide,
+                    only_view,
+                    retrieval.as_ref(),
+                    &options,
+                )
+            })
             .collect()
     });
     let summary = Summary::of(&reports);
@@ -149,6 +163,7 @@ fn evaluate(
     case: &CaseEntry,
     guide: GuideChoice,
     only_view: bool,
+    index: Option<&RetrievalIndex>,
     options: &BuildOptions,
 ) -> CaseReport {
     let view = case.view.parse::<View>().unwrap_or_default();
@@ -199,7 +214,7 @@ fn evaluate(
             return report;
         }
     }
-    match reconstruct(&d, &svg, &ann, guide, options).and_then(|recon| {
+    match reconstruct(&d, &svg, &ann, guide, index, options).and_then(|recon| {
         Ok(score(
             &truth,
             &recon,
@@ -211,6 +226,12 @@ fn evaluate(
         Err(e) => report.error = Some(chain(&e)),
     }
     report
+}
+
+/// The retrieval baseline's collection: 20 objects of every category (indices from 2³⁰,
+/// apart from the training sets and the synthetic cases), axis views.
+fn pool_index() -> RetrievalIndex {
+    RetrievalIndex::build(1, 1 << 30, 20)
 }
 
 /// The flat baseline's scores at every depth of [`BASELINE_DEPTHS`].
@@ -236,6 +257,7 @@ fn reconstruct(
     svg: &[u8],
     ann: &str,
     guide: GuideChoice,
+    index: Option<&RetrievalIndex>,
     options: &BuildOptions,
 ) -> Result<Assembly> {
     let file_guide = |name: &str| -> Result<GuideInput> {
@@ -250,6 +272,22 @@ fn reconstruct(
         GuideChoice::Noisy => file_guide("guide_noisy.ply")?,
         GuideChoice::Learned => GuideInput::Learned,
         GuideChoice::Rules => GuideInput::Rules,
+        GuideChoice::Retrieval => {
+            let clipart =
+                Clipart::from_svg(svg, &ParseOptions::default()).context("clipart.svg")?;
+            let a = Annotations::from_json(ann).context("annotations.json")?;
+            let view = Structure::resolve(&a, &clipart)
+                .context("annotations.json")?
+                .view;
+            let e = index
+                .and_then(|i| i.nearest(&clipart, view))
+                .context("no generated drawing of this view to retrieve")?;
+            GuideInput::File {
+                name: format!("retrieved-{}.obj", e.category),
+                bytes: e.obj.clone().into_bytes(),
+                frame: GuideFrame::Fit,
+            }
+        }
     };
     let project = Project::open(svg, Some(ann), input, options).context("build")?;
     let obj = clipflip_model::to_obj(project.model(), "model.mtl");

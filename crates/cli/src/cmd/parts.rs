@@ -111,7 +111,7 @@ fn suggestions(args: &Args, clipart: &Clipart) -> Result<(Vec<Suggestion>, Predi
         None => None,
     };
     let f = learned::features(clipart);
-    let p = learned::predict(model, &f, view);
+    let p = learned::predict(model, clipart, &f, view);
     Ok((learned::suggest(clipart, &p, &annotations), p))
 }
 

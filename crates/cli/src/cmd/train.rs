@@ -41,6 +41,15 @@ pub struct Args {
     /// Depth of each tree.
     #[arg(long, default_value_t = TreeParams::default().depth)]
     pub depth: usize,
+    /// Smallest hessian sum in a leaf (rows, for squared loss).
+    #[arg(long, default_value_t = TreeParams::default().min_leaf_weight)]
+    pub min_leaf: f32,
+    /// Share of the feature columns each tree may split on.
+    #[arg(long, default_value_t = TreeParams::default().colsample)]
+    pub colsample: f64,
+    /// How far the object depth follows the model rather than the rules prior (0–1).
+    #[arg(long, default_value_t = TrainOptions::default().depth_shrink)]
+    pub depth_shrink: f64,
     /// Objects per category of the fresh test set.
     #[arg(long, default_value_t = 40)]
     pub test_objects: u64,
@@ -67,10 +76,19 @@ pub fn run(args: Args) -> Result<ExitCode> {
         trees: TreeParams {
             trees: args.trees,
             depth: args.depth,
+            min_leaf_weight: args.min_leaf,
+            colsample: args.colsample,
             ..TreeParams::default()
         },
         hold_out: args.hold_out.clone(),
+        depth_shrink: args.depth_shrink,
     };
+    if !(0.0..=1.0).contains(&args.depth_shrink) {
+        anyhow::bail!(
+            "--depth-shrink must be within 0 and 1, got {}",
+            args.depth_shrink
+        );
+    }
     let t = Instant::now();
     let model = pool.install(|| clipflip_learn::train(&opts))?;
     eprintln!(

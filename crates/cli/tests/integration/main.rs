@@ -8,3 +8,4 @@ mod eval;
 mod guide;
 mod parts;
 mod sketch;
+mod train;

@@ -17,6 +17,7 @@
 use clipflip_clipart::Clipart;
 use clipflip_geom::{Point, Rect, Region, Rgba, View};
 
+use super::prior::{Prior, PRIOR_OBJECT_FEATURES, PRIOR_PART_FEATURES};
 use crate::rules::max_inscribed_radius;
 use crate::silhouette::PartIndex;
 
@@ -27,7 +28,7 @@ const OUTLINE_PROBES: usize = 32;
 /// Cells on a side of the silhouette grid.
 const SIL_GRID: usize = 64;
 /// A part is *inside* another when this share of its interior probes is.
-const INSIDE: f64 = 0.9;
+pub const INSIDE: f64 = 0.9;
 
 /// Names of the per-part features, in row order.
 pub const PART_FEATURES: &[&str] = &[
@@ -110,6 +111,47 @@ pub const OBJECT_FEATURES: &[&str] = &[
     "dark_share",
     "max_elongation",
     "sil_holes",
+    "round_low",
+    "round_dark",
+    "bands",
+    "small_share",
+    "sil_profile_top",
+    "sil_profile_mid",
+    "sil_profile_low",
+    "sil_width_top",
+    "sil_width_mid",
+    "sil_width_low",
+    // The three largest parts, by area (NaN where there are fewer).
+    "p1_area",
+    "p1_w",
+    "p1_h",
+    "p1_cx",
+    "p1_cy",
+    "p1_elongation",
+    "p1_fill",
+    "p1_convexity",
+    "p1_children",
+    "p1_luminance",
+    "p2_area",
+    "p2_w",
+    "p2_h",
+    "p2_cx",
+    "p2_cy",
+    "p2_elongation",
+    "p2_fill",
+    "p2_convexity",
+    "p2_children",
+    "p2_luminance",
+    "p3_area",
+    "p3_w",
+    "p3_h",
+    "p3_cx",
+    "p3_cy",
+    "p3_elongation",
+    "p3_fill",
+    "p3_convexity",
+    "p3_children",
+    "p3_luminance",
 ];
 
 /// Names of the view features: the input view's class, one-hot.
@@ -168,22 +210,32 @@ pub struct Features {
     pub parts: Vec<Vec<f64>>,
     /// [`OBJECT_FEATURES`].
     pub object: Vec<f64>,
+    /// Per part, its host: the earlier part holding the largest share of it, and that
+    /// share of its interior probes.
+    pub hosts: Vec<Option<(usize, f64)>>,
+    /// Per part, its group of look-alikes (same colour, about the same area and box:
+    /// the wheels of a car, the windows of a wall), named by the group's first part.
+    pub alike: Vec<usize>,
 }
 
 impl Features {
-    /// The row the per-part heads take: part, object and view features.
-    pub fn part_row(&self, i: usize, view: ViewClass) -> Vec<f64> {
-        let mut r = Vec::with_capacity(PART_FEATURES.len() + OBJECT_FEATURES.len() + 3);
+    /// The row the per-part heads take: part, object, view and prior features (the
+    /// prior made for the view class the row assumes).
+    pub fn part_row(&self, i: usize, prior: &Prior) -> Vec<f64> {
+        let mut r = Vec::with_capacity(part_row_names().len());
         r.extend_from_slice(&self.parts[i]);
         r.extend_from_slice(&self.object);
-        r.extend_from_slice(&view.one_hot());
+        r.extend_from_slice(&prior.view.one_hot());
+        r.extend_from_slice(&prior.parts[i]);
+        r.extend_from_slice(&prior.object);
         r
     }
 
-    /// The row the object-depth head takes: object and view features.
-    pub fn object_row(&self, view: ViewClass) -> Vec<f64> {
+    /// The row the object-depth head takes: object, view and prior object features.
+    pub fn object_row(&self, prior: &Prior) -> Vec<f64> {
         let mut r = self.object.clone();
-        r.extend_from_slice(&view.one_hot());
+        r.extend_from_slice(&prior.view.one_hot());
+        r.extend_from_slice(&prior.object);
         r
     }
 
@@ -199,6 +251,8 @@ pub fn part_row_names() -> Vec<&'static str> {
         .iter()
         .chain(OBJECT_FEATURES)
         .chain(VIEW_FEATURES)
+        .chain(PRIOR_PART_FEATURES)
+        .chain(PRIOR_OBJECT_FEATURES)
         .copied()
         .collect()
 }
@@ -208,6 +262,7 @@ pub fn object_row_names() -> Vec<&'static str> {
     OBJECT_FEATURES
         .iter()
         .chain(VIEW_FEATURES)
+        .chain(PRIOR_OBJECT_FEATURES)
         .copied()
         .collect()
 }
@@ -383,11 +438,32 @@ pub fn features(clipart: &Clipart) -> Features {
     let n_similar: Vec<usize> = (0..n)
         .map(|i| (0..n).filter(|&j| j != i && similar(&m[i], &m[j])).count())
         .collect();
+    // Look-alikes form groups (union of similar pairs), each named by its first part.
+    let mut group: Vec<usize> = (0..n).collect();
+    fn root(g: &mut [usize], mut i: usize) -> usize {
+        while g[i] != i {
+            g[i] = g[g[i]];
+            i = g[i];
+        }
+        i
+    }
+    for i in 0..n {
+        for j in i + 1..n {
+            if similar(&m[i], &m[j]) {
+                let (a, b) = (root(&mut group, i), root(&mut group, j));
+                group[a.max(b)] = a.min(b);
+            }
+        }
+    }
+    let alike: Vec<usize> = (0..n).map(|i| root(&mut group, i)).collect();
     let mut by_area: Vec<usize> = (0..n).collect();
     by_area.sort_by(|&a, &b| m[b].area.total_cmp(&m[a].area));
+    // A part's rank is how many parts are clearly larger (by more than 1 %): the two
+    // halves of a mirror pair tie, whatever rounding the flattening gives either.
     let mut area_rank = vec![0usize; n];
-    for (r, &i) in by_area.iter().enumerate() {
-        area_rank[i] = r;
+    for (i, rank) in area_rank.iter_mut().enumerate() {
+        let a = m[i].area;
+        *rank = by_area.partition_point(|&j| m[j].area > a * 1.01);
     }
     let largest = by_area.first().map_or(1.0, |&i| m[i].area).max(1e-12);
 
@@ -609,7 +685,54 @@ pub fn features(clipart: &Clipart) -> Features {
         }
         (0..gw * gh).filter(|&k| !grid[k] && !seen[k]).count() as f64 / covered
     };
-    let object = vec![
+    // Round parts in the lower third of the silhouette (wheels, feet), dark ones among
+    // them (tyres); long thin bands (rails, legs, poles); parts drawn on others.
+    let col = |name: &str| {
+        PART_FEATURES
+            .iter()
+            .position(|n| *n == name)
+            .expect("a part feature")
+    };
+    let (c_axis, c_fill, c_cy, c_h, c_el, c_lum) = (
+        col("axis_ratio"),
+        col("fill_ratio"),
+        col("cy"),
+        col("bbox_h"),
+        col("elongation"),
+        col("luminance"),
+    );
+    let sil_h = bbox.height() / s;
+    let round: Vec<bool> = parts
+        .iter()
+        .map(|r: &Vec<f64>| {
+            r[c_axis] > 0.8 && (r[c_fill] - std::f64::consts::FRAC_PI_4).abs() < 0.08
+        })
+        .collect();
+    let low = |r: &Vec<f64>| r[c_cy] + 0.5 * r[c_h] > 0.8 * sil_h;
+    let round_low = parts
+        .iter()
+        .zip(&round)
+        .filter(|(r, &k)| k && low(r))
+        .count();
+    let round_dark = parts
+        .iter()
+        .zip(&round)
+        .filter(|(r, &k)| k && low(r) && r[c_lum] < 0.3)
+        .count();
+    let bands = parts.iter().filter(|r| r[c_el] > 4.0).count();
+    // The silhouette's left edge and width at three heights (a profile of its shape).
+    let row_stats = |f: f64| -> (f64, f64) {
+        let j = ((f * gh as f64) as usize).min(gh - 1);
+        let cells: Vec<usize> = (0..gw).filter(|&i| grid[j * gw + i]).collect();
+        match (cells.first(), cells.last()) {
+            (Some(&a), Some(&b)) => (a as f64 / gw as f64, (b + 1 - a) as f64 / gw as f64),
+            _ => (f64::NAN, 0.0),
+        }
+    };
+    let (pt, wt) = row_stats(0.2);
+    let (pm, wm) = row_stats(0.5);
+    let (pl, wl) = row_stats(0.85);
+    let mut object = vec![
         (n.max(1) as f64).ln(),
         (colours.max(1) as f64).ln(),
         ratio_log(bbox.width(), bbox.height()),
@@ -626,12 +749,45 @@ pub fn features(clipart: &Clipart) -> Features {
         dark_share,
         max_elongation.ln_1p(),
         sil_holes,
+        round_low as f64,
+        round_dark as f64,
+        bands as f64,
+        m.iter().filter(|x| x.area < 0.01 * sil_area).count() as f64 / n.max(1) as f64,
+        pt,
+        pm,
+        pl,
+        wt,
+        wm,
+        wl,
     ];
+    let largest_parts: Vec<usize> = by_area.iter().take(3).copied().collect();
+    for k in 0..3 {
+        match largest_parts.get(k) {
+            Some(&i) => {
+                let r = &parts[i];
+                object.extend_from_slice(&[
+                    r[col("area_sil")],
+                    r[col("bbox_w")],
+                    r[col("bbox_h")],
+                    r[col("cx")],
+                    r[col("cy")],
+                    r[c_el],
+                    r[c_fill],
+                    r[col("convexity")],
+                    r[col("children")],
+                    r[c_lum],
+                ]);
+            }
+            None => object.extend_from_slice(&[f64::NAN; 10]),
+        }
+    }
     debug_assert_eq!(object.len(), OBJECT_FEATURES.len());
     Features {
         scale: s,
         parts,
         object,
+        hosts: host,
+        alike,
     }
 }
 
@@ -865,7 +1021,7 @@ mod tests {
             assert_eq!(row.len(), PART_FEATURES.len());
         }
         assert_eq!(f.object.len(), OBJECT_FEATURES.len());
-        assert!(f.object.iter().all(|v| v.is_finite()));
+        assert!(f.object.iter().all(|v| !v.is_infinite()));
         // Left-right symmetric silhouette but for the window, which is inside it.
         assert!(f.object[OBJECT_FEATURES.iter().position(|n| *n == "sym_lr").unwrap()] > 0.95);
     }

@@ -18,10 +18,18 @@
 //! - `role`: the probability that the part is drawn shading (a shadow band, a highlight,
 //!   a glint, a reflection, a side tone) rather than a 3D part;
 //! - `copies2`, `copies3`: the probabilities that it stands for at least 2 (3) objects;
-//! - `front`, `back`: its front and back faces along the view axis (the span of all its
-//!   copies), as fractions of the object depth `D` with the object's depth centred on
-//!   0.5; `thickness`: one copy's thickness, as a fraction of `D`;
-//! - `depth`: `ln(D / S)`, the object's depth relative to the silhouette's size `S`;
+//! - `at_front`, `at_back`: the probabilities that its span (the span of all its copies
+//!   along the view axis) reaches the object's front face, and its back face (within
+//!   [`FACE`] of the object depth `D`, the object's depth being `[0, 1]`) — which
+//!   decides the form of its slab: spanning the object, at the front, at the back, or
+//!   inside; `span_front`, `span_back`: `ln` of the span over `D` of a part at the front
+//!   (back) only; `centre`, `span`: the centre of the span over `D` and `ln` of the span
+//!   over `D` of a part inside; `thickness`: `ln` of one copy's thickness over the span;
+//! - `above`: for a part drawn on another (its host holds at least 90 % of it: a window
+//!   on a wall, a screen in its bezel), how far its front face is in front of the host's,
+//!   over `D` — details are placed on what they are drawn on, host first;
+//! - `depth`: `ln(D / D₀)`, the object's depth over the rules guide's prior `D₀ = κ s`
+//!   ([`prior`]), so that the model falls back to the prior where it knows nothing;
 //! - `view_front`, `view_side`, `view_top`: which view the clipart is drawn from.
 //!
 //! Trees suit this: the features are heterogeneous and relational, the data is tabular,
@@ -38,6 +46,7 @@
 
 pub mod features;
 pub mod forest;
+pub mod prior;
 mod suggest;
 
 use std::collections::BTreeMap;
@@ -50,6 +59,7 @@ use serde::{Deserialize, Serialize};
 
 pub use features::{features, Features, ViewClass};
 pub use forest::{Ensemble, Link, Tree};
+pub use prior::{prior, Prior};
 pub use suggest::{apply, suggest, Suggestion, SuggestionValue};
 
 use crate::{Error, GuideSample};
@@ -67,9 +77,14 @@ pub const HEADS: &[&str] = &[
     "role",
     "copies2",
     "copies3",
-    "front",
-    "back",
+    "at_front",
+    "at_back",
+    "span_front",
+    "span_back",
+    "centre",
+    "span",
     "thickness",
+    "above",
     "depth",
     "view_front",
     "view_side",
@@ -102,7 +117,28 @@ pub struct Model {
     /// Column names of the object rows.
     pub object_features: Vec<String>,
     pub training: TrainingInfo,
+    /// How far the object depth follows the `depth` head rather than the rules prior
+    /// `D₀`: `D = D₀ · exp(shrink · head)`. Measured on category groups held out of
+    /// training, the head alone misses unseen categories' depth by more than the prior
+    /// does (median factor 1.7 against 1.45) while halving the error on seen ones; half
+    /// way is as good as the prior on unseen categories and better on seen ones (see
+    /// BENCHMARKS.md, "Learned guide").
+    #[serde(default = "one")]
+    pub depth_shrink: f64,
+    /// Where either face's probability of lying on the object's face is within this of
+    /// one half, the model is unsure of the part's form and the rules guide's slab is
+    /// used for it (0 never; the default [`UNSURE`]).
+    #[serde(default = "unsure")]
+    pub unsure: f64,
     pub heads: BTreeMap<String, Ensemble>,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+fn unsure() -> f64 {
+    UNSURE
 }
 
 impl Model {
@@ -120,6 +156,15 @@ impl Model {
     pub fn from_json(text: &str) -> Result<Model, Error> {
         let bad = |reason: String| Error::InvalidModel { reason };
         let m: Model = serde_json::from_str(text).map_err(|e| bad(e.to_string()))?;
+        if !(m.depth_shrink.is_finite() && (0.0..=1.0).contains(&m.depth_shrink)) {
+            return Err(bad(format!(
+                "depth_shrink {} is not in [0, 1]",
+                m.depth_shrink
+            )));
+        }
+        if !(m.unsure.is_finite() && (0.0..=0.5).contains(&m.unsure)) {
+            return Err(bad(format!("unsure {} is not in [0, 0.5]", m.unsure)));
+        }
         if m.format != FORMAT || m.version != FORMAT_VERSION {
             return Err(bad(format!(
                 "format `{}` version {}, this build reads `{FORMAT}` version {FORMAT_VERSION}",
@@ -181,7 +226,7 @@ pub struct PartPrediction {
     /// object's depth extent centred on 0).
     pub front: f64,
     pub back: f64,
-    /// One copy's thickness, user units.
+    /// One copy's thickness when it has copies (else the span), user units.
     pub thickness: f64,
 }
 
@@ -204,7 +249,7 @@ pub struct Prediction {
 }
 
 /// The view classes' probabilities for a clipart, normalised to sum to 1.
-fn view_probabilities(model: &Model, f: &Features) -> [f64; 3] {
+pub fn view_probabilities(model: &Model, f: &Features) -> [f64; 3] {
     let row = f.view_row();
     let mut p = [
         model.head("view_front").predict(&row),
@@ -222,6 +267,13 @@ fn view_probabilities(model: &Model, f: &Features) -> [f64; 3] {
     p
 }
 
+/// The default of [`Model::unsure`].
+pub const UNSURE: f64 = 0.3;
+
+/// A face of a part within this fraction of the object depth from the object's own
+/// front (back) face counts as on it (the `at_front` and `at_back` heads).
+pub const FACE: f64 = 0.1;
+
 /// A view other than front is predicted only at this probability or above; below it the
 /// clipart counts as drawn from the front, the default a user expects.
 pub const VIEW_CONFIDENCE: f64 = 0.6;
@@ -229,7 +281,7 @@ pub const VIEW_CONFIDENCE: f64 = 0.6;
 /// Predicts every part of a clipart from its features, assuming the input view `view`
 /// when given, else the predicted one (front unless another is at least
 /// [`VIEW_CONFIDENCE`] likely).
-pub fn predict(model: &Model, f: &Features, view: Option<View>) -> Prediction {
+pub fn predict(model: &Model, clipart: &Clipart, f: &Features, view: Option<View>) -> Prediction {
     let probs = view_probabilities(model, f);
     let best = (0..3)
         .max_by(|&a, &b| probs[a].total_cmp(&probs[b]))
@@ -241,46 +293,157 @@ pub fn predict(model: &Model, f: &Features, view: Option<View>) -> Prediction {
         ViewClass::Front
     };
     let class = view.map(ViewClass::of).unwrap_or(chosen);
-    let s = f.scale;
-    let depth = (model
-        .head("depth")
-        .predict(&f.object_row(class))
-        .clamp(-4.0, 2.0))
-    .exp()
-        * s;
-    let parts = (0..f.parts.len())
+    let pr = prior(clipart, class, f.scale);
+    predict_with(model, f, &pr, view, probs, predicted, chosen)
+}
+
+/// [`predict`] once the view is chosen and its prior made: `probs` the view classes'
+/// probabilities, `predicted` the most likely class, `chosen` the one used when no view
+/// is given.
+pub fn predict_with(
+    model: &Model,
+    f: &Features,
+    pr: &Prior,
+    view: Option<View>,
+    probs: [f64; 3],
+    predicted: ViewClass,
+    chosen: ViewClass,
+) -> Prediction {
+    let best = predicted.index();
+    // Drawn from the top, the model reads a drawing worse than the rules do (measured on
+    // the public and own cases: desks, stoves, boats, jets; BENCHMARKS.md, "Learned
+    // guide"), so there the rules' depth and slabs are kept and the model only suggests
+    // roles and copies.
+    let top = view.map(ViewClass::of).unwrap_or(chosen) == ViewClass::Top;
+    let unsure_margin = if top { 0.5 } else { model.unsure };
+    // The rules' own extent (their slabs' fractions are of it), where they give one.
+    let rules_extent = pr.object[0] * f.scale;
+    let depth = if top && rules_extent.is_finite() && rules_extent > 0.0 {
+        rules_extent
+    } else {
+        (model.depth_shrink
+            * model
+                .head("depth")
+                .predict(&f.object_row(pr))
+                .clamp(-3.0, 3.0))
+        .exp()
+            * pr.depth
+    };
+    let n = f.parts.len();
+    let mut parts: Vec<PartPrediction> = Vec::with_capacity(n);
+    // Fronts as fractions of the depth (0 the object's back, 1 its front), for hosts.
+    let mut fronts: Vec<f64> = Vec::with_capacity(n);
+    // Every head's raw output per part, averaged over each group of look-alikes: the
+    // wheels of a car, the windows of a wall, the mirror pair of a chair's posts are one
+    // kind of part, and should not get two kinds of slab.
+    let names = [
+        "role",
+        "copies2",
+        "copies3",
+        "at_front",
+        "at_back",
+        "span_front",
+        "span_back",
+        "centre",
+        "span",
+        "thickness",
+        "above",
+    ];
+    let mut raw: Vec<[f64; 11]> = (0..n)
         .map(|i| {
-            let row = f.part_row(i, class);
-            let shading = model.head("role").predict(&row);
-            let c2 = model.head("copies2").predict(&row);
-            let c3 = model.head("copies3").predict(&row);
-            let (copies, copies_confidence) = if c3 >= 0.5 {
-                (3, c3)
-            } else if c2 >= 0.5 {
-                (2, c2)
-            } else {
-                (1, 1.0 - c2)
-            };
-            let mut fr = model.head("front").predict(&row).clamp(0.0, 1.0);
-            let mut bk = model.head("back").predict(&row).clamp(0.0, 1.0);
-            let min = 0.01;
-            if fr - bk < min {
-                let mid = (0.5 * (fr + bk)).clamp(min / 2.0, 1.0 - min / 2.0);
-                fr = mid + min / 2.0;
-                bk = mid - min / 2.0;
+            let row = f.part_row(i, pr);
+            let mut r = [0.0; 11];
+            for (k, h) in names.iter().enumerate() {
+                r[k] = model.head(h).predict(&row);
             }
-            let span = fr - bk;
-            let t = model.head("thickness").predict(&row).clamp(min, span);
-            PartPrediction {
-                shading,
-                copies,
-                copies_confidence,
-                front: (fr - 0.5) * depth,
-                back: (bk - 0.5) * depth,
-                thickness: t * depth,
-            }
+            r
         })
         .collect();
+    let mut sums: std::collections::BTreeMap<usize, ([f64; 11], usize)> = Default::default();
+    for (i, r) in raw.iter().enumerate() {
+        let e = sums
+            .entry(f.alike.get(i).copied().unwrap_or(i))
+            .or_insert(([0.0; 11], 0));
+        for (acc, x) in e.0.iter_mut().zip(r) {
+            *acc += x;
+        }
+        e.1 += 1;
+    }
+    for (i, r) in raw.iter_mut().enumerate() {
+        let (s, c) = sums[&f.alike.get(i).copied().unwrap_or(i)];
+        // `above` is relative to each part's own host, which look-alikes share or not.
+        for (x, sum) in r.iter_mut().zip(&s).take(10) {
+            *x = sum / c as f64;
+        }
+    }
+    for (i, r) in raw.iter().enumerate() {
+        let shading = r[0];
+        let (c2, c3) = (r[1], r[2]);
+        let (copies, copies_confidence) = if c3 >= 0.5 {
+            (3, c3)
+        } else if c2 >= 0.5 {
+            (2, c2)
+        } else {
+            (1, 1.0 - c2)
+        };
+        // Which faces lie on the object's own faces decides the slab's form (a crisp
+        // choice: averaging "at the back" and "at the front" would put a part in the
+        // middle, where it is neither); the spans and centres are regressed within it.
+        let at_front = r[3] >= 0.5;
+        let at_back = r[4] >= 0.5;
+        let exp_span = |x: f64| x.clamp(-6.0, 0.0).exp();
+        let (mut front, mut back) = match (at_front, at_back) {
+            (true, true) => (1.0, 0.0),
+            (true, false) => (1.0, 1.0 - exp_span(r[5]).min(1.0 - FACE)),
+            (false, true) => (exp_span(r[6]).min(1.0 - FACE), 0.0),
+            (false, false) => {
+                let c = r[7].clamp(0.0, 1.0);
+                let sp = exp_span(r[8]);
+                (c + sp / 2.0, c - sp / 2.0)
+            }
+        };
+        // Unsure of the form (either face's probability near one half): the rules
+        // guide's slab for this part, as a fraction of the object depth.
+        let unsure = (r[3] - 0.5).abs().min((r[4] - 0.5).abs()) <= unsure_margin;
+        let rules_slab = pr.parts.get(i).and_then(|q| {
+            let (c, sp) = (q[0], q[1]);
+            (c.is_finite() && sp.is_finite() && sp > 0.0).then_some((c + sp / 2.0, c - sp / 2.0))
+        });
+        let mut hosted = true;
+        if unsure {
+            if let Some((fr, bk)) = rules_slab {
+                (front, back) = (fr, bk);
+                hosted = false;
+            }
+        }
+        if let Some((h, share)) = f.hosts[i] {
+            // A detail drawn on a part sits on that part's front face.
+            if hosted && share >= features::INSIDE && parts[h].shading < 0.5 && !at_back {
+                let span = front - back;
+                front = fronts[h] + r[10].clamp(-1.0, 1.0);
+                back = front - span;
+            }
+        }
+        // NaN-safe: a model cannot make this panic.
+        if !(front.is_finite() && back.is_finite() && front > back) {
+            (front, back) = (1.0, 0.0);
+        }
+        let span = front - back;
+        let ratio = r[9].clamp(-4.0, 0.0).exp();
+        fronts.push(front);
+        parts.push(PartPrediction {
+            shading,
+            copies,
+            copies_confidence,
+            front: (front - 0.5) * depth,
+            back: (back - 0.5) * depth,
+            thickness: if copies > 1 {
+                ratio * span * depth
+            } else {
+                span * depth
+            },
+        });
+    }
     Prediction {
         view: view.unwrap_or(chosen.view()),
         view_given: view.is_some(),
@@ -295,9 +458,10 @@ pub fn predict(model: &Model, f: &Features, view: Option<View>) -> Prediction {
 /// Every instance's slab `(z, d)` in the order of [`Structure::instances`]: a part of
 /// one copy spans its predicted front to back; `K` copies of thickness
 /// `min(thickness, span / K)` are spread evenly from the front face to the back face,
-/// copy 0 at the front.
+/// copy 0 at the front; then the user's locks and groups bind them as they bind the rules
+/// guide.
 pub fn slabs(prediction: &Prediction, structure: &Structure) -> Vec<(f64, f64)> {
-    structure
+    let mut slabs: Vec<(f64, f64)> = structure
         .instances
         .iter()
         .map(|inst| {
@@ -312,7 +476,70 @@ pub fn slabs(prediction: &Prediction, structure: &Structure) -> Vec<(f64, f64)> 
             let z = p.front - t / 2.0 - inst.copy as f64 * step;
             (z, t)
         })
-        .collect()
+        .collect();
+    follow_the_user(structure, prediction.depth, &mut slabs);
+    slabs
+}
+
+/// What the user said binds the guide as it binds the rules guide (its rule 7): locks
+/// are taken as given, a `same_thickness` group takes a locked member's thickness, else
+/// its thinnest member's (a copy's limit binds the group), and a `same_depth` group
+/// takes a locked member's depth, else a copy's (the copies' spread is the surest
+/// position the model gives), else the group's mean. Without this the guide would hold
+/// the members apart and the solver would cover both places with one thick slab (a
+/// chair's posts grouped with its back legs and back panel).
+fn follow_the_user(structure: &Structure, depth: f64, slabs: &mut [(f64, f64)]) {
+    let inst = &structure.instances;
+    for (i, s) in slabs.iter_mut().enumerate() {
+        if let Some(d) = inst[i].thickness {
+            s.1 = d;
+        }
+        if let Some(z) = inst[i].depth {
+            s.0 = z;
+        }
+    }
+    for g in &structure.same_thickness {
+        let t = g
+            .members
+            .iter()
+            .find_map(|&m| inst[m].thickness)
+            .or_else(|| g.members.iter().map(|&m| slabs[m].1).reduce(f64::min));
+        if let Some(t) = t {
+            for &m in &g.members {
+                slabs[m].1 = t;
+            }
+        }
+    }
+    for g in &structure.same_depth {
+        if g.members.is_empty() {
+            continue;
+        }
+        let z = g
+            .members
+            .iter()
+            .find_map(|&m| inst[m].depth)
+            .or_else(|| {
+                g.members
+                    .iter()
+                    .find(|&&m| structure.parts[inst[m].part].copies > 1)
+                    .map(|&m| slabs[m].0)
+            })
+            .unwrap_or_else(|| {
+                g.members.iter().map(|&m| slabs[m].0).sum::<f64>() / g.members.len() as f64
+            });
+        for &m in &g.members {
+            slabs[m].0 = z;
+        }
+    }
+    // A slab moved out of the object gets thinner (never below a tenth of itself; a
+    // locked thickness stays).
+    let half = depth / 2.0;
+    for (i, s) in slabs.iter_mut().enumerate() {
+        let room = 2.0 * (half - s.0.abs());
+        if inst[i].thickness.is_none() && room < s.1 {
+            s.1 = room.max(0.1 * s.1);
+        }
+    }
 }
 
 /// The learned guide's samples: every geometry instance's slab surface (front cap, back

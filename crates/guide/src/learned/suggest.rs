@@ -7,7 +7,7 @@
 
 use clipflip_clipart::Clipart;
 use clipflip_geom::View;
-use clipflip_structure::{Annotations, PartAnnotation, Role};
+use clipflip_structure::{Annotations, Role};
 use serde::{Deserialize, Serialize};
 
 use super::Prediction;
@@ -128,25 +128,17 @@ pub fn apply(annotations: &Annotations, suggestions: &[Suggestion]) -> Annotatio
     let mut a = annotations.clone();
     for s in suggestions {
         match (&s.part, s.value) {
-            (None, SuggestionValue::View(v)) => {
-                if a.view.is_none() {
-                    a.view = Some(v.name().to_string());
-                }
+            (None, SuggestionValue::View(v)) if a.view.is_none() => {
+                a.view = Some(v.name().to_string());
             }
             (Some(id), SuggestionValue::Role(r)) => {
-                let e = a
-                    .parts
-                    .entry(id.clone())
-                    .or_insert_with(PartAnnotation::default);
+                let e = a.parts.entry(id.clone()).or_default();
                 if e.role.is_none() {
                     e.role = Some(r);
                 }
             }
             (Some(id), SuggestionValue::Copies(k)) => {
-                let e = a
-                    .parts
-                    .entry(id.clone())
-                    .or_insert_with(PartAnnotation::default);
+                let e = a.parts.entry(id.clone()).or_default();
                 if e.copies.is_none() {
                     e.copies = Some(k as i64);
                 }

@@ -91,6 +91,40 @@ pub fn category(name: &str) -> Option<Category> {
     categories().into_iter().find(|c| c.name == name)
 }
 
+/// How often clipart draws a thing of `group` from a view (`front` covers front and
+/// back, `side` left and right), relative to its most usual view: cars and trains are
+/// drawn from the side, appliances and furniture from the front, aircraft from above or
+/// the side. Every object is still drawn from every view; training weighs each drawing
+/// by this, so the model's prior over what a drawing shows is the prior of real clipart
+/// rather than of a uniform camera. Three-quarter views weigh 1.
+pub fn view_weight(group: &str, view: clipflip_geom::View) -> f64 {
+    use clipflip_geom::View;
+    let (front, side, top) = match group {
+        "seats" => (1.0, 0.5, 0.2),
+        "tables" => (1.0, 0.5, 0.4),
+        "beds" => (0.6, 1.0, 0.4),
+        "storage" => (1.0, 0.3, 0.2),
+        "appliances" => (1.0, 0.3, 0.3),
+        "electronics" => (1.0, 0.4, 0.2),
+        "lamps" => (1.0, 0.5, 0.1),
+        "buildings" => (1.0, 0.5, 0.3),
+        "containers" => (1.0, 0.5, 0.3),
+        "tools" => (1.0, 0.3, 0.2),
+        "bathroom" => (1.0, 0.6, 0.4),
+        "road_vehicles" | "cycles" | "trains" => (0.3, 1.0, 0.25),
+        "aircraft" => (0.4, 1.0, 1.0),
+        "boats" => (0.3, 1.0, 0.6),
+        _ => (1.0, 1.0, 1.0),
+    };
+    match view {
+        View::Front => front,
+        // The back of a thing is drawn less often than its front.
+        View::Back => 0.5 * front,
+        View::Left | View::Right => 0.6 * side,
+        View::Top | View::Bottom => top,
+    }
+}
+
 /// The category groups, in order of first appearance.
 pub fn groups() -> Vec<&'static str> {
     let mut g: Vec<&'static str> = Vec::new();
