@@ -237,14 +237,26 @@ fn suggestions_fill_only_what_the_annotations_leave_unset_and_keep_some_geometry
 #[test]
 fn malformed_weights_are_refused_with_the_reason() {
     let good = Model::builtin().to_json();
+    // A tree whose first split points back at itself.
+    let mut looped = Model::builtin().clone();
+    looped.heads.get_mut("role").unwrap().trees[0].left[0] = 0;
     let cases: Vec<(String, &str)> = vec![
         ("{".into(), "learned model"),
         (
-            good.replacen("\"version\":1", "\"version\":7", 1),
+            good.replacen("\"version\":2", "\"version\":7", 1),
             "version 7",
         ),
         (good.replacen("\"area_s2\"", "\"area_x\"", 1), "features"),
-        (good.replacen("\"l\":[", "\"l\":[999999,", 1), "head"),
+        (looped.to_json(), "head `role`"),
+        // Three more bytes in a column of 2-byte child indices.
+        (
+            good.replacen("\"l\":\"", "\"l\":\"AQAA", 1),
+            "not of 2-byte values",
+        ),
+        (
+            good.replacen("\"depth_shrink\":0.5", "\"depth_shrink\":2.0", 1),
+            "depth_shrink",
+        ),
     ];
     for (text, want) in cases {
         let e = Model::from_json(&text).unwrap_err().to_string();

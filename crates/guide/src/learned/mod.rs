@@ -70,7 +70,7 @@ const BUILTIN_MODEL: &str = include_str!("../../model/learned.json");
 /// Format tag of a weights file.
 pub const FORMAT: &str = "clipflip-learned";
 /// Version of the weights file format and of the feature set.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Head names, in the order the weights file lists them.
 pub const HEADS: &[&str] = &[
@@ -165,9 +165,9 @@ impl Model {
         if !(m.unsure.is_finite() && (0.0..=0.5).contains(&m.unsure)) {
             return Err(bad(format!("unsure {} is not in [0, 0.5]", m.unsure)));
         }
-        if m.format != FORMAT || m.version != FORMAT_VERSION {
+        if m.format != FORMAT || !(1..=FORMAT_VERSION).contains(&m.version) {
             return Err(bad(format!(
-                "format `{}` version {}, this build reads `{FORMAT}` version {FORMAT_VERSION}",
+                "format `{}` version {}, this build reads `{FORMAT}` versions 1 to {FORMAT_VERSION}",
                 m.format, m.version
             )));
         }
