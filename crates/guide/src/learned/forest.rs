@@ -217,7 +217,23 @@ impl Ensemble {
 
     /// The prediction: the margin through the link.
     pub fn predict(&self, row: &[f64]) -> f64 {
-        let m = self.margin(row);
+        self.link(self.margin(row))
+    }
+
+    /// [`Ensemble::predict`] of every row, tree by tree: each tree is read from memory
+    /// once for all the rows rather than once per row (the ensembles are megabytes, the
+    /// rows of one clipart a few dozen), the same sums in the same order.
+    pub fn predict_rows(&self, rows: &[Vec<f64>]) -> Vec<f64> {
+        let mut sums = vec![0.0; rows.len()];
+        for t in &self.trees {
+            for (s, row) in sums.iter_mut().zip(rows) {
+                *s += t.eval(row);
+            }
+        }
+        sums.into_iter().map(|s| self.link(self.base + s)).collect()
+    }
+
+    fn link(&self, m: f64) -> f64 {
         match self.link {
             Link::Identity => m,
             Link::Logistic => 1.0 / (1.0 + (-m).exp()),
@@ -303,6 +319,9 @@ mod tests {
             ..e
         };
         assert!((l.predict(&[2.5]) - 0.5).abs() < 1e-12);
+        let rows = vec![vec![1.0], vec![2.5], vec![f64::NAN]];
+        let each: Vec<f64> = rows.iter().map(|r| l.predict(r)).collect();
+        assert_eq!(l.predict_rows(&rows), each);
     }
 
     #[test]

@@ -349,16 +349,13 @@ pub fn predict_with(
         "thickness",
         "above",
     ];
-    let mut raw: Vec<[f64; 11]> = (0..n)
-        .map(|i| {
-            let row = f.part_row(i, pr);
-            let mut r = [0.0; 11];
-            for (k, h) in names.iter().enumerate() {
-                r[k] = model.head(h).predict(&row);
-            }
-            r
-        })
-        .collect();
+    let rows: Vec<Vec<f64>> = (0..n).map(|i| f.part_row(i, pr)).collect();
+    let mut raw: Vec<[f64; 11]> = vec![[0.0; 11]; n];
+    for (k, h) in names.iter().enumerate() {
+        for (r, y) in raw.iter_mut().zip(model.head(h).predict_rows(&rows)) {
+            r[k] = y;
+        }
+    }
     let mut sums: std::collections::BTreeMap<usize, ([f64; 11], usize)> = Default::default();
     for (i, r) in raw.iter().enumerate() {
         let e = sums
