@@ -263,3 +263,39 @@ fn malformed_weights_are_refused_with_the_reason() {
         assert!(e.contains(want), "{want}: {e}");
     }
 }
+
+#[test]
+fn details_never_stand_far_in_front_of_what_they_are_drawn_on() {
+    // Every part as the model reads it (where it is unsure the rules' slab is used, which
+    // follows its own rules).
+    let mut m = Model::builtin().clone();
+    m.unsure = 0.0;
+    let mut checked = 0;
+    for (name, c) in corpus() {
+        let f = features(&c);
+        let p = predict(&m, &c, &f, None);
+        if p.view == clipflip_geom::View::Top {
+            continue;
+        }
+        for (i, host) in f.hosts.iter().enumerate() {
+            let Some((h, share)) = *host else { continue };
+            if share < learned::features::INSIDE || p.parts[h].shading >= 0.5 {
+                continue;
+            }
+            let (q, hq) = (&p.parts[i], &p.parts[h]);
+            assert!(
+                q.front <= hq.front + learned::ABOVE * p.depth + 1e-9
+                    // At the object's back: not placed on its host.
+                    || q.back <= -p.depth / 2.0 + 1e-9,
+                "{name} {}: front {} over its host {}'s {} (depth {})",
+                c.parts[i].id.as_str(),
+                q.front,
+                c.parts[h].id.as_str(),
+                hq.front,
+                p.depth
+            );
+            checked += 1;
+        }
+    }
+    assert!(checked > 20, "{checked} hosted parts");
+}

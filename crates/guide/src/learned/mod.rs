@@ -267,6 +267,11 @@ pub fn view_probabilities(model: &Model, f: &Features) -> [f64; 3] {
     p
 }
 
+/// A detail stands at most this fraction of the object depth in front of its host's
+/// front face (and never behind it: it is painted later). The `above` head alone put a
+/// television's knobs two thirds of the depth in front of the set.
+pub const ABOVE: f64 = 0.1;
+
 /// The default of [`Model::unsure`].
 pub const UNSURE: f64 = 0.3;
 
@@ -417,7 +422,7 @@ pub fn predict_with(
             // A detail drawn on a part sits on that part's front face.
             if hosted && share >= features::INSIDE && parts[h].shading < 0.5 && !at_back {
                 let span = front - back;
-                front = fronts[h] + r[10].clamp(-1.0, 1.0);
+                front = fronts[h] + r[10].clamp(0.0, ABOVE);
                 back = front - span;
             }
         }
