@@ -40,9 +40,15 @@ fn the_built_in_model_is_trained_on_the_generated_categories() {
     for h in learned::HEADS {
         assert!(!m.heads[*h].trees.is_empty(), "head {h} has no trees");
     }
-    // The file round-trips byte for byte: what `clipflip train` writes is what loads.
+    // The file round-trips byte for byte: what `clipflip train` writes is what loads
+    // (floats parsed exactly: serde_json's `float_roundtrip`).
     let again = Model::from_json(&m.to_json()).unwrap();
     assert_eq!(&again, m);
+    let file = std::fs::read_to_string(
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("model/learned.json"),
+    )
+    .unwrap();
+    assert!(m.to_json() == file, "the weights file does not round-trip");
 }
 
 #[test]
