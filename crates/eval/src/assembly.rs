@@ -216,6 +216,26 @@ impl Assembly {
         b
     }
 
+    /// Every solid's name and the range `(lo, hi)` of its vertices' view-axis
+    /// coordinate `w` in `frame` (the depth the frame's view sees).
+    pub fn view_depth_ranges(&self, frame: &clipflip_geom::Frame) -> Vec<(String, f64, f64)> {
+        self.solids
+            .iter()
+            .map(|s| {
+                let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+                for t in &s.triangles {
+                    for &k in t {
+                        let v = self.vertices[k as usize];
+                        let w = frame.to_view(clipflip_geom::P3::new(v[0], v[1], v[2])).z;
+                        lo = lo.min(w);
+                        hi = hi.max(w);
+                    }
+                }
+                (s.name.clone(), lo, hi)
+            })
+            .collect()
+    }
+
     /// Moves every vertex by `d`.
     pub fn translate(&mut self, d: Vec3) {
         for p in &mut self.vertices {

@@ -442,18 +442,7 @@ fn layout_in(
             rule[i] = DepthRule::Locked;
         }
     }
-    for g in &structure.same_thickness {
-        if let Some(t) = g
-            .members
-            .iter()
-            .find_map(|&m| structure.instances[m].thickness)
-            .or_else(|| g.members.iter().map(|&m| d[m]).reduce(f64::min))
-        {
-            for &m in &g.members {
-                d[m] = t;
-            }
-        }
-    }
+    bind_same_thickness(structure, &mut d);
     for g in &structure.same_depth {
         if g.members.is_empty() {
             continue;
@@ -704,6 +693,24 @@ fn across(f: &Shape, b: &Shape) -> f64 {
 
 /// The order pairs `(front, back)` sorted so that a pair comes after every pair that
 /// moves its back instance (Kahn's algorithm on the back → front edges).
+/// Every `same_thickness` group takes a locked member's thickness, else its thinnest
+/// member's (a copy's limit binds the group): `d` per instance. The learned guide binds
+/// its slabs by the same rule.
+pub(crate) fn bind_same_thickness(structure: &Structure, d: &mut [f64]) {
+    for g in &structure.same_thickness {
+        if let Some(t) = g
+            .members
+            .iter()
+            .find_map(|&m| structure.instances[m].thickness)
+            .or_else(|| g.members.iter().map(|&m| d[m]).reduce(f64::min))
+        {
+            for &m in &g.members {
+                d[m] = t;
+            }
+        }
+    }
+}
+
 fn topological_pairs(structure: &Structure) -> Vec<(usize, usize)> {
     let n = structure.instances.len();
     let mut indegree = vec![0usize; n];

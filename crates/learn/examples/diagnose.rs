@@ -2,7 +2,7 @@
 //! in object depths, and the object depth against the truth's:
 //! `cargo run -p clipflip-learn --release --example diagnose -- DIR MODEL.json`
 use clipflip_clipart::{Clipart, ParseOptions};
-use clipflip_geom::{Frame, P3};
+use clipflip_geom::Frame;
 use clipflip_guide::learned::{features, predict, Model};
 use clipflip_structure::Annotations;
 
@@ -26,19 +26,7 @@ fn main() {
         let truth = clipflip_eval::Assembly::from_obj(&std::fs::read(d.join("truth.obj")).unwrap())
             .unwrap();
         // Truth extent along the view axis, per solid name.
-        let mut ext: Vec<(String, f64, f64)> = Vec::new();
-        for s in &truth.solids {
-            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for t in &s.triangles {
-                for &k in t {
-                    let v = truth.vertices[k as usize];
-                    let w = frame.to_view(P3::new(v[0], v[1], v[2])).z;
-                    lo = lo.min(w);
-                    hi = hi.max(w);
-                }
-            }
-            ext.push((s.name.clone(), lo, hi));
-        }
+        let ext = truth.view_depth_ranges(&frame);
         let (lo, hi) = ext.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, e| {
             (a.0.min(e.1), a.1.max(e.2))
         });

@@ -4,7 +4,7 @@
 //! (with MODEL, the model's prediction is used for whatever the truth lacks).
 use clipflip_clipart::{Clipart, ParseOptions};
 use clipflip_eval::{score, Assembly, ScoreOptions};
-use clipflip_geom::{Frame, P3};
+use clipflip_geom::Frame;
 use clipflip_guide::learned::{self, PartPrediction, Prediction};
 use clipflip_guide::{GuideOptions, GuideSource};
 use clipflip_pipeline::{BuildOptions, GuideInput, Project};
@@ -26,19 +26,7 @@ fn main() {
         let structure = Structure::resolve(&ann, &clip).unwrap();
         let frame = Frame::new(structure.view, 0.0);
         let truth = Assembly::from_obj(&std::fs::read(d.join("truth.obj")).unwrap()).unwrap();
-        let mut ext: Vec<(String, f64, f64)> = Vec::new();
-        for s in &truth.solids {
-            let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
-            for t in &s.triangles {
-                for &k in t {
-                    let v = truth.vertices[k as usize];
-                    let w = frame.to_view(P3::new(v[0], v[1], v[2])).z;
-                    lo = lo.min(w);
-                    hi = hi.max(w);
-                }
-            }
-            ext.push((s.name.clone(), lo, hi));
-        }
+        let ext = truth.view_depth_ranges(&frame);
         let (lo, hi) = ext.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |a, e| {
             (a.0.min(e.1), a.1.max(e.2))
         });

@@ -81,9 +81,7 @@ fn build_with_the_exact_guide_writes_everything_and_scores_on_the_benchmark() {
         let obj = std::fs::read_to_string(out.join("model.obj")).unwrap();
         let n = assert_obj_closed(&obj);
         assert_eq!(n as u64, entry["instances"].as_u64().unwrap(), "{name}");
-        let layout: serde_json::Value =
-            serde_json::from_str(&std::fs::read_to_string(out.join("layout.json")).unwrap())
-                .unwrap();
+        let layout = read_layout(&out);
         assert_eq!(layout["instances"].as_array().unwrap().len(), n);
         assert!(layout["cost"]["total"].is_number());
 

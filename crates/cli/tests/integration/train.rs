@@ -128,8 +128,7 @@ fn build_records_the_guide_and_takes_the_rules_guide_by_either_name() {
             out.to_str().unwrap(),
         ]);
         assert!(o.status.success(), "{guide}: {}", stderr(&o));
-        let layout: serde_json::Value =
-            serde_json::from_slice(&std::fs::read(out.join("layout.json")).unwrap()).unwrap();
+        let layout = read_layout(&out);
         assert_eq!(layout["guide"]["source"], source, "{guide}");
     }
     let out = temp_dir("build-no-suggestions");
@@ -141,7 +140,6 @@ fn build_records_the_guide_and_takes_the_rules_guide_by_either_name() {
         out.to_str().unwrap(),
     ]);
     assert!(o.status.success(), "{}", stderr(&o));
-    let layout: serde_json::Value =
-        serde_json::from_slice(&std::fs::read(out.join("layout.json")).unwrap()).unwrap();
+    let layout = read_layout(&out);
     assert_eq!(layout["guide"]["suggestions"], serde_json::json!([]));
 }

@@ -5,6 +5,11 @@
 use std::path::{Path, PathBuf};
 use std::process::{Command, Output};
 
+/// The `layout.json` a build wrote into `out`.
+pub fn read_layout(out: &Path) -> serde_json::Value {
+    serde_json::from_slice(&std::fs::read(out.join("layout.json")).unwrap()).unwrap()
+}
+
 /// The repository root.
 pub fn root() -> PathBuf {
     Path::new(env!("CARGO_MANIFEST_DIR")).join("../..")

@@ -72,6 +72,10 @@ pub const FORMAT: &str = "clipflip-learned";
 /// Version of the weights file format and of the feature set.
 pub const FORMAT_VERSION: u32 = 2;
 
+/// How many of [`HEADS`], from the first, are read per part (the rest per object);
+/// `above` is the last of them.
+const PART_HEADS: usize = 11;
+
 /// Head names, in the order the weights file lists them.
 pub const HEADS: &[&str] = &[
     "role",
@@ -341,31 +345,19 @@ pub fn predict_with(
     // Every head's raw output per part, averaged over each group of look-alikes: the
     // wheels of a car, the windows of a wall, the mirror pair of a chair's posts are one
     // kind of part, and should not get two kinds of slab.
-    let names = [
-        "role",
-        "copies2",
-        "copies3",
-        "at_front",
-        "at_back",
-        "span_front",
-        "span_back",
-        "centre",
-        "span",
-        "thickness",
-        "above",
-    ];
     let rows: Vec<Vec<f64>> = (0..n).map(|i| f.part_row(i, pr)).collect();
-    let mut raw: Vec<[f64; 11]> = vec![[0.0; 11]; n];
-    for (k, h) in names.iter().enumerate() {
+    let mut raw: Vec<[f64; PART_HEADS]> = vec![[0.0; PART_HEADS]; n];
+    for (k, h) in HEADS[..PART_HEADS].iter().enumerate() {
         for (r, y) in raw.iter_mut().zip(model.head(h).predict_rows(&rows)) {
             r[k] = y;
         }
     }
-    let mut sums: std::collections::BTreeMap<usize, ([f64; 11], usize)> = Default::default();
+    let mut sums: std::collections::BTreeMap<usize, ([f64; PART_HEADS], usize)> =
+        Default::default();
     for (i, r) in raw.iter().enumerate() {
         let e = sums
             .entry(f.alike.get(i).copied().unwrap_or(i))
-            .or_insert(([0.0; 11], 0));
+            .or_insert(([0.0; PART_HEADS], 0));
         for (acc, x) in e.0.iter_mut().zip(r) {
             *acc += x;
         }
@@ -374,7 +366,7 @@ pub fn predict_with(
     for (i, r) in raw.iter_mut().enumerate() {
         let (s, c) = sums[&f.alike.get(i).copied().unwrap_or(i)];
         // `above` is relative to each part's own host, which look-alikes share or not.
-        for (x, sum) in r.iter_mut().zip(&s).take(10) {
+        for (x, sum) in r.iter_mut().zip(&s).take(PART_HEADS - 1) {
             *x = sum / c as f64;
         }
     }
@@ -463,7 +455,7 @@ pub fn predict_with(
 /// copy 0 at the front; then the user's locks and groups bind them as they bind the rules
 /// guide.
 pub fn slabs(prediction: &Prediction, structure: &Structure) -> Vec<(f64, f64)> {
-    let mut slabs: Vec<(f64, f64)> = structure
+    let slabs: Vec<(f64, f64)> = structure
         .instances
         .iter()
         .map(|inst| {
@@ -479,8 +471,9 @@ pub fn slabs(prediction: &Prediction, structure: &Structure) -> Vec<(f64, f64)> 
             (z, t)
         })
         .collect();
-    follow_the_user(structure, prediction.depth, &mut slabs);
-    slabs
+    let (mut z, mut d): (Vec<f64>, Vec<f64>) = slabs.into_iter().unzip();
+    follow_the_user(structure, prediction.depth, &mut z, &mut d);
+    z.into_iter().zip(d).collect()
 }
 
 /// What the user said binds the guide as it binds the rules guide (its rule 7): locks
@@ -490,33 +483,22 @@ pub fn slabs(prediction: &Prediction, structure: &Structure) -> Vec<(f64, f64)> 
 /// position the model gives), else the group's mean. Without this the guide would hold
 /// the members apart and the solver would cover both places with one thick slab (a
 /// chair's posts grouped with its back legs and back panel).
-fn follow_the_user(structure: &Structure, depth: f64, slabs: &mut [(f64, f64)]) {
+fn follow_the_user(structure: &Structure, depth: f64, z: &mut [f64], d: &mut [f64]) {
     let inst = &structure.instances;
-    for (i, s) in slabs.iter_mut().enumerate() {
-        if let Some(d) = inst[i].thickness {
-            s.1 = d;
+    for (i, it) in inst.iter().enumerate() {
+        if let Some(t) = it.thickness {
+            d[i] = t;
         }
-        if let Some(z) = inst[i].depth {
-            s.0 = z;
-        }
-    }
-    for g in &structure.same_thickness {
-        let t = g
-            .members
-            .iter()
-            .find_map(|&m| inst[m].thickness)
-            .or_else(|| g.members.iter().map(|&m| slabs[m].1).reduce(f64::min));
-        if let Some(t) = t {
-            for &m in &g.members {
-                slabs[m].1 = t;
-            }
+        if let Some(c) = it.depth {
+            z[i] = c;
         }
     }
+    crate::rules::bind_same_thickness(structure, d);
     for g in &structure.same_depth {
         if g.members.is_empty() {
             continue;
         }
-        let z = g
+        let target = g
             .members
             .iter()
             .find_map(|&m| inst[m].depth)
@@ -524,22 +506,22 @@ fn follow_the_user(structure: &Structure, depth: f64, slabs: &mut [(f64, f64)]) 
                 g.members
                     .iter()
                     .find(|&&m| structure.parts[inst[m].part].copies > 1)
-                    .map(|&m| slabs[m].0)
+                    .map(|&m| z[m])
             })
             .unwrap_or_else(|| {
-                g.members.iter().map(|&m| slabs[m].0).sum::<f64>() / g.members.len() as f64
+                g.members.iter().map(|&m| z[m]).sum::<f64>() / g.members.len() as f64
             });
         for &m in &g.members {
-            slabs[m].0 = z;
+            z[m] = target;
         }
     }
     // A slab moved out of the object gets thinner (never below a tenth of itself; a
     // locked thickness stays).
     let half = depth / 2.0;
-    for (i, s) in slabs.iter_mut().enumerate() {
-        let room = 2.0 * (half - s.0.abs());
-        if inst[i].thickness.is_none() && room < s.1 {
-            s.1 = room.max(0.1 * s.1);
+    for (i, it) in inst.iter().enumerate() {
+        let room = 2.0 * (half - z[i].abs());
+        if it.thickness.is_none() && room < d[i] {
+            d[i] = room.max(0.1 * d[i]);
         }
     }
 }
@@ -583,6 +565,8 @@ mod tests {
     fn the_builtin_weights_load() {
         let m = Model::builtin();
         assert_eq!(m.format, FORMAT);
+        // The per-part heads come first, `above` (averaged apart) the last of them.
+        assert_eq!(HEADS[PART_HEADS - 1], "above");
         for h in HEADS {
             assert!(!m.heads[*h].trees.is_empty(), "{h}");
         }
