@@ -12,6 +12,15 @@ pub enum Error {
     /// The SVG parsed but holds no filled region and no closed outline.
     #[error("the SVG has no parts: no filled path and no closed outline")]
     NoParts,
+    /// The clipart asks for more work than a [`Limits`](crate::Limits) allows.
+    #[error("{}{what}; ClipFlip's limit is {limit} (the input is far larger or more tangled than clipart)", .element.as_ref().map(|e| format!("{e}: ")).unwrap_or_default())]
+    Limit {
+        /// What was counted, e.g. `5000 parts`.
+        what: String,
+        /// The element at fault, where one is.
+        element: Option<String>,
+        limit: usize,
+    },
     /// A parse option is out of range.
     #[error("invalid option `{name}`: {reason}")]
     InvalidOption { name: &'static str, reason: String },

@@ -11,9 +11,11 @@
 //! them to the view and world frames.
 
 mod error;
+mod limits;
 mod parse;
 mod part;
 
 pub use error::Error;
+pub use limits::Limits;
 pub use parse::{ParseOptions, Tolerance};
 pub use part::{Clipart, Fill, FillRule, Outline, Part, PartId, StrokeStyle, Warning, WarningKind};

@@ -8,10 +8,11 @@ use i_overlay::float::single::SingleFloatOverlay;
 use kurbo::{Affine, BezPath, PathEl};
 use usvg::tiny_skia_path::PathSegment;
 
+use crate::limits::{crossings_exceed, exceeded, overlapping_pairs_exceed};
 use crate::part::{
     Clipart, Fill, FillRule, Outline, Part, PartId, StrokeStyle, Warning, WarningKind,
 };
-use crate::Error;
+use crate::{Error, Limits};
 
 /// How finely curves are flattened into polylines.
 ///
@@ -50,6 +51,8 @@ impl Tolerance {
 pub struct ParseOptions {
     /// Curve flattening tolerance; default [`Tolerance::default`].
     pub tolerance: Tolerance,
+    /// Bounds on the work; default [`Limits::default`].
+    pub limits: Limits,
 }
 
 /// A flattened subpath in user space.
@@ -84,10 +87,16 @@ impl Clipart {
             )));
         }
         check_arcs(&doc)?;
+        check_nesting(&doc)?;
         let mut warnings = scan_unsupported(&doc);
 
-        let tree = usvg::Tree::from_str(text, &usvg::Options::default())
+        let refused = std::sync::Mutex::new(Vec::new());
+        let tree = usvg::Tree::from_str(text, &usvg_options(&refused))
             .map_err(|e| Error::NotSvg(e.to_string()))?;
+        let refused = refused
+            .into_inner()
+            .unwrap_or_else(std::sync::PoisonError::into_inner);
+        warnings.extend(refused_images(&doc, refused));
         let size = tree.size();
         let (width, height) = (f64::from(size.width()), f64::from(size.height()));
         let view_box = parse_view_box(root.attribute("viewBox"))
@@ -120,14 +129,21 @@ impl Clipart {
             outlines: Vec::new(),
             closed_outlines: Vec::new(),
             warnings: &mut warnings,
+            limits: options.limits,
+            vertices: 0,
+            exceeded: None,
         };
         walker.group(tree.root(), user_from_px, 1.0, &[]);
         let Walker {
             mut parts,
             outlines,
             closed_outlines,
+            exceeded: passed,
             ..
         } = walker;
+        if let Some(e) = passed {
+            return Err(e);
+        }
 
         if parts.is_empty() {
             // A line-art clipart: its closed outlines are the parts.
@@ -135,6 +151,25 @@ impl Clipart {
         }
         if parts.is_empty() {
             return Err(Error::NoParts);
+        }
+        let limits = options.limits;
+        if parts.len() > limits.parts {
+            return Err(exceeded(
+                format!("{} parts", parts.len()),
+                None,
+                limits.parts,
+            ));
+        }
+        let boxes: Vec<Rect> = parts.iter().map(|p| p.region.bbox()).collect();
+        if overlapping_pairs_exceed(&boxes, limits.overlapping_pairs) {
+            return Err(exceeded(
+                format!(
+                    "over {} pairs of parts overlap (by bounding box)",
+                    limits.overlapping_pairs
+                ),
+                None,
+                limits.overlapping_pairs,
+            ));
         }
         for (i, p) in parts.iter_mut().enumerate() {
             p.paint_index = i;
@@ -166,6 +201,11 @@ struct Walker<'a> {
     /// Closed stroke-only subpaths as unfilled parts, used when nothing is filled.
     closed_outlines: Vec<Part>,
     warnings: &'a mut Vec<Warning>,
+    limits: Limits,
+    /// Flattened points so far.
+    vertices: usize,
+    /// The first limit passed: the walk stops there.
+    exceeded: Option<Error>,
 }
 
 impl Walker<'_> {
@@ -228,8 +268,27 @@ impl Walker<'_> {
         if !path.is_visible() {
             return;
         }
+        if self.exceeded.is_some() {
+            return;
+        }
         let element = self.unique_element_name(path.id(), index);
-        let Some(subpaths) = flatten(path.data(), ts, self.tolerance, self.bound) else {
+        let budget = self.limits.vertices.saturating_sub(self.vertices);
+        let flat = flatten(path.data(), ts, self.tolerance, self.bound, budget);
+        let flat = match flat {
+            Err(Exceeded) => {
+                self.exceeded = Some(exceeded(
+                    "its curves flatten into more points than the limit for a clipart".to_string(),
+                    Some(element),
+                    self.limits.vertices,
+                ));
+                return;
+            }
+            Ok(f) => f,
+        };
+        if let Some(subpaths) = &flat {
+            self.vertices += subpaths.iter().map(|s| s.points.len()).sum::<usize>();
+        }
+        let Some(subpaths) = flat else {
             self.warn(
                 WarningKind::OutOfRange,
                 element,
@@ -262,7 +321,7 @@ impl Walker<'_> {
             rule,
             from_gradient: !matches!(fill.paint(), usvg::Paint::Color(_)),
         };
-        let regions = self.resolve(&subpaths, rule, clips);
+        let regions = self.resolve(&element, &subpaths, rule, clips);
         if regions.is_empty() {
             self.warn(
                 WarningKind::Degenerate,
@@ -305,7 +364,7 @@ impl Walker<'_> {
                 closed: true,
             })
             .collect();
-        let regions = self.resolve(&closed, FillRule::NonZero, clips);
+        let regions = self.resolve(element, &closed, FillRule::NonZero, clips);
         let many = regions.len() > 1;
         for (k, region) in regions.into_iter().enumerate() {
             let id = if many {
@@ -336,7 +395,31 @@ impl Walker<'_> {
 
     /// The connected regions a set of subpaths fills under `rule`, clipped, ordered by the
     /// first subpath that contributes to each (then by the first of its points that does).
-    fn resolve(&self, subpaths: &[Subpath], rule: FillRule, clips: &[Shapes]) -> Vec<Region> {
+    /// The regions a path's subpaths fill; none when the path crosses itself more often
+    /// than the limit allows (then `self.exceeded` says so, naming `element`).
+    fn resolve(
+        &mut self,
+        element: &str,
+        subpaths: &[Subpath],
+        rule: FillRule,
+        clips: &[Shapes],
+    ) -> Vec<Region> {
+        let rings: Vec<&[Point]> = subpaths
+            .iter()
+            .filter(|s| s.points.len() >= 3)
+            .map(|s| s.points.as_slice())
+            .collect();
+        if crossings_exceed(&rings, self.limits.crossings) {
+            self.exceeded = Some(exceeded(
+                format!(
+                    "the path crosses itself over {} times",
+                    self.limits.crossings
+                ),
+                Some(element.to_string()),
+                self.limits.crossings,
+            ));
+            return Vec::new();
+        }
         let contours: Contours = subpaths
             .iter()
             .filter(|s| s.points.len() >= 3)
@@ -445,7 +528,11 @@ fn collect_clip_contours(
     for node in g.children() {
         match node {
             usvg::Node::Path(p) if p.is_visible() => {
-                for s in flatten(p.data(), ts, tolerance, bound).unwrap_or_default() {
+                for s in flatten(p.data(), ts, tolerance, bound, usize::MAX)
+                    .ok()
+                    .flatten()
+                    .unwrap_or_default()
+                {
                     if s.points.len() >= 3 {
                         out.push(s.points.iter().map(|q| [q.x, q.y]).collect());
                     }
@@ -512,7 +599,12 @@ fn flatten(
     ts: Affine,
     tolerance: f64,
     bound: Rect,
-) -> Option<Vec<Subpath>> {
+    budget: usize,
+) -> Result<Option<Vec<Subpath>>, Exceeded> {
+    // Every command is at least one point: too many commands fail before any work.
+    if data.len() > budget {
+        return Err(Exceeded);
+    }
     let mut bez = BezPath::new();
     let p = |pt: usvg::tiny_skia_path::Point| kurbo::Point::new(f64::from(pt.x), f64::from(pt.y));
     for seg in data.segments() {
@@ -532,33 +624,67 @@ fn flatten(
         && inside(reach.y0, bound.y0, bound.y1)
         && inside(reach.y1, bound.y0, bound.y1))
     {
-        return None;
+        return Ok(None);
     }
     let mut out: Vec<Subpath> = Vec::new();
-    kurbo::flatten(bez.elements().iter().copied(), tolerance, |el| match el {
-        PathEl::MoveTo(a) => out.push(Subpath {
-            points: vec![a],
-            closed: false,
-        }),
-        PathEl::LineTo(a) => {
-            if let Some(s) = out.last_mut() {
-                s.points.push(a);
-            }
+    let mut points = 0usize;
+    // Curves are flattened one at a time so that a path past the budget stops at the
+    // curve that passes it (one curve flattens into at most a few thousand points).
+    let mut last = kurbo::Point::ZERO;
+    for el in bez.elements() {
+        if points > budget {
+            return Err(Exceeded);
         }
-        PathEl::ClosePath => {
-            if let Some(s) = out.last_mut() {
-                s.closed = true;
-                if s.points.len() > 1 && s.points.first() == s.points.last() {
-                    s.points.pop();
+        match *el {
+            PathEl::MoveTo(a) => {
+                points += 1;
+                out.push(Subpath {
+                    points: vec![a],
+                    closed: false,
+                });
+                last = a;
+            }
+            PathEl::LineTo(a) => {
+                if let Some(s) = out.last_mut() {
+                    points += 1;
+                    s.points.push(a);
+                }
+                last = a;
+            }
+            PathEl::QuadTo(_, a) | PathEl::CurveTo(_, _, a) => {
+                let s = out.last_mut();
+                let mut pts = Vec::new();
+                kurbo::flatten([PathEl::MoveTo(last), *el], tolerance, |fl| {
+                    if let PathEl::LineTo(p) = fl {
+                        pts.push(p);
+                    }
+                });
+                if let Some(s) = s {
+                    points += pts.len();
+                    s.points.extend(pts);
+                }
+                last = a;
+            }
+            PathEl::ClosePath => {
+                if let Some(s) = out.last_mut() {
+                    s.closed = true;
+                    last = s.points[0];
+                    if s.points.len() > 1 && s.points.first() == s.points.last() {
+                        s.points.pop();
+                    }
                 }
             }
         }
-        // `flatten` emits only lines.
-        PathEl::QuadTo(..) | PathEl::CurveTo(..) => {}
-    });
+    }
+    if points > budget {
+        return Err(Exceeded);
+    }
     out.retain(|s| s.points.iter().all(|p| p.x.is_finite() && p.y.is_finite()));
-    Some(out)
+    Ok(Some(out))
 }
+
+/// A path's flattening passed the vertex budget.
+struct Exceeded;
 
 fn to_affine(t: usvg::Transform) -> Affine {
     Affine::new([t.sx, t.ky, t.kx, t.sy, t.tx, t.ty].map(f64::from))
@@ -645,6 +771,142 @@ fn check_arcs(doc: &roxmltree::Document) -> Result<(), Error> {
 }
 
 /// Text and foreign objects, which usvg (built without text support) drops silently.
+/// Elements nested deeper than usvg follows, or more elements than it keeps: named here
+/// with the limit, where usvg would only say "nodes limit reached".
+fn check_nesting(doc: &roxmltree::Document) -> Result<(), Error> {
+    let max_depth = usvg::Options::default().max_depth as usize;
+    // Depth by node id, parents coming first in document order: linear.
+    let mut depth_of = vec![0usize; doc.descendants().count() + 1];
+    let mut elements = 0usize;
+    for node in doc.descendants().filter(|n| n.is_element()) {
+        elements += 1;
+        if elements > MAX_ELEMENTS {
+            return Err(exceeded(
+                format!("over {MAX_ELEMENTS} elements"),
+                None,
+                MAX_ELEMENTS,
+            ));
+        }
+        let parent = node.parent().map_or(0, |p| depth_of[p.id().get_usize()]);
+        let depth = parent + 1;
+        depth_of[node.id().get_usize()] = depth;
+        if depth > max_depth {
+            let tag = node.tag_name().name();
+            let at = node.attribute("id").map_or_else(
+                || format!("<{tag}> (line {})", doc.text_pos_at(node.range().start).row),
+                |id| element_name(tag, id),
+            );
+            return Err(exceeded(
+                format!("nested over {max_depth} elements deep"),
+                Some(at),
+                max_depth,
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// usvg keeps at most a million nodes.
+const MAX_ELEMENTS: usize = 1_000_000;
+
+/// An image href usvg asked to resolve: a `data:` URI (with its MIME type) or another
+/// string (a file path or URL).
+enum Refused {
+    Data(String),
+    Other(String),
+}
+
+/// usvg's options with an image resolver that opens nothing.
+///
+/// usvg's default resolver opens any file an `<image>` (or `<feImage>`) names, relative
+/// hrefs from the process's working directory: `href="/dev/zero"` would read without end
+/// and a FIFO would block forever, and a server would read outside its folder. Images are
+/// skipped anyway (a clipart's parts are its paths), so no href is resolved: a file or URL
+/// is refused unopened and an embedded `data:` image is dropped undecoded (usvg has only
+/// base64-decoded it, within the input's own size). Each is recorded in `refused`.
+fn usvg_options(refused: &std::sync::Mutex<Vec<Refused>>) -> usvg::Options<'_> {
+    let record = move |r: Refused| {
+        refused
+            .lock()
+            .unwrap_or_else(std::sync::PoisonError::into_inner)
+            .push(r);
+    };
+    usvg::Options {
+        image_href_resolver: usvg::ImageHrefResolver {
+            resolve_data: Box::new(move |mime, _data, _| {
+                record(Refused::Data(mime.to_string()));
+                None
+            }),
+            resolve_string: Box::new(move |href, _| {
+                record(Refused::Other(href.to_string()));
+                None
+            }),
+        },
+        ..usvg::Options::default()
+    }
+}
+
+/// Warnings for the refused images, each naming its element (`<image id="…">` when the
+/// document has one with that href).
+fn refused_images(doc: &roxmltree::Document, refused: Vec<Refused>) -> Vec<Warning> {
+    fn href_of<'a>(n: &roxmltree::Node<'a, '_>) -> Option<&'a str> {
+        n.attribute("href")
+            .or_else(|| n.attribute(("http://www.w3.org/1999/xlink", "href")))
+    }
+    let element = |found: Option<roxmltree::Node>, href: &str| match found {
+        Some(n) if n.attribute("id").is_some_and(|id| !id.is_empty()) => {
+            element_name(n.tag_name().name(), n.attribute("id").unwrap_or(""))
+        }
+        Some(n) => format!("<{} href=\"{}\">", n.tag_name().name(), shorten(href, 80)),
+        None => format!("<image href=\"{}\">", shorten(href, 80)),
+    };
+    let mut data_images = doc.descendants().filter(|n| {
+        n.is_element() && href_of(n).is_some_and(|h| h.trim_start().starts_with("data:"))
+    });
+    refused
+        .into_iter()
+        .map(|r| match r {
+            Refused::Other(href) => {
+                let found = doc
+                    .descendants()
+                    .find(|n| n.is_element() && href_of(n).map(str::trim) == Some(href.trim()));
+                Warning {
+                    kind: WarningKind::Image,
+                    element: element(found, &href),
+                    message: format!(
+                        "external image \"{}\" not opened (an SVG never makes ClipFlip read \
+                         a file); skipped",
+                        shorten(&href, 120)
+                    ),
+                }
+            }
+            Refused::Data(mime) => {
+                // usvg resolves images in document order.
+                let found = data_images.next();
+                Warning {
+                    kind: WarningKind::Image,
+                    element: element(found, "data:…"),
+                    message: format!("embedded image ({}) skipped", shorten(&mime, 40)),
+                }
+            }
+        })
+        .collect()
+}
+
+/// At most `max` characters of `s`, with `…` when cut, and no control characters: hrefs
+/// come from the file and are echoed into messages.
+fn shorten(s: &str, max: usize) -> String {
+    let mut out: String = s
+        .chars()
+        .take(max)
+        .map(|c| if c.is_control() { '?' } else { c })
+        .collect();
+    if s.chars().count() > max {
+        out.push('…');
+    }
+    out
+}
+
 fn scan_unsupported(doc: &roxmltree::Document) -> Vec<Warning> {
     let mut out = Vec::new();
     for (n, node) in doc

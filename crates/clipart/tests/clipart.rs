@@ -182,6 +182,7 @@ fn flattening_tolerance_is_honoured() {
     let area = |t| {
         let o = ParseOptions {
             tolerance: clipflip_clipart::Tolerance::Absolute(t),
+            ..ParseOptions::default()
         };
         let c = Clipart::from_svg(src.as_bytes(), &o).unwrap();
         (c.parts[0].region.outer().len(), c.parts[0].region.area())
@@ -195,6 +196,7 @@ fn flattening_tolerance_is_honoured() {
     assert!((fine / exact - 1.0).abs() < 1e-3, "{fine} vs {exact}");
     let bad = ParseOptions {
         tolerance: clipflip_clipart::Tolerance::Absolute(0.0),
+        ..ParseOptions::default()
     };
     assert!(matches!(
         Clipart::from_svg(src.as_bytes(), &bad),
@@ -353,4 +355,112 @@ fn bad_input_is_an_error_not_a_panic() {
         ),
         Err(Error::NoParts)
     );
+}
+
+/// A clipart on disk whose `<image>` names `href`, parsed on a thread: the parse must
+/// finish (a FIFO would block a reader forever) and name the image in a warning.
+#[cfg(unix)]
+fn parse_with_image_href(href: &str) -> Clipart {
+    let text = svg(&format!(
+        r##"<rect width="40" height="40" fill="#c33"/><image id="pic" width="10" height="10" href="{href}"/>"##
+    ));
+    let (tx, rx) = std::sync::mpsc::channel();
+    std::thread::spawn(move || {
+        let _ = tx.send(Clipart::from_svg(text.as_bytes(), &ParseOptions::default()));
+    });
+    let c = rx
+        .recv_timeout(std::time::Duration::from_secs(20))
+        .expect("the parse finishes without reading the href")
+        .unwrap();
+    let w = c
+        .warnings
+        .iter()
+        .find(|w| w.kind == WarningKind::Image)
+        .expect("the image is named in a warning");
+    assert_eq!(w.element, r#"<image id="pic">"#);
+    assert!(w.message.contains("not opened"), "{}", w.message);
+    assert_eq!(c.parts.len(), 1);
+    c
+}
+
+#[cfg(unix)]
+#[test]
+fn image_hrefs_are_never_opened_not_even_a_fifo_or_dev_zero() {
+    let dir = std::env::temp_dir().join(format!("clipflip-fifo-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let fifo = dir.join("pipe.png");
+    let _ = std::fs::remove_file(&fifo);
+    let made = std::process::Command::new("mkfifo")
+        .arg(&fifo)
+        .status()
+        .unwrap();
+    assert!(made.success());
+    parse_with_image_href(fifo.to_str().unwrap());
+    parse_with_image_href("/dev/zero");
+    parse_with_image_href("/etc/passwd");
+    // Relative hrefs would resolve from the working directory.
+    parse_with_image_href("Cargo.toml");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn embedded_images_are_skipped_undecoded_and_named() {
+    let c = parse(&svg(
+        r##"<rect width="40" height="40"/><image id="a" width="1" height="1" href="data:image/png;base64,iVBORw0KGgo="/><image id="b" width="1" height="1" href="data:image/svg+xml;utf8,&lt;svg xmlns='http://www.w3.org/2000/svg'&gt;&lt;rect width='9' height='9'/&gt;&lt;/svg&gt;"/>"##,
+    ));
+    let named: Vec<&str> = c
+        .warnings
+        .iter()
+        .filter(|w| w.kind == WarningKind::Image)
+        .map(|w| w.element.as_str())
+        .collect();
+    assert_eq!(named, [r#"<image id="a">"#, r#"<image id="b">"#]);
+    // The embedded SVG's rect is not a part.
+    assert_eq!(c.parts.len(), 1);
+}
+
+#[test]
+fn limits_stop_work_early_and_name_what_passed_them() {
+    let limits = |l: clipflip_clipart::Limits| ParseOptions {
+        limits: l,
+        ..ParseOptions::default()
+    };
+    let rects: String = (0..30)
+        .map(|k| format!(r#"<rect x="{k}" y="0" width="50" height="50"/>"#))
+        .collect();
+    let text = svg(&rects);
+    let tight = clipflip_clipart::Limits {
+        overlapping_pairs: 100,
+        ..Default::default()
+    };
+    let e = Clipart::from_svg(text.as_bytes(), &limits(tight)).unwrap_err();
+    assert!(matches!(e, Error::Limit { limit: 100, .. }), "{e}");
+    assert!(e.to_string().contains("pairs of parts overlap"), "{e}");
+    let few = clipflip_clipart::Limits {
+        parts: 10,
+        ..Default::default()
+    };
+    let e = Clipart::from_svg(text.as_bytes(), &limits(few)).unwrap_err();
+    assert!(e.to_string().starts_with("30 parts"), "{e}");
+    // Curves that flatten past the vertex budget name their element.
+    let curvy = svg(r#"<path id="wave" d="M0 0C30 90 60 -90 90 0S150 90 180 0Z"/>"#);
+    let small = clipflip_clipart::Limits {
+        vertices: 20,
+        ..Default::default()
+    };
+    let e = Clipart::from_svg(curvy.as_bytes(), &limits(small)).unwrap_err();
+    assert!(
+        e.to_string().starts_with("path0") || e.to_string().starts_with("wave"),
+        "{e}"
+    );
+    // Within the defaults all of these are fine.
+    assert_eq!(parse(&text).parts.len(), 30);
+    // Nesting deeper than usvg follows is named with the limit.
+    let deep = svg(&format!(
+        "{}<rect width=\"5\" height=\"5\"/>{}",
+        "<g>".repeat(1100),
+        "</g>".repeat(1100)
+    ));
+    let e = Clipart::from_svg(deep.as_bytes(), &ParseOptions::default()).unwrap_err();
+    assert!(e.to_string().contains("nested over 1024"), "{e}");
 }

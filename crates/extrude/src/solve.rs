@@ -263,11 +263,8 @@ impl Run<'_> {
                 continue;
             }
             let mut others: Vec<usize> = Vec::new();
-            for o in &s.order {
-                if o.source != OrderSource::Default {
-                    continue;
-                }
-                let (a, b) = (s.instances[o.front].part, s.instances[o.back].part);
+            for o in s.default_overlaps() {
+                let (a, b) = (o.front, o.back);
                 let other = if a == p {
                     b
                 } else if b == p {

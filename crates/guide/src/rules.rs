@@ -109,7 +109,7 @@ use std::collections::HashMap;
 
 use clipflip_clipart::Clipart;
 use clipflip_geom::{Frame, Point, Rect, Region, Rng, View, P3, V3};
-use clipflip_structure::{overlap_area, Role, Structure};
+use clipflip_structure::{overlap_area, OrderSource, Role, Structure};
 use serde::{Deserialize, Serialize};
 
 use crate::{Error, GuideSample, Silhouette};
@@ -615,11 +615,21 @@ impl Relations {
         let mut seen = std::collections::HashSet::new();
         let mut joined_area = vec![0.0f64; m];
         let mut spans_container = vec![false; m];
-        for pair in &structure.order {
-            let (fi, bi) = (
-                structure.instances[pair.front].part,
-                structure.instances[pair.back].part,
+        // The user's pairs first, then every overlapping pair the user did not order.
+        let candidates = structure
+            .order
+            .iter()
+            .filter(|p| matches!(p.source, OrderSource::Explicit { .. }))
+            .map(|p| {
+                let part = |i: usize| structure.instances[i].part;
+                (part(p.front), part(p.back), None)
+            })
+            .chain(
+                structure
+                    .default_overlaps()
+                    .map(|o| (o.front, o.back, Some(o.area))),
             );
+        for (fi, bi, area) in candidates {
             // Only later parts are drawn on earlier ones.
             if fi <= bi || !seen.insert((fi, bi)) || !single(fi) || !single(bi) {
                 continue;
@@ -629,7 +639,7 @@ impl Relations {
                 continue;
             }
             let (rf, rb) = (&clipart.parts[fi].region, &clipart.parts[bi].region);
-            let shared = overlap_area(rf, rb);
+            let shared = area.unwrap_or_else(|| overlap_area(rf, rb));
             let inside = shared / f.area;
             if inside >= opts.contained && !b.wire && b.area > f.area {
                 if rel.container[fi].is_none_or(|c| bi > c) {
@@ -715,9 +725,12 @@ fn topological_pairs(structure: &Structure) -> Vec<(usize, usize)> {
     let n = structure.instances.len();
     let mut indegree = vec![0usize; n];
     let mut out: Vec<Vec<usize>> = vec![Vec::new(); n];
-    for p in &structure.order {
-        out[p.back].push(p.front);
-        indegree[p.front] += 1;
+    // The implied pairs too: a detail rests on the part it is drawn on even where a part
+    // between them in paint order implies the order.
+    let all = structure.order_with_implied();
+    for &(front, back) in &all {
+        out[back].push(front);
+        indegree[front] += 1;
     }
     let mut queue: Vec<usize> = (0..n).filter(|&i| indegree[i] == 0).collect();
     let mut order = Vec::with_capacity(n);
@@ -734,8 +747,7 @@ fn topological_pairs(structure: &Structure) -> Vec<(usize, usize)> {
         }
     }
     let rank: HashMap<usize, usize> = order.iter().enumerate().map(|(r, &i)| (i, r)).collect();
-    let mut pairs: Vec<(usize, usize)> =
-        structure.order.iter().map(|p| (p.front, p.back)).collect();
+    let mut pairs = all;
     pairs.sort_by_key(|&(f, b)| {
         (
             rank.get(&f).copied().unwrap_or(n),

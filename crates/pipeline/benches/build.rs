@@ -31,9 +31,36 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
+/// A stack of N mutually overlapping rects opened end to end with the rules guide
+/// (structure, guide, solve, model): how the whole build grows on overlap.
+fn overlap_stack(c: &mut Criterion) {
+    let mut g = c.benchmark_group("overlap_stack");
+    for n in [25usize, 50, 100] {
+        let rects: String = (0..n)
+            .map(|k| {
+                let f = k as f64 / n as f64;
+                format!(
+                    r##"<rect x="{:.3}" y="{:.3}" width="500" height="500" fill="#{:06x}"/>"##,
+                    100.0 * f,
+                    100.0 * (1.0 - f),
+                    (k * 2_654_435_761) % 0xff_ffff
+                )
+            })
+            .collect();
+        let svg = format!(
+            r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 1000 1000">{rects}</svg>"#
+        );
+        let opts = BuildOptions::default();
+        g.bench_function(format!("open_rules_{n}"), |b| {
+            b.iter(|| Project::open(svg.as_bytes(), None, GuideInput::Rules, &opts).unwrap())
+        });
+    }
+    g.finish();
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10);
-    targets = bench
+    targets = bench, overlap_stack
 }
 criterion_main!(benches);

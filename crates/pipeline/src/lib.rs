@@ -29,6 +29,7 @@
 mod error;
 pub mod files;
 mod options;
+pub mod output_set;
 mod project;
 
 pub use error::{Error, Input};

@@ -13,8 +13,16 @@ use std::sync::atomic::{AtomicU64, Ordering};
 use crate::reply::ApiError;
 use crate::Error;
 
-/// The longest file name accepted, in bytes (the common file system limit).
-pub const MAX_NAME_BYTES: usize = 255;
+/// The longest file name a file system takes, in bytes (the common limit).
+pub const FS_NAME_BYTES: usize = 255;
+
+/// What the temp name of an atomic write adds to a name: `.NAME.tmpPID-N`, with a pid of
+/// up to 10 digits and a counter of up to 20.
+pub const TEMP_NAME_EXTRA: usize = 1 + 4 + 10 + 1 + 20;
+
+/// The longest file name accepted, in bytes: room is left for the temp name of an atomic
+/// write, so that a name accepted can always be written.
+pub const MAX_NAME_BYTES: usize = FS_NAME_BYTES - TEMP_NAME_EXTRA;
 
 #[derive(Debug, Clone)]
 pub struct ProjectFolder {
@@ -173,7 +181,18 @@ pub fn check_name(name: &str) -> Result<(), ApiError> {
         return refuse("empty");
     }
     if name.len() > MAX_NAME_BYTES {
-        return refuse("too long");
+        return refuse(&format!(
+            "{} bytes long, at most {MAX_NAME_BYTES} (the file system's {FS_NAME_BYTES} less room for the temp name of a safe write)",
+            name.len()
+        ));
+    }
+    // A clipart's annotation file (its longest companion name) must fit too.
+    if is_svg_name(name) && annotations_name(name).len() > MAX_NAME_BYTES {
+        return refuse(&format!(
+            "{} bytes long; a clipart's name may have at most {} bytes, so that its annotation file `….annotations.json` fits the file system's limit",
+            name.len(),
+            MAX_NAME_BYTES - (".annotations.json".len() - ".svg".len())
+        ));
     }
     if name.contains(['/', '\\']) {
         return refuse("a file name cannot contain a path separator");

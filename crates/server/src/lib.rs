@@ -81,7 +81,11 @@ pub struct AppState {
     pub allowed_hosts: Vec<String>,
     pub limits: Limits,
     session: Mutex<Session>,
-    pipeline: Mutex<Option<pipeline::Built>>,
+    /// The last good build: renders read it without waiting for a build.
+    pipeline: Mutex<Option<Arc<pipeline::Built>>>,
+    /// Held while a build runs: builds run one at a time, and one that waited builds the
+    /// newest annotations, so the changes made meanwhile are built once, not each.
+    building: Mutex<()>,
 }
 
 impl AppState {
@@ -92,6 +96,8 @@ impl AppState {
         allowed_hosts: Vec<String>,
         limits: Limits,
     ) -> Result<AppState, Error> {
+        // What killed servers left half-written: their temp files, never a project file.
+        clipflip_pipeline::output_set::remove_stale_temps(folder.root());
         let session = Session::open(&folder, file).map_err(|e| Error::Clipart {
             file: folder.root().join(file),
             message: e.message,
@@ -102,6 +108,7 @@ impl AppState {
             limits,
             session: Mutex::new(session),
             pipeline: Mutex::new(None),
+            building: Mutex::new(()),
         })
     }
 
@@ -117,9 +124,16 @@ impl AppState {
         *self.pipeline() = None;
     }
 
-    /// The built project, if any; a poisoned lock is taken over like the session's.
-    pub fn pipeline(&self) -> MutexGuard<'_, Option<pipeline::Built>> {
+    /// The built project, if any; a poisoned lock is taken over like the session's. Held
+    /// only to take or put the `Arc`, never during a build or a render.
+    pub fn pipeline(&self) -> MutexGuard<'_, Option<Arc<pipeline::Built>>> {
         self.pipeline.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The build lock (see [`AppState::building`]); a build that panicked left nothing
+    /// half-done behind it (it works on a copy), so a poisoned lock is taken over.
+    fn building(&self) -> MutexGuard<'_, ()> {
+        self.building.lock().unwrap_or_else(|e| e.into_inner())
     }
 }
 
@@ -155,12 +169,32 @@ pub fn router(state: Arc<AppState>) -> Router {
     Router::new()
         .nest("/api", api)
         .fallback(assets::serve)
+        .layer(axum::middleware::from_fn(time_bound))
         .layer(DefaultBodyLimit::max(l.other))
         .layer(axum::middleware::from_fn_with_state(
             state.clone(),
             guard::check,
         ))
         .with_state(state)
+}
+
+/// Answers 503 when a request takes longer than [`REQUEST_TIMEOUT`].
+async fn time_bound(
+    req: axum::extract::Request,
+    next: axum::middleware::Next,
+) -> axum::response::Response {
+    use axum::response::IntoResponse;
+    match tokio::time::timeout(REQUEST_TIMEOUT, next.run(req)).await {
+        Ok(r) => r,
+        Err(_) => reply::ApiError::new(
+            axum::http::StatusCode::SERVICE_UNAVAILABLE,
+            format!(
+                "no answer within {} s: the build goes on and the next request gets it",
+                REQUEST_TIMEOUT.as_secs()
+            ),
+        )
+        .into_response(),
+    }
 }
 
 /// Where a target's project lives: `(folder, svg file name)`. A folder with no SVG gets
@@ -271,6 +305,11 @@ impl Server {
     }
 
     /// Serves until Ctrl+C (or SIGTERM).
+    ///
+    /// Each connection must send a request's head within [`HEADER_TIMEOUT`] and each
+    /// request is answered within [`REQUEST_TIMEOUT`] (a build that takes longer goes on
+    /// and is kept for the next request). On a signal, work in progress gets
+    /// [`SHUTDOWN_GRACE`] to finish before the process exits.
     pub fn run(self) -> Result<(), Error> {
         let addr = self.addr;
         let io = move |source| Error::Bind { addr, source };
@@ -278,14 +317,53 @@ impl Server {
             .enable_all()
             .build()
             .map_err(io)?;
-        rt.block_on(async move {
+        let result = rt.block_on(async move {
             self.listener.set_nonblocking(true).map_err(io)?;
             let listener = tokio::net::TcpListener::from_std(self.listener).map_err(io)?;
-            axum::serve(listener, router(self.state))
-                .with_graceful_shutdown(shutdown())
-                .await
-                .map_err(io)
-        })
+            serve(listener, router(self.state)).await;
+            Ok(())
+        });
+        // Blocking builds cannot be interrupted: the grace bounds the wait for them.
+        rt.shutdown_timeout(SHUTDOWN_GRACE);
+        result
+    }
+}
+
+/// How long a connection may take to send a request's head.
+pub const HEADER_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(10);
+/// How long a request may take to be answered (a build past it is kept for the next).
+pub const REQUEST_TIMEOUT: std::time::Duration = std::time::Duration::from_secs(60);
+/// How long work in progress may go on after a shutdown signal.
+pub const SHUTDOWN_GRACE: std::time::Duration = std::time::Duration::from_secs(3);
+
+/// Accepts connections until a shutdown signal, each served by hyper with the header-read
+/// timeout.
+async fn serve(listener: tokio::net::TcpListener, app: Router) {
+    use hyper_util::rt::{TokioIo, TokioTimer};
+    use tower::ServiceExt;
+    let stop = shutdown();
+    tokio::pin!(stop);
+    loop {
+        let (stream, _) = tokio::select! {
+            _ = &mut stop => return,
+            accepted = listener.accept() => match accepted {
+                Ok(a) => a,
+                // Out of file descriptors, say: wait rather than spin.
+                Err(_) => {
+                    tokio::time::sleep(std::time::Duration::from_millis(50)).await;
+                    continue;
+                }
+            },
+        };
+        let app = app.clone();
+        tokio::spawn(async move {
+            let service = hyper::service::service_fn(move |req| app.clone().oneshot(req));
+            let _ = hyper::server::conn::http1::Builder::new()
+                .timer(TokioTimer::new())
+                .header_read_timeout(HEADER_TIMEOUT)
+                .serve_connection(TokioIo::new(stream), service)
+                .await;
+        });
     }
 }
 

@@ -46,21 +46,52 @@ fn pipeline_error(e: clipflip_pipeline::Error) -> ApiError {
     ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, e.to_string())
 }
 
+/// The session's file and annotations (as JSON).
+fn wanted(state: &AppState) -> (String, String) {
+    let s = state.session();
+    (s.file.clone(), s.annotations.to_json())
+}
+
 /// The project for the open clipart and its current annotations, built or re-solved as
 /// needed. Runs on a blocking thread.
-fn ensure(state: &AppState) -> Result<std::sync::MutexGuard<'_, Option<Built>>, ApiError> {
-    let (file, svg, annotations) = {
-        let s = state.session();
-        (s.file.clone(), s.svg.clone(), s.annotations.to_json())
+///
+/// A build works on a copy of the last good project and replaces it only when it
+/// succeeds, so a failed change leaves the last good scaffold in place and renders never
+/// wait for a build. Builds run one at a time; one that waited re-reads the session, so
+/// a burst of changes (a depth drag) is built once, at its newest state.
+pub(crate) fn ensure(state: &AppState) -> Result<Arc<Built>, ApiError> {
+    let is = |b: &Option<Arc<Built>>, file: &str, annotations: &str| {
+        b.as_ref()
+            .filter(|b| b.file == file && b.annotations == annotations)
+            .cloned()
     };
-    let mut slot = state.pipeline();
-    match slot.as_mut() {
-        Some(b) if b.file == file && b.annotations == annotations => {}
+    {
+        let (file, annotations) = wanted(state);
+        if let Some(b) = is(&state.pipeline(), &file, &annotations) {
+            return Ok(b);
+        }
+    }
+    let _building = state.building();
+    let (file, annotations, svg) = {
+        let s = state.session();
+        (s.file.clone(), s.annotations.to_json(), s.svg.clone())
+    };
+    let last = state.pipeline().clone();
+    if let Some(b) = is(&last, &file, &annotations) {
+        return Ok(b);
+    }
+    let built = match last.as_deref() {
         Some(b) if b.file == file => {
-            b.project
+            let mut project = b.project.clone();
+            project
                 .annotate(Some(&annotations))
                 .map_err(pipeline_error)?;
-            b.annotations = annotations;
+            Built {
+                file,
+                annotations,
+                project,
+                guide: b.guide.clone(),
+            }
         }
         _ => {
             let (guide, name) = guide_input(state, &file)?;
@@ -71,15 +102,21 @@ fn ensure(state: &AppState) -> Result<std::sync::MutexGuard<'_, Option<Built>>, 
                     }
                     _ => pipeline_error(e),
                 })?;
-            *slot = Some(Built {
+            Built {
                 file,
                 annotations,
                 project,
                 guide: name,
-            });
+            }
         }
+    };
+    let built = Arc::new(built);
+    let mut slot = state.pipeline();
+    // Another clipart opened meanwhile drops what this build made.
+    if state.session().file == built.file {
+        *slot = Some(built.clone());
     }
-    Ok(slot)
+    Ok(built)
 }
 
 /// `NAME.guide.EXT` beside the SVG, fitted to the clipart; else the learned guide.
@@ -104,8 +141,7 @@ fn guide_input(state: &AppState, svg: &str) -> Result<(GuideInput, String), ApiE
 pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiError> {
     blocking(move || {
         let t = Instant::now();
-        let slot = ensure(&state)?;
-        let built = slot.as_ref().expect("ensure builds the project");
+        let built = ensure(&state)?;
         let p = &built.project;
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
         let tm = p.timings();
@@ -212,8 +248,8 @@ pub async fn render(
                 ApiError::bad_request(format!("step must be a step number from 0, got `{v}`"))
             })?),
         };
-        let slot = ensure(&state)?;
-        let p = &slot.as_ref().expect("ensure builds the project").project;
+        let built = ensure(&state)?;
+        let p = &built.project;
         let cam = camera(p, &q)?;
         let mut opts: RenderOptions = p.options().render.clone();
         if let Some(n) = size {
@@ -255,8 +291,8 @@ pub async fn steps(
 ) -> Result<Response, ApiError> {
     let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
     blocking(move || {
-        let slot = ensure(&state)?;
-        let p = &slot.as_ref().expect("ensure builds the project").project;
+        let built = ensure(&state)?;
+        let p = &built.project;
         let cam = camera(p, &q)?;
         let model = p.model();
         let steps: Vec<Vec<String>> = clipflip_render::steps(model, &cam)

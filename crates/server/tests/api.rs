@@ -876,3 +876,96 @@ async fn a_guide_file_beside_the_svg_is_used_and_a_bad_one_is_named() {
     assert_eq!(r.status, StatusCode::OK);
     assert_eq!(r.json()["guide"], "learned");
 }
+
+// ----- hostile and huge input ----------------------------------------------------------------
+
+#[tokio::test]
+async fn long_names_are_refused_up_front_never_with_a_500_later() {
+    let p = project("long-names");
+    let bulb = std::fs::read(fixture("corpus/twemoji/1f4a1.svg")).unwrap();
+    for len in [207usize, 230, 242, 243, 250, 255, 300] {
+        let name = format!("{}.svg", "b".repeat(len - 4));
+        let r = post(&p.app, &format!("/api/upload?name={name}"), bulb.clone()).await;
+        assert_eq!(r.status, StatusCode::BAD_REQUEST, "{len}: {}", r.text());
+        assert!(r.error().contains("bytes long"), "{}", r.error());
+    }
+    // The longest name accepted can be opened, annotated and drawn on.
+    let name = format!("{}.svg", "b".repeat(202));
+    let r = post(&p.app, &format!("/api/upload?name={name}"), bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::CREATED, "{}", r.text());
+    let r = post(&p.app, &format!("/api/open?file={name}"), Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let r = put(
+        &p.app,
+        "/api/annotations",
+        json!({"version": 1}).to_string(),
+    )
+    .await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let doc = json!({"version": 1, "width": 512, "height": 512, "layers": [], "shapes": []});
+    let r = put(&p.app, "/api/drawing", doc.to_string()).await;
+    assert!(r.status.is_success(), "{}", r.text());
+}
+
+#[tokio::test]
+async fn an_uploaded_svg_never_makes_the_server_read_a_file() {
+    let p = project("image-href");
+    for href in ["/dev/zero", "/etc/passwd", "chair.svg"] {
+        let svg = format!(
+            r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 36 36"><rect width="30" height="20" fill="#36c"/><image width="9" height="9" href="{href}"/></svg>"##
+        );
+        let t = std::time::Instant::now();
+        let r = post(&p.app, "/api/upload?name=img.svg", svg).await;
+        assert_eq!(r.status, StatusCode::CREATED, "{href}: {}", r.text());
+        assert!(t.elapsed() < std::time::Duration::from_secs(10));
+    }
+}
+
+#[tokio::test]
+async fn the_order_pairs_sent_grow_with_the_parts_not_their_square() {
+    let p = project("stack");
+    let stack = |n: usize| {
+        let rects: String = (0..n)
+            .map(|k| format!(r##"<rect x="{k}" y="{k}" width="200" height="200" fill="#c33"/>"##))
+            .collect();
+        format!(r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 400 400">{rects}</svg>"#)
+    };
+    let r = post(&p.app, "/api/upload?name=stack.svg", stack(150)).await;
+    assert_eq!(r.status, StatusCode::CREATED, "{}", r.text());
+    let r = post(&p.app, "/api/open?file=stack.svg", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = get(&p.app, "/api/project").await.json();
+    let order = v["structure"]["order"]
+        .as_array()
+        .or_else(|| v["order"].as_array())
+        .expect("the project lists its order pairs");
+    assert_eq!(order.len(), 149);
+    // Past the limit: refused at once, with the limit named.
+    let t = std::time::Instant::now();
+    let r = post(&p.app, "/api/upload?name=big.svg", stack(1000)).await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY, "{}", r.text());
+    assert!(r.error().contains("limit is 20000"), "{}", r.error());
+    assert!(t.elapsed() < std::time::Duration::from_secs(5));
+}
+
+#[test]
+fn temp_files_of_dead_servers_are_removed_and_nothing_else() {
+    let dir = std::env::temp_dir().join(format!("clipflip-server-{}-stale", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(fixture("corpus/twemoji/1fa91.svg"), dir.join("chair.svg")).unwrap();
+    let stale = ".chair.drawing.json.tmp4000000000-7";
+    std::fs::write(dir.join(stale), b"half").unwrap();
+    std::fs::write(dir.join(".hidden.tmp"), b"mine").unwrap();
+    std::fs::write(dir.join("notes.tmp1"), b"mine").unwrap();
+    let folder = ProjectFolder::new(&dir).unwrap();
+    let addr = HOST.parse().unwrap();
+    AppState::new(
+        folder,
+        "chair.svg",
+        guard::allowed_hosts(addr),
+        Limits::default(),
+    )
+    .unwrap();
+    assert_eq!(files(&dir), [".hidden.tmp", "chair.svg", "notes.tmp1"]);
+}

@@ -63,6 +63,8 @@ impl Annotations {
     /// Parses an annotation file. Errors name the key at fault by its path in the
     /// document (`parts.leg_l.copies`, `same_depth[1]`…).
     pub fn from_json(text: &str) -> Result<Annotations, Error> {
+        // Editors on Windows may start a UTF-8 file with a byte-order mark: not content.
+        let text = text.strip_prefix('\u{feff}').unwrap_or(text);
         // serde would read a struct from an array too; an annotation file is an object.
         if !text.trim_start().starts_with('{') {
             return Err(Error::Schema {

@@ -15,5 +15,5 @@ pub use annotations::{Annotations, PartAnnotation, DEFAULT_OMEGA};
 pub use error::Error;
 pub use overlap::{overlap_area, overlap_tolerance};
 pub use resolve::{
-    Group, Instance, InstanceIdx, OrderPair, OrderSource, PartStructure, Role, Structure,
+    Group, Instance, InstanceIdx, OrderPair, OrderSource, Overlap, PartStructure, Role, Structure,
 };

@@ -87,6 +87,16 @@ pub struct OrderPair {
     pub source: OrderSource,
 }
 
+/// Two geometry parts whose regions overlap (shared area above
+/// [`overlap_tolerance`]); `front` is painted later than `back`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Overlap {
+    pub back: usize,
+    pub front: usize,
+    /// The area the two regions share, in square user units.
+    pub area: f64,
+}
+
 /// A validated structure: what the later stages consume.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Structure {
@@ -99,8 +109,14 @@ pub struct Structure {
     pub instances: Vec<Instance>,
     pub same_thickness: Vec<Group>,
     pub same_depth: Vec<Group>,
-    /// Every depth-order pair in force.
+    /// Every depth-order pair in force: the user's, the copies', and the default pairs,
+    /// which are the transitive reduction of the paint order among overlapping parts (a
+    /// pair a chain of others implies is left out).
     pub order: Vec<OrderPair>,
+    /// Every overlapping pair of geometry parts, by `back` then `front` (what a guide
+    /// reads to find the part a detail is drawn on; the default order pairs are a
+    /// subset of these).
+    pub overlaps: Vec<Overlap>,
     /// Things that were accepted but ignored (a shading part named in a group, say).
     pub warnings: Vec<String>,
 }
@@ -109,6 +125,45 @@ impl Structure {
     /// The frame of the clipart's view and roll.
     pub fn frame(&self) -> Frame {
         Frame::new(self.view, self.roll)
+    }
+
+    /// Every order pair in force, the implied default pairs included: the user's and the
+    /// copies' pairs, then a default pair (first instances) for every overlapping pair of
+    /// parts the user did not order. [`Structure::order`] is its transitive reduction;
+    /// this is for readers that treat a pair as a relation between two parts (a detail
+    /// on the part it is drawn on), not only as a constraint.
+    pub fn order_with_implied(&self) -> Vec<(InstanceIdx, InstanceIdx)> {
+        let mut pairs: Vec<(usize, usize)> = self
+            .order
+            .iter()
+            .filter(|p| p.source != OrderSource::Default)
+            .map(|p| (p.front, p.back))
+            .collect();
+        pairs.extend(self.default_overlaps().map(|o| {
+            (
+                self.parts[o.front].first_instance,
+                self.parts[o.back].first_instance,
+            )
+        }));
+        pairs
+    }
+
+    /// The overlapping pairs of parts the user did not order (with `in_front`): those
+    /// the paint order orders, directly or through a chain of default pairs.
+    pub fn default_overlaps(&self) -> impl Iterator<Item = &Overlap> {
+        let mut explicit: Vec<(usize, usize)> = self
+            .order
+            .iter()
+            .filter(|p| matches!(p.source, OrderSource::Explicit { .. }))
+            .map(|p| {
+                let (f, b) = (self.instances[p.front].part, self.instances[p.back].part);
+                (f.min(b), f.max(b))
+            })
+            .collect();
+        explicit.sort_unstable();
+        self.overlaps
+            .iter()
+            .filter(move |o| explicit.binary_search(&(o.back, o.front)).is_err())
     }
 
     /// The instance with this id.
@@ -190,6 +245,27 @@ impl Structure {
             }
         }
 
+        let total: usize = (0..clipart.parts.len())
+            .filter(|&pi| roles[pi] == Role::Geometry)
+            .map(|pi| copies[pi])
+            .sum();
+        let singles = (0..clipart.parts.len())
+            .filter(|&pi| roles[pi] == Role::Geometry)
+            .count();
+        if total > MAX_INSTANCES.max(singles) {
+            let most = (0..clipart.parts.len())
+                .filter(|&pi| roles[pi] == Role::Geometry)
+                .max_by_key(|&pi| copies[pi])
+                .map(|pi| clipart.parts[pi].id.to_string())
+                .unwrap_or_default();
+            return Err(Error::Value {
+                key: format!("parts.{most}.copies"),
+                message: format!(
+                    "the copies make {total} 3D objects in all; at most {MAX_INSTANCES} \
+                     (each costs the solver and every view)"
+                ),
+            });
+        }
         let mut parts = Vec::with_capacity(clipart.parts.len());
         let mut instances = Vec::new();
         for (pi, p) in clipart.parts.iter().enumerate() {
@@ -295,22 +371,16 @@ impl Structure {
             }
         }
         let geometry: Vec<usize> = (0..parts.len()).filter(|&i| parts[i].copies > 0).collect();
-        for (n, &back) in geometry.iter().enumerate() {
-            for &front in &geometry[n + 1..] {
-                if explicit_parts.contains(&(back, front)) {
-                    continue;
-                }
-                let (ra, rb) = (&clipart.parts[back].region, &clipart.parts[front].region);
-                if overlap_area(ra, rb) > overlap_tolerance(ra, rb) {
-                    // For the input view only the front-most copies are visible, so the
-                    // paint order binds those; the copies order does the rest.
-                    order.push(OrderPair {
-                        front: parts[front].first_instance,
-                        back: parts[back].first_instance,
-                        source: OrderSource::Default,
-                    });
-                }
-            }
+        explicit_parts.sort_unstable();
+        let overlaps = overlapping_pairs(clipart, &geometry);
+        for (front, back) in paint_order_pairs(&overlaps, parts.len(), &explicit_parts) {
+            // For the input view only the front-most copies are visible, so the paint
+            // order binds those; the copies order does the rest.
+            order.push(OrderPair {
+                front: parts[front].first_instance,
+                back: parts[back].first_instance,
+                source: OrderSource::Default,
+            });
         }
         if let Some(cycle) = find_cycle(instances.len(), &order) {
             let because = cycle
@@ -339,13 +409,19 @@ impl Structure {
             same_thickness,
             same_depth,
             order,
+            overlaps,
             warnings,
         })
     }
 }
 
 /// Copies of one part beyond this are surely a typo (and would blow up the solver).
-const MAX_COPIES: usize = 1000;
+pub const MAX_COPIES: usize = 100;
+
+/// 3D objects (instances, copies counted) in all that copies may make: a build of this
+/// many takes seconds. It binds only copies: a clipart's own parts (one object each, at
+/// most the clipart stage's 2,000) always build.
+pub const MAX_INSTANCES: usize = 500;
 
 fn finite(key: &str, v: f64) -> Result<(), Error> {
     if v.is_finite() {
@@ -503,6 +579,74 @@ fn check_locks(
         }
     }
     Ok(())
+}
+
+/// Every overlapping pair among the `geometry` parts (in paint order), by back then
+/// front. Only pairs whose bounding boxes meet get the exact (costly) test; their number
+/// is bounded by the clipart stage's limit on overlapping boxes.
+fn overlapping_pairs(clipart: &Clipart, geometry: &[usize]) -> Vec<Overlap> {
+    let bbox: Vec<_> = geometry
+        .iter()
+        .map(|&p| clipart.parts[p].region.bbox())
+        .collect();
+    let mut out = Vec::new();
+    for (n, &back) in geometry.iter().enumerate() {
+        for (m, &front) in geometry.iter().enumerate().skip(n + 1) {
+            if !bbox[n].overlaps(bbox[m]) {
+                continue;
+            }
+            let (ra, rb) = (&clipart.parts[back].region, &clipart.parts[front].region);
+            let area = overlap_area(ra, rb);
+            if area > overlap_tolerance(ra, rb) {
+                out.push(Overlap { back, front, area });
+            }
+        }
+    }
+    out
+}
+
+/// The default order pairs `(front, back)`: the transitive reduction of "painted later
+/// and overlapping" over `overlaps` (part pairs in `explicit`, sorted, are left to the
+/// user's `in_front`).
+///
+/// A pair implied by a chain of others (`a` over `b` over `c` implies `a` over `c`: the
+/// order is on front faces with a margin, DESIGN.md §4, so it is transitive) adds nothing
+/// to the solver, so it is left out: a stack of N mutually overlapping shapes gives
+/// N − 1 pairs, not N(N − 1)/2, and the cycle check, the API and the solver's lazy
+/// rounds see N. Each part's overlapped earlier parts are visited from the nearest in
+/// paint order down, with the set of parts its pairs so far put behind it; one already
+/// in that set is implied. Cost: O(parts² / 64) words of bit sets plus O(overlaps).
+fn paint_order_pairs(
+    overlaps: &[Overlap],
+    parts: usize,
+    explicit: &[(usize, usize)],
+) -> Vec<(usize, usize)> {
+    let mut under: Vec<Vec<usize>> = vec![Vec::new(); parts];
+    for o in overlaps {
+        if explicit.binary_search(&(o.back, o.front)).is_err() {
+            under[o.front].push(o.back);
+        }
+    }
+    let words = parts.div_ceil(64);
+    // behind[j]: the parts the pairs put behind part j.
+    let mut behind = vec![0u64; parts * words];
+    let mut pairs = Vec::new();
+    for (j, backs) in under.iter_mut().enumerate() {
+        backs.sort_unstable_by(|a, b| b.cmp(a));
+        let (done, rest) = behind.split_at_mut(j * words);
+        let mine = &mut rest[..words];
+        for &i in backs.iter() {
+            if mine[i / 64] & (1 << (i % 64)) != 0 {
+                continue;
+            }
+            pairs.push((j, i));
+            mine[i / 64] |= 1 << (i % 64);
+            for (m, d) in mine.iter_mut().zip(&done[i * words..(i + 1) * words]) {
+                *m |= d;
+            }
+        }
+    }
+    pairs
 }
 
 /// A cycle in the order graph, as instance indices `a, b, …, a`.

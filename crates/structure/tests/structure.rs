@@ -258,3 +258,70 @@ fn benchmark_annotations_resolve() {
         assert!(s.view.name() == case.rsplit('_').next().unwrap(), "{case}");
     }
 }
+
+fn stack(n: usize) -> Clipart {
+    let rects: String = (0..n)
+        .map(|k| format!(r#"<rect id="r{k}" x="{k}" y="{k}" width="100" height="100"/>"#))
+        .collect();
+    let svg =
+        format!(r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 200 200">{rects}</svg>"#);
+    Clipart::from_svg(svg.as_bytes(), &ParseOptions::default()).unwrap()
+}
+
+#[test]
+fn a_stack_of_overlapping_shapes_gets_a_chain_of_pairs_not_every_pair() {
+    let c = stack(60);
+    let s = Structure::defaults(&c);
+    // Each rect over the one before it: the rest follows.
+    assert_eq!(s.order.len(), 59);
+    for (k, p) in s.order.iter().enumerate() {
+        let f: usize = s.instances[p.front].id[1..].parse().unwrap();
+        let b: usize = s.instances[p.back].id[1..].parse().unwrap();
+        assert_eq!((f, b), (k + 1, k), "{k}");
+    }
+    // Every overlapping pair is still known, for the guides.
+    assert_eq!(s.overlaps.len(), 60 * 59 / 2);
+    assert_eq!(s.order_with_implied().len(), 60 * 59 / 2);
+    // An explicit pair against the paint order of two far-apart parts still meets the
+    // chain of default pairs between them: a cycle, as with every pair.
+    let a = Annotations::from_json(r#"{"in_front": [["r2", "r40"]]}"#).unwrap();
+    let e = Structure::resolve(&a, &c).unwrap_err().to_string();
+    assert!(e.contains("cycle") && e.contains("paint order"), "{e}");
+    // One the user flips between neighbours replaces that default pair, and what the
+    // chain no longer implies gets its own pair (r2 over r0).
+    let a = Annotations::from_json(r#"{"in_front": [["r0", "r1"]]}"#).unwrap();
+    let s = Structure::resolve(&a, &c).unwrap();
+    let p = pairs(&s);
+    let has = |f: &str, b: &str, default: bool| {
+        p.iter()
+            .any(|(x, y, src)| x == f && y == b && (*src == OrderSource::Default) == default)
+    };
+    assert!(has("r0", "r1", false));
+    assert!(!has("r1", "r0", true));
+    assert!(has("r2", "r1", true) && has("r2", "r0", true));
+    assert_eq!(p.len(), 60, "{p:?}");
+}
+
+#[test]
+fn copies_are_bounded_in_all_not_only_per_part() {
+    let c = stack(6);
+    let many: String = (0..6)
+        .map(|k| format!(r#""r{k}": {{"copies": 100}}"#))
+        .collect::<Vec<_>>()
+        .join(",");
+    let a = Annotations::from_json(&format!(r#"{{"parts": {{{many}}}}}"#)).unwrap();
+    let e = Structure::resolve(&a, &c).unwrap_err().to_string();
+    assert!(
+        e.contains("600 3D objects") && e.contains("at most 500"),
+        "{e}"
+    );
+    let a = Annotations::from_json(r#"{"parts": {"r0": {"copies": 101}}}"#).unwrap();
+    let e = Structure::resolve(&a, &c).unwrap_err().to_string();
+    assert!(
+        e.contains("parts.r0.copies") && e.contains("at most 100"),
+        "{e}"
+    );
+    // A byte-order mark before the JSON is not content.
+    let a = Annotations::from_json("\u{feff}{\"parts\": {\"r0\": {\"copies\": 2}}}").unwrap();
+    assert_eq!(Structure::resolve(&a, &c).unwrap().instances.len(), 7);
+}

@@ -255,14 +255,12 @@ fn build_one(file: &Path, out_dir: &Path, options: &BuildOptions) -> Outcome {
         .map(|s| s.to_string_lossy().into_owned())
         .unwrap_or_default();
     let dir = out_dir.join(stem);
-    if let Err(e) = std::fs::create_dir_all(&dir) {
-        return Outcome::Failed(format!("cannot create {}: {e}", dir.display()));
+    let set: Vec<(&str, &[u8])> = outputs
+        .iter()
+        .map(|o| (o.name.as_str(), o.bytes.as_slice()))
+        .collect();
+    match clipflip_pipeline::output_set::replace(&dir, &set, &[file]) {
+        Ok(_) => Outcome::Ok,
+        Err(e) => Outcome::Failed(e.to_string()),
     }
-    for o in outputs {
-        if let Err(e) = io::write_atomic(&dir.join(&o.name), &o.bytes, &[file], Durability::Remade)
-        {
-            return Outcome::Failed(format!("{e:#}"));
-        }
-    }
-    Outcome::Ok
 }

@@ -5,8 +5,9 @@
 //!
 //! Everything into one folder: `model.glb`, `model.obj`, `model.mtl`, `model.ply`,
 //! `layout.json`, and `scaffold-<view>.svg` + `.png` for the input view and each target
-//! view (with `--steps`, also `scaffold-<view>-step<k>.svg`). Every write is atomic and
-//! none goes over an input.
+//! view (with `--steps`, also `scaffold-<view>-step<k>.svg`). The files are replaced as
+//! one set (`clipflip_pipeline::output_set`: a kill leaves the old set or the new one, and
+//! the previous build's extra files go); none goes over an input.
 
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
@@ -14,8 +15,8 @@ use std::process::ExitCode;
 use anyhow::{bail, Context, Result};
 use clipflip_pipeline::files::Durability;
 use clipflip_pipeline::{
-    files, Attribution, BuildOptions, Error as BuildError, GuideFrame, GuideInput, Input, Project,
-    Raster, Solver,
+    files, output_set, Attribution, BuildOptions, Error as BuildError, GuideFrame, GuideInput,
+    Input, Project, Raster, Solver,
 };
 
 #[derive(clap::Args)]
@@ -77,6 +78,9 @@ pub struct Args {
     pub output: PathBuf,
 }
 
+/// The largest PNG side `--size` takes.
+const MAX_SIZE: u32 = 8192;
+
 /// Splits `right,top,az30,el20` into views, keeping `azA,elE` pairs together.
 fn split_views(raw: &[String]) -> Vec<String> {
     let mut out: Vec<String> = Vec::new();
@@ -134,8 +138,9 @@ fn read_maps(dir: &Path) -> Result<(Maps, Vec<u8>, Vec<PathBuf>)> {
 }
 
 pub fn run(args: Args) -> Result<ExitCode> {
-    if args.size == 0 || args.size > 16384 {
-        bail!("--size: must be 1 to 16384 pixels, got {}", args.size);
+    // 8192² RGBA is 256 MB per image: the pixel limit.
+    if args.size == 0 || args.size > MAX_SIZE {
+        bail!("--size: must be 1 to {MAX_SIZE} pixels, got {}", args.size);
     }
     let svg = files::read(&args.file)?;
     let annotations = match &args.annotations {
@@ -213,33 +218,18 @@ pub fn run(args: Args) -> Result<ExitCode> {
         .outputs()
         .map_err(|e| name_input(e, &args, guide_path.as_deref()))?;
 
-    if args.output.exists() && !args.output.is_dir() {
-        bail!(
-            "{}: the output exists and is not a folder",
-            args.output.display()
-        );
-    }
-    std::fs::create_dir_all(&args.output)
-        .with_context(|| format!("cannot create the output folder {}", args.output.display()))?;
     let input_refs: Vec<&Path> = inputs.iter().map(PathBuf::as_path).collect();
     // Refuse before writing anything, so that a clash leaves no half-written folder.
-    let targets = outputs
-        .iter()
-        .map(|o| args.output.join(&o.name))
-        .chain(args.save_guide.iter().cloned());
-    for t in targets {
-        if let Some(input) = inputs.iter().find(|i| files::same_file(&t, i)) {
+    if let Some(p) = &args.save_guide {
+        if let Some(input) = inputs.iter().find(|i| files::same_file(p, i)) {
             bail!("refusing to overwrite the input file {}", input.display());
         }
     }
-    for o in &outputs {
-        files::write_atomic(
-            &args.output.join(&o.name),
-            &o.bytes,
-            &input_refs,
-            Durability::Remade,
-        )?;
-    }
+    let set: Vec<(&str, &[u8])> = outputs
+        .iter()
+        .map(|o| (o.name.as_str(), o.bytes.as_slice()))
+        .collect();
+    output_set::replace(&args.output, &set, &input_refs)?;
     if let Some(p) = &args.save_guide {
         files::write_atomic(p, &project.guide_ply(), &input_refs, Durability::Remade)?;
     }

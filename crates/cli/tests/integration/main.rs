@@ -6,6 +6,7 @@ mod batch;
 mod build;
 mod eval;
 mod guide;
+mod hostile;
 mod parts;
 mod sketch;
 mod train;
