@@ -264,7 +264,7 @@ impl Problem {
         }
         let id = |i: usize| structure.instances[i].id.as_str();
         let order = structure
-            .order
+            .order_with_implied()
             .iter()
             .map(|p| Order {
                 front: p.front,

@@ -727,7 +727,11 @@ fn topological_pairs(structure: &Structure) -> Vec<(usize, usize)> {
     let mut out: Vec<Vec<usize>> = vec![Vec::new(); n];
     // The implied pairs too: a detail rests on the part it is drawn on even where a part
     // between them in paint order implies the order.
-    let all = structure.order_with_implied();
+    let all: Vec<(usize, usize)> = structure
+        .order_with_implied()
+        .iter()
+        .map(|p| (p.front, p.back))
+        .collect();
     for &(front, back) in &all {
         out[back].push(front);
         indegree[front] += 1;

@@ -131,19 +131,21 @@ impl Structure {
     /// copies' pairs, then a default pair (first instances) for every overlapping pair of
     /// parts the user did not order. [`Structure::order`] is its transitive reduction;
     /// this is for readers that treat a pair as a relation between two parts (a detail
-    /// on the part it is drawn on), not only as a constraint.
-    pub fn order_with_implied(&self) -> Vec<(InstanceIdx, InstanceIdx)> {
-        let mut pairs: Vec<(usize, usize)> = self
+    /// on the part it is drawn on), and for the solver, whose alternation of attribution
+    /// and exact solve is path dependent where the optimum is not unique: given the same
+    /// pairs in the same order it lands where it always did. (The lazy working set makes the
+    /// implied pairs cost only a check per round.)
+    pub fn order_with_implied(&self) -> Vec<OrderPair> {
+        let mut pairs: Vec<OrderPair> = self
             .order
             .iter()
             .filter(|p| p.source != OrderSource::Default)
-            .map(|p| (p.front, p.back))
+            .cloned()
             .collect();
-        pairs.extend(self.default_overlaps().map(|o| {
-            (
-                self.parts[o.front].first_instance,
-                self.parts[o.back].first_instance,
-            )
+        pairs.extend(self.default_overlaps().map(|o| OrderPair {
+            front: self.parts[o.front].first_instance,
+            back: self.parts[o.back].first_instance,
+            source: OrderSource::Default,
         }));
         pairs
     }
