@@ -10,6 +10,7 @@
 //! All coordinates are SVG user units (x right, y down); [`clipflip_geom::Frame`] maps
 //! them to the view and world frames.
 
+mod duplicates;
 mod error;
 mod limits;
 mod parse;

@@ -152,6 +152,7 @@ impl Clipart {
         if parts.is_empty() {
             return Err(Error::NoParts);
         }
+        crate::duplicates::drop_hidden_duplicates(&mut parts, &mut warnings);
         let limits = options.limits;
         if parts.len() > limits.parts {
             return Err(exceeded(

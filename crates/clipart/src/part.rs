@@ -209,4 +209,6 @@ pub enum WarningKind {
     Degenerate,
     /// An element whose coordinates reach absurdly far outside the viewBox.
     OutOfRange,
+    /// A part drawn exactly under an identical, opaque later part: never seen.
+    Hidden,
 }

@@ -464,3 +464,45 @@ fn limits_stop_work_early_and_name_what_passed_them() {
     let e = Clipart::from_svg(deep.as_bytes(), &ParseOptions::default()).unwrap_err();
     assert!(e.to_string().contains("nested over 1024"), "{e}");
 }
+
+#[test]
+fn a_shape_stacked_many_times_in_place_keeps_only_its_top_copy() {
+    let rects = |n: usize, fill: &str| -> String {
+        (0..n)
+            .map(|k| {
+                format!(
+                    r##"<rect id="{fill}{k}" x="{}" width="10" height="10" fill="#{fill}"/>"##,
+                    if fill == "0f0" { 20 } else { 0 }
+                )
+            })
+            .collect()
+    };
+    // Eight red squares in one place; two green ones (a base and an overlay) elsewhere.
+    let c = parse(&svg(&format!("{}{}", rects(8, "f00"), rects(2, "0f0"))));
+    assert_eq!(ids(&c), ["f007", "0f00", "0f01"]);
+    let hidden: Vec<&str> = c
+        .warnings
+        .iter()
+        .filter(|w| w.kind == WarningKind::Hidden)
+        .map(|w| w.element.as_str())
+        .collect();
+    assert_eq!(
+        hidden,
+        ["f000", "f001", "f002", "f003", "f004", "f005", "f006"]
+    );
+    assert!(
+        c.warnings[0].message.contains("`f007`"),
+        "{}",
+        c.warnings[0].message
+    );
+    assert_eq!(
+        c.parts.iter().map(|p| p.paint_index).collect::<Vec<_>>(),
+        [0, 1, 2]
+    );
+    // Under a translucent top copy the others show through: all kept.
+    let c = parse(&svg(&format!(
+        "{}<rect x=\"0\" width=\"10\" height=\"10\" fill=\"#f00\" fill-opacity=\"0.5\"/>",
+        rects(8, "f00")
+    )));
+    assert_eq!(c.parts.len(), 9);
+}

@@ -180,6 +180,24 @@ fn huge_input_stops_early_with_the_limit_it_passed() {
     );
     assert_bad_input(&o, "knot");
     assert!(stderr(&o).contains("crosses itself"), "{}", stderr(&o));
+    // One path pasted 100 times in place: the hidden copies are dropped, named.
+    let d = "M100,100 C200,50 300,150 400,100 L450,400 Q300,500 150,420 Z";
+    let pasted: String = (0..100)
+        .map(|_| format!(r##"<path d="{d}" fill="#c33"/>"##))
+        .collect();
+    let o = build_text(&dir, "pasted.svg", &svg(&pasted), Duration::from_secs(10));
+    assert!(o.status.success(), "{}", stderr(&o));
+    assert_eq!(
+        stderr(&o).matches("drawn exactly under `path99`").count(),
+        99
+    );
+    assert_eq!(
+        read_layout(&dir.join("pasted.svg.out"))["instances"]
+            .as_array()
+            .unwrap()
+            .len(),
+        1
+    );
     // Too many parts.
     let many: String = (0..2500)
         .map(|k| {
