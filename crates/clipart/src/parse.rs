@@ -254,7 +254,44 @@ impl Walker<'_> {
     fn clip_shapes(&mut self, clip: &usvg::ClipPath, ts: Affine) -> Shapes {
         let ts = ts * to_affine(clip.transform());
         let mut contours = Contours::new();
-        collect_clip_contours(clip.root(), ts, self.tolerance, self.bound, &mut contours);
+        // Clip paths count towards the limits like drawn paths (a clip can be used by
+        // every element, and is flattened for each).
+        let mut budget = self.limits.vertices.saturating_sub(self.vertices);
+        let start = budget;
+        let within = collect_clip_contours(
+            clip.root(),
+            ts,
+            self.tolerance,
+            self.bound,
+            &mut budget,
+            &mut contours,
+        );
+        self.vertices += start - budget;
+        let element = element_name("clipPath", clip.id());
+        if within.is_err() {
+            self.exceeded.get_or_insert(exceeded(
+                "its curves flatten into more points than the limit for a clipart".to_string(),
+                Some(element),
+                self.limits.vertices,
+            ));
+            return Shapes::new();
+        }
+        let points: Vec<Vec<Point>> = contours
+            .iter()
+            .map(|c| c.iter().map(|q| Point::new(q[0], q[1])).collect())
+            .collect();
+        let rings: Vec<&[Point]> = points.iter().map(Vec::as_slice).collect();
+        if crossings_exceed(&rings, self.limits.crossings) {
+            self.exceeded.get_or_insert(exceeded(
+                format!(
+                    "the clip path crosses itself over {} times",
+                    self.limits.crossings
+                ),
+                Some(element),
+                self.limits.crossings,
+            ));
+            return Shapes::new();
+        }
         let mut shapes = contours.simplify_shape(OverlayFillRule::NonZero);
         if let Some(inner) = clip.clip_path() {
             let inner = self.clip_shapes(inner, ts);
@@ -524,16 +561,15 @@ fn collect_clip_contours(
     ts: Affine,
     tolerance: f64,
     bound: Rect,
+    budget: &mut usize,
     out: &mut Contours,
-) {
+) -> Result<(), Exceeded> {
     for node in g.children() {
         match node {
             usvg::Node::Path(p) if p.is_visible() => {
-                for s in flatten(p.data(), ts, tolerance, bound, usize::MAX)
-                    .ok()
-                    .flatten()
-                    .unwrap_or_default()
-                {
+                let subpaths = flatten(p.data(), ts, tolerance, bound, *budget)?;
+                for s in subpaths.unwrap_or_default() {
+                    *budget = budget.saturating_sub(s.points.len());
                     if s.points.len() >= 3 {
                         out.push(s.points.iter().map(|q| [q.x, q.y]).collect());
                     }
@@ -541,11 +577,12 @@ fn collect_clip_contours(
             }
             usvg::Node::Group(child) => {
                 let ts = ts * to_affine(child.transform());
-                collect_clip_contours(child, ts, tolerance, bound, out)
+                collect_clip_contours(child, ts, tolerance, bound, budget, out)?;
             }
             _ => {}
         }
     }
+    Ok(())
 }
 
 /// An i_overlay shape (outer contour, then holes) as a region.

@@ -969,3 +969,46 @@ fn temp_files_of_dead_servers_are_removed_and_nothing_else() {
     .unwrap();
     assert_eq!(files(&dir), [".hidden.tmp", "chair.svg", "notes.tmp1"]);
 }
+
+#[test]
+fn a_connection_that_never_finishes_its_request_head_is_dropped() {
+    use std::io::{Read, Write};
+    let dir = std::env::temp_dir().join(format!("clipflip-server-{}-slow", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::copy(fixture("corpus/twemoji/1fa91.svg"), dir.join("chair.svg")).unwrap();
+    let server = clipflip_server::Server::bind(&clipflip_server::ServeOptions {
+        target: clipflip_server::Target::File(dir.join("chair.svg")),
+        addr: "127.0.0.1:0".parse().unwrap(),
+        limits: Limits::default(),
+    })
+    .unwrap();
+    let addr = server.addr();
+    // The server runs until the test process ends.
+    std::thread::spawn(move || server.run());
+    let mut whole = std::net::TcpStream::connect(addr).unwrap();
+    let mut half = std::net::TcpStream::connect(addr).unwrap();
+    half.write_all(b"GET /api/project HTTP/1.1\r\nHost: ")
+        .unwrap();
+    // A whole request on another connection is answered meanwhile.
+    write!(
+        whole,
+        "GET /api/project HTTP/1.1\r\nHost: {addr}\r\nConnection: close\r\n\r\n"
+    )
+    .unwrap();
+    let mut answer = String::new();
+    whole.read_to_string(&mut answer).unwrap();
+    assert!(answer.starts_with("HTTP/1.1 200"), "{answer:.80}");
+    let t = std::time::Instant::now();
+    half.set_read_timeout(Some(std::time::Duration::from_secs(30)))
+        .unwrap();
+    let mut buf = [0u8; 256];
+    let n = half.read(&mut buf).unwrap_or(0);
+    let waited = t.elapsed();
+    assert!(
+        waited <= clipflip_server::HEADER_TIMEOUT + std::time::Duration::from_secs(3),
+        "held {waited:?}"
+    );
+    // Closed, or answered with an error: never left hanging.
+    assert!(n == 0 || String::from_utf8_lossy(&buf[..n]).starts_with("HTTP/1.1 4"));
+}
