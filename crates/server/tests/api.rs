@@ -1012,3 +1012,17 @@ fn a_connection_that_never_finishes_its_request_head_is_dropped() {
     // Closed, or answered with an error: never left hanging.
     assert!(n == 0 || String::from_utf8_lossy(&buf[..n]).starts_with("HTTP/1.1 4"));
 }
+
+#[test]
+fn a_folder_whose_first_svg_has_too_long_a_name_opens_the_next() {
+    let dir =
+        std::env::temp_dir().join(format!("clipflip-server-{}-longfirst", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    let long = format!("{}.svg", "a".repeat(242));
+    std::fs::copy(fixture("corpus/twemoji/1fa91.svg"), dir.join(&long)).unwrap();
+    std::fs::copy(fixture("corpus/twemoji/1fa91.svg"), dir.join("chair.svg")).unwrap();
+    let (_, file) =
+        clipflip_server::resolve_target(&clipflip_server::Target::Folder(dir.clone())).unwrap();
+    assert_eq!(file, "chair.svg");
+}
