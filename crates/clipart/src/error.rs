@@ -9,8 +9,8 @@ pub enum Error {
     /// The bytes are not an SVG document usvg can read.
     #[error("not an SVG document: {0}")]
     NotSvg(String),
-    /// The SVG parsed but holds no filled region and no closed outline.
-    #[error("the SVG has no parts: no filled path and no closed outline")]
+    /// The SVG parsed but nothing in it fills or strokes any area.
+    #[error("the SVG has no parts: nothing in it fills or strokes any area")]
     NoParts,
     /// A parse option is out of range.
     #[error("invalid option `{name}`: {reason}")]

@@ -9,9 +9,10 @@ use kurbo::{Affine, BezPath, PathEl};
 use usvg::tiny_skia_path::PathSegment;
 
 use crate::part::{
-    Clipart, Fill, FillRule, Outline, Part, PartId, StrokeStyle, Warning, WarningKind,
+    Clipart, Fill, FillRule, Outline, Part, PartId, PartSource, StrokePaint, StrokeRole,
+    StrokeStyle, StrokeUse, Warning, WarningKind,
 };
-use crate::Error;
+use crate::{trace, Error};
 
 /// How finely curves are flattened into polylines.
 ///
@@ -116,28 +117,16 @@ impl Clipart {
             size_eps: 1e-9 * view_box.width().max(view_box.height()).max(1e-9),
             element_count: 0,
             used_ids: Vec::new(),
-            parts: Vec::new(),
+            items: Vec::new(),
             outlines: Vec::new(),
-            closed_outlines: Vec::new(),
             warnings: &mut warnings,
         };
         walker.group(tree.root(), user_from_px, 1.0, &[]);
-        let Walker {
-            mut parts,
-            outlines,
-            closed_outlines,
-            ..
-        } = walker;
+        let (parts, strokes, stroke_paint) = walker.finish(view_box);
+        let outlines = std::mem::take(&mut walker.outlines);
 
         if parts.is_empty() {
-            // A line-art clipart: its closed outlines are the parts.
-            parts = closed_outlines;
-        }
-        if parts.is_empty() {
             return Err(Error::NoParts);
-        }
-        for (i, p) in parts.iter_mut().enumerate() {
-            p.paint_index = i;
         }
         for w in &warnings {
             log::warn!("{w}");
@@ -148,9 +137,44 @@ impl Clipart {
             height,
             parts,
             outlines,
+            strokes,
+            stroke_paint,
             warnings,
         })
     }
+}
+
+/// The most dashes one element's stroke may be cut into. A dash array of tiny dashes on a
+/// long path would otherwise make millions of pieces (tiny-skia itself gives up at a
+/// million); above this the stroke is drawn solid, with a warning.
+pub const MAX_DASHES: usize = 10_000;
+
+/// The most vertices one element's flattened stroke outline may have; above this the
+/// stroke is left out, with a warning (a hand-drawn icon's whole line layer has a few
+/// thousand).
+pub const MAX_STROKE_VERTICES: usize = 200_000;
+
+/// One painted element's contribution, in paint order, before the strokes that need
+/// every fill to be known are classified.
+enum Item {
+    /// The parts of a filled path, what its own stroke did, and that stroke's paint when
+    /// it is style (another colour than the fill).
+    Filled {
+        parts: Vec<Part>,
+        stroke: Option<StrokeUse>,
+        paint: Option<(String, Rgba, Shapes)>,
+    },
+    /// A stroke-only path.
+    Stroke(PendingStroke),
+}
+
+struct PendingStroke {
+    element: String,
+    index: usize,
+    style: StrokeStyle,
+    /// Per subpath: its flattened centreline and its stroke outline's contours.
+    pieces: Vec<(Subpath, Contours)>,
+    clips: Vec<Shapes>,
 }
 
 struct Walker<'a> {
@@ -161,10 +185,8 @@ struct Walker<'a> {
     size_eps: f64,
     element_count: usize,
     used_ids: Vec<String>,
-    parts: Vec<Part>,
+    items: Vec<Item>,
     outlines: Vec<Outline>,
-    /// Closed stroke-only subpaths as unfilled parts, used when nothing is filled.
-    closed_outlines: Vec<Part>,
     warnings: &'a mut Vec<Warning>,
 }
 
@@ -238,14 +260,40 @@ impl Walker<'_> {
             return;
         };
         let scale = ts.determinant().abs().sqrt();
-        let stroke = path.stroke().map(|s| StrokeStyle {
-            color: self.paint_color(s.paint(), f64::from(s.opacity().get()) * opacity, &element),
-            width: f64::from(s.width().get()) * scale,
+        let stroke = path.stroke().map(|s| {
+            let style = StrokeStyle {
+                color: self.paint_color(
+                    s.paint(),
+                    f64::from(s.opacity().get()) * opacity,
+                    &element,
+                ),
+                width: f64::from(s.width().get()) * scale,
+            };
+            (s, style)
         });
+        let pieces = match &stroke {
+            Some((s, _)) => self.stroke_pieces(path.data(), s, ts, &subpaths, &element),
+            None => Vec::new(),
+        };
 
         let Some(fill) = path.fill() else {
-            if let Some(style) = stroke {
-                self.outline(&element, index, style, subpaths, clips);
+            if let Some((_, style)) = stroke {
+                for s in &subpaths {
+                    self.outlines.push(Outline {
+                        element: element.clone(),
+                        element_index: index,
+                        style,
+                        points: s.points.clone(),
+                        closed: s.closed,
+                    });
+                }
+                self.items.push(Item::Stroke(PendingStroke {
+                    element,
+                    index,
+                    style,
+                    pieces,
+                    clips: clips.to_vec(),
+                }));
             }
             return;
         };
@@ -262,7 +310,28 @@ impl Walker<'_> {
             rule,
             from_gradient: !matches!(fill.paint(), usvg::Paint::Color(_)),
         };
-        let regions = self.resolve(&subpaths, rule, clips);
+        let fill_shapes = shapes_of(&subpaths, rule);
+        let stroke_contours: Contours = pieces.into_iter().flat_map(|(_, c)| c).collect();
+        let stroke_shapes = if stroke_contours.is_empty() {
+            Shapes::new()
+        } else {
+            stroke_contours.simplify_shape(OverlayFillRule::NonZero)
+        };
+        let widened = !stroke_shapes.is_empty();
+        let shapes = if widened {
+            fill_shapes.overlay(&stroke_shapes, OverlayRule::Union, OverlayFillRule::NonZero)
+        } else {
+            fill_shapes.clone()
+        };
+        // Regions are numbered by the fill's subpaths, then the stroke outline's (a
+        // widened region's outline runs along the stroke's, outside the fill's).
+        let mut key_paths: Vec<&[Point]> = subpaths.iter().map(|s| &s.points[..]).collect();
+        let stroke_points: Vec<Vec<Point>> = stroke_contours
+            .iter()
+            .map(|c| c.iter().map(|p| Point::new(p[0], p[1])).collect())
+            .collect();
+        key_paths.extend(stroke_points.iter().map(|v| &v[..]));
+        let regions = self.regions_of(shapes, clips, &key_paths);
         if regions.is_empty() {
             self.warn(
                 WarningKind::Degenerate,
@@ -270,95 +339,406 @@ impl Walker<'_> {
                 "the filled path encloses no area; no part made",
             );
         }
+        // A stroke in the fill's own colour only widens the part; in another colour it is
+        // the part's outline style, and its band is painted over the fill as the clipart
+        // paints it (under the fill where paint-order puts the stroke first).
+        let style = stroke.map(|(_, st)| st);
+        let own_outline = style.filter(|st| widened && st.color != fill.color);
+        let paint = own_outline.map(|st| {
+            let mut band = clip_all(stroke_shapes, clips);
+            if path.paint_order() == usvg::PaintOrder::StrokeAndFill {
+                let fill = clip_all(fill_shapes, clips);
+                band = band.overlay(&fill, OverlayRule::Difference, OverlayFillRule::NonZero);
+            }
+            (element.clone(), st.color, band)
+        });
         let many = regions.len() > 1;
-        for (k, region) in regions.into_iter().enumerate() {
-            let id = if many {
-                format!("{element}/{k}")
-            } else {
-                element.clone()
-            };
-            self.parts.push(Part {
-                id: PartId::new(id),
+        let parts: Vec<Part> = regions
+            .into_iter()
+            .enumerate()
+            .map(|(k, region)| Part {
+                id: PartId::new(if many {
+                    format!("{element}/{k}")
+                } else {
+                    element.clone()
+                }),
                 element: element.clone(),
                 element_index: index,
                 paint_index: 0,
                 region,
                 fill: Some(fill),
-                stroke,
-            });
-        }
-    }
-
-    fn outline(
-        &mut self,
-        element: &str,
-        index: usize,
-        style: StrokeStyle,
-        subpaths: Vec<Subpath>,
-        clips: &[Shapes],
-    ) {
-        let closed: Vec<Subpath> = subpaths
-            .iter()
-            .filter(|s| s.closed)
-            .map(|s| Subpath {
-                points: s.points.clone(),
-                closed: true,
+                stroke: style,
+                source: if widened {
+                    PartSource::FillAndStroke
+                } else {
+                    PartSource::Fill
+                },
+                outline: own_outline,
             })
             .collect();
-        let regions = self.resolve(&closed, FillRule::NonZero, clips);
-        let many = regions.len() > 1;
-        for (k, region) in regions.into_iter().enumerate() {
-            let id = if many {
-                format!("{element}/{k}")
+        let stroke = style.map(|st| StrokeUse {
+            element: element.clone(),
+            element_index: index,
+            style: st,
+            role: if widened {
+                StrokeRole::Widens
             } else {
-                element.to_string()
-            };
-            self.closed_outlines.push(Part {
-                id: PartId::new(id),
-                element: element.to_string(),
-                element_index: index,
-                paint_index: 0,
-                region,
-                fill: None,
-                stroke: Some(style),
-            });
-        }
-        for s in subpaths {
-            self.outlines.push(Outline {
-                element: element.to_string(),
-                element_index: index,
-                style,
-                points: s.points,
-                closed: s.closed,
-            });
-        }
+                StrokeRole::Dropped
+            },
+            parts: if widened {
+                parts.iter().map(|p| p.id.clone()).collect()
+            } else {
+                Vec::new()
+            },
+        });
+        self.items.push(Item::Filled {
+            parts,
+            stroke,
+            paint,
+        });
     }
 
-    /// The connected regions a set of subpaths fills under `rule`, clipped, ordered by the
-    /// first subpath that contributes to each (then by the first of its points that does).
-    fn resolve(&self, subpaths: &[Subpath], rule: FillRule, clips: &[Shapes]) -> Vec<Region> {
-        let contours: Contours = subpaths
-            .iter()
-            .filter(|s| s.points.len() >= 3)
-            .map(|s| s.points.iter().map(|p| [p.x, p.y]).collect())
-            .collect();
-        if contours.is_empty() {
+    /// The stroke outline of each subpath of `data` (the element's own coordinates), as
+    /// tiny-skia strokes it for resvg: dashed first when the stroke is dashed, then
+    /// expanded with the stroke's width, caps, joins and miter limit; flattened in user
+    /// space. `centres` are the subpaths flattened (for the dash count). Empty (with a
+    /// warning) past [`MAX_STROKE_VERTICES`].
+    fn stroke_pieces(
+        &mut self,
+        data: &usvg::tiny_skia_path::Path,
+        stroke: &usvg::Stroke,
+        ts: Affine,
+        centres: &[Subpath],
+        element: &str,
+    ) -> Vec<(Subpath, Contours)> {
+        let scale = ts.determinant().abs().sqrt();
+        if !(scale.is_finite() && scale > 0.0) {
             return Vec::new();
         }
-        let rule = match rule {
-            FillRule::NonZero => OverlayFillRule::NonZero,
-            FillRule::EvenOdd => OverlayFillRule::EvenOdd,
-        };
-        let mut shapes = contours.simplify_shape(rule);
-        for clip in clips {
-            shapes = shapes.overlay(clip, OverlayRule::Intersect, OverlayFillRule::NonZero);
+        let mut ts_stroke = stroke.to_tiny_skia();
+        if let (Some(array), Some(_)) = (stroke.dasharray(), &ts_stroke.dash) {
+            let period: f64 = array.iter().map(|&v| f64::from(v)).sum();
+            let length: f64 = centres
+                .iter()
+                .map(|s| crate::part::polyline_length(&s.points, s.closed))
+                .sum::<f64>()
+                / scale;
+            let dashes = length / period * (array.len() / 2) as f64;
+            if !(dashes.is_finite() && dashes <= MAX_DASHES as f64) {
+                self.warn(
+                    WarningKind::StrokeLimit,
+                    element.to_string(),
+                    &format!(
+                        "the dash pattern would cut the stroke into {dashes:.0} dashes (at \
+                         most {MAX_DASHES}); stroked solid"
+                    ),
+                );
+                ts_stroke.dash = None;
+            }
         }
+        // tiny-skia approximates curves within about a quarter of a unit over the
+        // resolution scale: this keeps the offset curves as close as our own flattening.
+        let res_scale = (scale / (4.0 * self.tolerance)).clamp(1e-3, 1e6) as f32;
+        let mut stroker = usvg::tiny_skia_path::PathStroker::new();
+        let mut out = Vec::new();
+        let mut vertices = 0usize;
+        for piece in split_subpaths(data) {
+            let Some(centre) =
+                flatten(&piece, ts, self.tolerance, self.bound).and_then(|v| v.into_iter().next())
+            else {
+                continue;
+            };
+            let dashed;
+            let source = match &ts_stroke.dash {
+                Some(dash) => match piece.dash(dash, res_scale) {
+                    Some(d) => {
+                        dashed = d;
+                        &dashed
+                    }
+                    // Every dash fell on a gap.
+                    None => continue,
+                },
+                None => &piece,
+            };
+            let Some(outline) = stroker.stroke(source, &ts_stroke, res_scale) else {
+                continue;
+            };
+            let Some(flat) = flatten(&outline, ts, self.tolerance, self.bound) else {
+                continue;
+            };
+            let contours: Contours = flat
+                .into_iter()
+                .filter(|s| s.points.len() >= 3)
+                .map(|s| s.points.iter().map(|p| [p.x, p.y]).collect())
+                .collect();
+            vertices += contours.iter().map(Vec::len).sum::<usize>();
+            if vertices > MAX_STROKE_VERTICES {
+                self.warn(
+                    WarningKind::StrokeLimit,
+                    element.to_string(),
+                    &format!(
+                        "the stroke outline has more than {MAX_STROKE_VERTICES} vertices; \
+                         the stroke is left out"
+                    ),
+                );
+                return Vec::new();
+            }
+            out.push((centre, contours));
+        }
+        out
+    }
+
+    /// Turns the items into the clipart's parts, in paint order: classifies every
+    /// stroke-only subpath as an outline of the fills it traces or as geometry (see
+    /// [`crate::trace`]), gives traced parts their outline style, and cuts the style
+    /// strokes' paint by the opaque parts painted over them.
+    fn finish(&mut self, view_box: Rect) -> (Vec<Part>, Vec<StrokeUse>, Vec<StrokePaint>) {
+        let items = std::mem::take(&mut self.items);
+        // The fills every stroke is checked against, by position in `fills`.
+        let fills: Vec<&Part> = items
+            .iter()
+            .filter_map(|it| match it {
+                Item::Filled { parts, .. } => Some(parts.iter()),
+                Item::Stroke(_) => None,
+            })
+            .flatten()
+            .collect();
+        let widest = items
+            .iter()
+            .filter_map(|it| match it {
+                Item::Stroke(p) => Some(p.style.width),
+                Item::Filled { .. } => None,
+            })
+            .fold(0.0, f64::max);
+        let extent = fills
+            .iter()
+            .map(|p| p.region.bbox())
+            .fold(view_box, |a, b| a.union(b));
+        let index = (widest > 0.0 && !fills.is_empty()).then(|| {
+            trace::Boundaries::new(
+                fills.iter().enumerate().map(|(i, p)| (i, &p.region)),
+                extent,
+                trace::NEAR * widest,
+            )
+        });
+        // Per fill: (style, length traced) of every stroke that traced it.
+        let mut traced: Vec<Vec<(StrokeStyle, f64)>> = vec![Vec::new(); fills.len()];
+        // Per stroke item: which subpaths are outlines, and the fills they traced.
+        let mut outline_pieces: Vec<(Vec<bool>, Vec<usize>)> = Vec::new();
+        let mut near = Vec::new();
+        for it in &items {
+            let Item::Stroke(p) = it else { continue };
+            let r = trace::NEAR * p.style.width;
+            let mut flags = Vec::with_capacity(p.pieces.len());
+            let mut touched = Vec::new();
+            for (centre, _) in &p.pieces {
+                let Some(index) = &index else {
+                    flags.push(false);
+                    continue;
+                };
+                let samples = trace::samples(&centre.points, centre.closed, 0.5 * p.style.width);
+                let mut hits: Vec<(usize, f64)> = Vec::new();
+                let mut on = 0.0;
+                let mut total = 0.0;
+                for (q, len) in samples {
+                    total += len;
+                    index.near(q, r, &mut near);
+                    if !near.is_empty() {
+                        on += len;
+                    }
+                    for &f in &near {
+                        match hits.iter_mut().find(|h| h.0 == f) {
+                            Some(h) => h.1 += len,
+                            None => hits.push((f, len)),
+                        }
+                    }
+                }
+                let is_outline = total > 0.0 && on >= trace::TRACED_SHARE * total;
+                if is_outline {
+                    for (f, len) in hits {
+                        if !touched.contains(&f) {
+                            touched.push(f);
+                        }
+                        let t = &mut traced[f];
+                        match t.iter_mut().find(|(s, _)| *s == p.style) {
+                            Some(x) => x.1 += len,
+                            None => t.push((p.style, len)),
+                        }
+                    }
+                }
+                flags.push(is_outline);
+            }
+            outline_pieces.push((flags, touched));
+        }
+        // The outline style a traced fill takes (its own stroke's first).
+        let traced_style: Vec<Option<StrokeStyle>> = fills
+            .iter()
+            .zip(&traced)
+            .map(|(p, t)| {
+                let perimeter = p.region.perimeter();
+                t.iter()
+                    .filter(|(_, len)| *len >= trace::OUTLINED_SHARE * perimeter)
+                    .max_by(|a, b| a.1.total_cmp(&b.1))
+                    .map(|(s, _)| *s)
+            })
+            .collect();
+        drop(fills);
+
+        let mut parts: Vec<Part> = Vec::new();
+        let mut uses: Vec<StrokeUse> = Vec::new();
+        // Paint with the number of parts painted before it.
+        let mut paints: Vec<(usize, String, Rgba, Shapes)> = Vec::new();
+        let mut fill_no = 0;
+        // Final part index of each fill.
+        let mut fill_part: Vec<usize> = Vec::new();
+        // (use index, fills the stroke traced).
+        let mut outline_of: Vec<(usize, Vec<usize>)> = Vec::new();
+        let mut flags = outline_pieces.into_iter();
+        for it in items {
+            match it {
+                Item::Filled {
+                    parts: ps,
+                    stroke,
+                    paint,
+                } => {
+                    for mut p in ps {
+                        if p.outline.is_none() {
+                            p.outline = traced_style[fill_no];
+                        }
+                        fill_no += 1;
+                        fill_part.push(parts.len());
+                        parts.push(p);
+                    }
+                    if let Some((e, c, shapes)) = paint {
+                        paints.push((parts.len(), e, c, shapes));
+                    }
+                    uses.extend(stroke);
+                }
+                Item::Stroke(p) => {
+                    let (flags, touched) = flags.next().unwrap_or_default();
+                    let (mut rods, mut lines) = (Contours::new(), Contours::new());
+                    for ((_, contours), is_outline) in p.pieces.into_iter().zip(&flags) {
+                        if *is_outline {
+                            lines.extend(contours);
+                        } else {
+                            rods.extend(contours);
+                        }
+                    }
+                    if !lines.is_empty() {
+                        let shapes =
+                            clip_all(lines.simplify_shape(OverlayFillRule::NonZero), &p.clips);
+                        paints.push((parts.len(), p.element.clone(), p.style.color, shapes));
+                        uses.push(StrokeUse {
+                            element: p.element.clone(),
+                            element_index: p.index,
+                            style: p.style,
+                            role: StrokeRole::Outline,
+                            parts: Vec::new(),
+                        });
+                        outline_of.push((uses.len() - 1, touched));
+                    }
+                    let key: Vec<Vec<Point>> = rods
+                        .iter()
+                        .map(|c| c.iter().map(|q| Point::new(q[0], q[1])).collect())
+                        .collect();
+                    let key: Vec<&[Point]> = key.iter().map(|v| &v[..]).collect();
+                    let regions = if rods.is_empty() {
+                        Vec::new()
+                    } else {
+                        let shapes = rods.simplify_shape(OverlayFillRule::NonZero);
+                        self.regions_of(shapes, &p.clips, &key)
+                    };
+                    if regions.is_empty() && lines.is_empty() {
+                        uses.push(StrokeUse {
+                            element: p.element.clone(),
+                            element_index: p.index,
+                            style: p.style,
+                            role: StrokeRole::Dropped,
+                            parts: Vec::new(),
+                        });
+                        continue;
+                    }
+                    if regions.is_empty() {
+                        continue;
+                    }
+                    let many = regions.len() > 1;
+                    let first = parts.len();
+                    for (k, region) in regions.into_iter().enumerate() {
+                        parts.push(Part {
+                            id: PartId::new(if many {
+                                format!("{}/{k}", p.element)
+                            } else {
+                                p.element.clone()
+                            }),
+                            element: p.element.clone(),
+                            element_index: p.index,
+                            paint_index: 0,
+                            region,
+                            fill: Some(Fill {
+                                color: p.style.color,
+                                rule: FillRule::NonZero,
+                                from_gradient: false,
+                            }),
+                            stroke: Some(p.style),
+                            source: PartSource::Stroke,
+                            outline: None,
+                        });
+                    }
+                    uses.push(StrokeUse {
+                        element: p.element,
+                        element_index: p.index,
+                        style: p.style,
+                        role: StrokeRole::Part,
+                        parts: parts[first..].iter().map(|q| q.id.clone()).collect(),
+                    });
+                }
+            }
+        }
+        for (i, p) in parts.iter_mut().enumerate() {
+            p.paint_index = i;
+        }
+        // Which parts each outline layer is the outline style of: those it traced that
+        // took its style.
+        for (u, touched) in outline_of {
+            let style = uses[u].style;
+            let mut list: Vec<usize> = touched
+                .into_iter()
+                .map(|f| fill_part[f])
+                .filter(|&i| parts[i].outline == Some(style))
+                .collect();
+            list.sort_unstable();
+            uses[u].parts = list.into_iter().map(|i| parts[i].id.clone()).collect();
+        }
+        let min_area = self.size_eps * self.size_eps;
+        let stroke_paint = paints
+            .into_iter()
+            .filter_map(|(before, element, color, shapes)| {
+                let shapes = cut_by_later(shapes, &parts[before..]);
+                let regions: Vec<Region> = shapes
+                    .iter()
+                    .filter_map(|s| shape_to_region(s))
+                    .filter(|r| r.area() > min_area)
+                    .collect();
+                (!regions.is_empty()).then_some(StrokePaint {
+                    element,
+                    color,
+                    regions,
+                })
+            })
+            .collect();
+        (parts, uses, stroke_paint)
+    }
+
+    /// The connected regions of `shapes`, clipped, ordered by the first of `key_paths`
+    /// that contributes to each (then by the first of its points that does).
+    fn regions_of(&self, shapes: Shapes, clips: &[Shapes], key_paths: &[&[Point]]) -> Vec<Region> {
+        let shapes = clip_all(shapes, clips);
         let min_area = self.size_eps * self.size_eps;
         let mut keyed: Vec<((usize, usize), Region)> = shapes
             .into_iter()
             .filter_map(|shape| shape_to_region(&shape))
             .filter(|r| r.area() > min_area)
-            .map(|r| (self.contribution_key(&r, subpaths), r))
+            .map(|r| (self.contribution_key(&r, key_paths), r))
             .collect();
         keyed.sort_by_key(|(k, _)| *k);
         keyed.into_iter().map(|(_, r)| r).collect()
@@ -366,16 +746,16 @@ impl Walker<'_> {
 
     /// `(subpath index, point index)` of the first subpath point that lies on the
     /// region's outline: the first subpath that contributes to the region.
-    fn contribution_key(&self, region: &Region, subpaths: &[Subpath]) -> (usize, usize) {
+    fn contribution_key(&self, region: &Region, subpaths: &[&[Point]]) -> (usize, usize) {
         // i_overlay snaps to a fine integer grid; anything within a few grid steps of the
         // outline is on it.
         let eps = self.size_eps * 1e3 + self.tolerance * 1e-3;
         let bbox = region.bbox().inflate(eps, eps);
         for (j, s) in subpaths.iter().enumerate() {
-            let n = s.points.len();
+            let n = s.len();
             for i in 0..n {
-                let a = s.points[i];
-                let b = s.points[(i + 1) % n];
+                let a = s[i];
+                let b = s[(i + 1) % n];
                 for p in [a, a.midpoint(b)] {
                     if bbox.contains(p) && region.distance_to_outline(p) <= eps {
                         return (j, i);
@@ -433,6 +813,98 @@ impl Walker<'_> {
             message: message.to_string(),
         });
     }
+}
+
+/// The shapes `subpaths` fill under `rule` (subpaths of fewer than three points fill
+/// nothing).
+fn shapes_of(subpaths: &[Subpath], rule: FillRule) -> Shapes {
+    let contours: Contours = subpaths
+        .iter()
+        .filter(|s| s.points.len() >= 3)
+        .map(|s| s.points.iter().map(|p| [p.x, p.y]).collect())
+        .collect();
+    if contours.is_empty() {
+        return Shapes::new();
+    }
+    let rule = match rule {
+        FillRule::NonZero => OverlayFillRule::NonZero,
+        FillRule::EvenOdd => OverlayFillRule::EvenOdd,
+    };
+    contours.simplify_shape(rule)
+}
+
+fn clip_all(mut shapes: Shapes, clips: &[Shapes]) -> Shapes {
+    for clip in clips {
+        if shapes.is_empty() {
+            break;
+        }
+        shapes = shapes.overlay(clip, OverlayRule::Intersect, OverlayFillRule::NonZero);
+    }
+    shapes
+}
+
+/// `shapes` less the opaque parts among `later` (painted over them) whose boxes meet
+/// theirs: what of a style stroke the clipart shows.
+fn cut_by_later(shapes: Shapes, later: &[Part]) -> Shapes {
+    if shapes.is_empty() {
+        return shapes;
+    }
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
+    for p in shapes.iter().flatten().flatten() {
+        b = [
+            b[0].min(p[0]),
+            b[1].min(p[1]),
+            b[2].max(p[0]),
+            b[3].max(p[1]),
+        ];
+    }
+    let bbox = Rect::new(b[0], b[1], b[2], b[3]);
+    let cover: Contours = later
+        .iter()
+        .filter(|p| p.fill.is_some_and(|f| f.color.a == 255))
+        .filter(|p| p.region.bbox().overlaps(bbox))
+        .flat_map(|p| {
+            p.region
+                .rings()
+                .map(|r| r.points().iter().map(|q| [q.x, q.y]).collect::<Vec<_>>())
+                .collect::<Vec<_>>()
+        })
+        .collect();
+    if cover.is_empty() {
+        return shapes;
+    }
+    shapes.overlay(&cover, OverlayRule::Difference, OverlayFillRule::NonZero)
+}
+
+/// Each subpath of `data` as a path of its own (tiny-skia dashes and strokes whole paths;
+/// a subpath at a time lets each be classified on its own, and dashing restarts at every
+/// subpath either way).
+fn split_subpaths(data: &usvg::tiny_skia_path::Path) -> Vec<usvg::tiny_skia_path::Path> {
+    let mut out = Vec::new();
+    let mut pb = usvg::tiny_skia_path::PathBuilder::new();
+    for seg in data.segments() {
+        match seg {
+            PathSegment::MoveTo(a) => {
+                if let Some(p) = std::mem::take(&mut pb).finish() {
+                    out.push(p);
+                }
+                pb.move_to(a.x, a.y);
+            }
+            PathSegment::LineTo(a) => pb.line_to(a.x, a.y),
+            PathSegment::QuadTo(a, b) => pb.quad_to(a.x, a.y, b.x, b.y),
+            PathSegment::CubicTo(a, b, c) => pb.cubic_to(a.x, a.y, b.x, b.y, c.x, c.y),
+            PathSegment::Close => pb.close(),
+        }
+    }
+    if let Some(p) = pb.finish() {
+        out.push(p);
+    }
+    out
 }
 
 fn collect_clip_contours(

@@ -14,8 +14,19 @@ pub struct Clipart {
     /// Every part, in paint order: `parts[i].paint_index == i`, so later parts paint over
     /// earlier ones (the default depth order between overlapping parts).
     pub parts: Vec<Part>,
-    /// Stroke-only paths, one entry per subpath, in paint order.
+    /// Stroke-only paths, one entry per subpath, in paint order (their centrelines,
+    /// whatever their strokes became).
     pub outlines: Vec<Outline>,
+    /// What every stroke became: parts (rods), a widening of its own fill, or the outline
+    /// style of the parts it traces; in paint order.
+    #[serde(default)]
+    pub strokes: Vec<StrokeUse>,
+    /// The strokes that are style rather than geometry (outline layers, a fill's own
+    /// stroke in another colour) as the clipart paints them: each the stroke's outline
+    /// less the opaque parts painted over it, so that drawn over the parts in the input
+    /// view they paint like the clipart.
+    #[serde(default)]
+    pub stroke_paint: Vec<StrokePaint>,
     /// Elements and effects that were skipped or approximated, each named.
     pub warnings: Vec<Warning>,
 }
@@ -80,7 +91,7 @@ impl Clipart {
     }
 }
 
-fn polyline_length(points: &[Point], closed: bool) -> f64 {
+pub(crate) fn polyline_length(points: &[Point], closed: bool) -> f64 {
     let open: f64 = points.windows(2).map(|w| (w[1] - w[0]).hypot()).sum();
     match (closed, points.first(), points.last()) {
         (true, Some(a), Some(b)) => open + (*a - *b).hypot(),
@@ -136,11 +147,91 @@ pub struct Part {
     pub paint_index: usize,
     /// The region in SVG user units, holes included.
     pub region: Region,
-    /// The fill, `None` for a closed outline that became a part because the clipart has
-    /// no filled part.
+    /// The fill; a rod ([`PartSource::Stroke`]) is filled with its stroke's paint.
     pub fill: Option<Fill>,
-    /// The element's own stroke, if it is stroked too.
+    /// The element's own stroke, if it is stroked too (for a rod: the stroke it is).
     pub stroke: Option<StrokeStyle>,
+    /// What the part was made from.
+    #[serde(default)]
+    pub source: PartSource,
+    /// The stroke its visible edges are drawn with in the scaffold: its own stroke when
+    /// that differs from its fill, else the outline layer that traces it; `None` draws
+    /// no outline.
+    #[serde(default)]
+    pub outline: Option<StrokeStyle>,
+}
+
+/// What a part was made from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum PartSource {
+    /// A filled path's fill.
+    #[default]
+    Fill,
+    /// A filled path's fill widened by its own stroke's outline.
+    FillAndStroke,
+    /// A stroke that traces no fill, by its stroke outline: a rod (a lamp's pole, a
+    /// fender, a spoke), or a hoop when the stroke is closed.
+    Stroke,
+}
+
+impl PartSource {
+    /// `fill`, `fill+stroke` or `stroke`, as `clipflip parts` shows it.
+    pub fn name(self) -> &'static str {
+        match self {
+            PartSource::Fill => "fill",
+            PartSource::FillAndStroke => "fill+stroke",
+            PartSource::Stroke => "stroke",
+        }
+    }
+}
+
+/// What one stroke (of one element; an element whose subpaths went different ways has
+/// one entry per way) became.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StrokeUse {
+    /// The element: its `id`, else `path{N}`.
+    pub element: String,
+    pub element_index: usize,
+    pub style: StrokeStyle,
+    pub role: StrokeRole,
+    /// The parts it made (`Part`), widened (`Widens`) or outlines (`Outline`).
+    pub parts: Vec<PartId>,
+}
+
+/// See [`StrokeUse`].
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum StrokeRole {
+    /// Geometry of its own: the parts are its stroke outline.
+    Part,
+    /// A filled path's own stroke: it widens the path's parts (and, in another colour
+    /// than the fill, is their outline style).
+    Widens,
+    /// It traces the boundaries of other fills (a line layer): their outline style.
+    Outline,
+    /// Left out (see the clipart's warnings).
+    Dropped,
+}
+
+impl StrokeRole {
+    pub fn name(self) -> &'static str {
+        match self {
+            StrokeRole::Part => "part",
+            StrokeRole::Widens => "widens",
+            StrokeRole::Outline => "outline",
+            StrokeRole::Dropped => "dropped",
+        }
+    }
+}
+
+/// A stroke drawn as style, as the clipart paints it (see [`Clipart::stroke_paint`]).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StrokePaint {
+    pub element: String,
+    pub color: Rgba,
+    /// SVG user units.
+    pub regions: Vec<Region>,
 }
 
 /// How a part is filled.
@@ -209,4 +300,6 @@ pub enum WarningKind {
     Degenerate,
     /// An element whose coordinates reach absurdly far outside the viewBox.
     OutOfRange,
+    /// A stroke beyond a limit (dash count, outline vertices), drawn simpler or left out.
+    StrokeLimit,
 }
