@@ -15,7 +15,7 @@ use i_overlay::mesh::float::style::OutlineStyle;
 
 use crate::scene::{point_key, tint, Contour, PointKey, Scene};
 use crate::simplify::simplified;
-use crate::style::{RenderOptions, Style, HIGHLIGHT};
+use crate::style::HIGHLIGHT;
 use crate::visibility::{visible_edges, visible_faces};
 
 /// Shapes (outer ring first, then holes) filled in one colour with the non-zero rule.
@@ -47,8 +47,9 @@ pub(crate) struct Group {
 /// A stroke over the fills: visible outline stretches of some instances.
 #[derive(Clone, Debug)]
 pub(crate) struct Lines {
-    /// `clipflip-outlines` or `clipflip-highlight`.
-    pub id: &'static str,
+    /// `clipflip-outlines` (then `clipflip-outlines-2`, … for each further outline
+    /// style) or `clipflip-highlight`.
+    pub id: String,
     pub color: Rgba,
     /// Stroke width in image units; round caps and joins.
     pub width: f64,
@@ -76,18 +77,20 @@ pub(crate) struct Drawing {
     pub underpaint: Option<Underpaint>,
     /// Back to front.
     pub groups: Vec<Group>,
-    /// The clipart's outlines, then the step highlights.
+    /// The input view's style strokes (the clipart's, as it paints them), over the fills.
+    pub strokes: Vec<(Rgba, Shapes)>,
+    /// The outlines, one entry per outline style, then the step highlights.
     pub lines: Vec<Lines>,
 }
 
 impl Drawing {
     /// `order` lists the model instances back to front. `underpaints`: compute the
     /// underpaints (the SVG needs them, the filled raster does not).
+    /// The scene carries the style (outline strokes, style strokes, decals) and the
+    /// options as they apply to its view.
     pub fn new(
         model: &Model,
-        style: &Style,
         scene: &Scene,
-        options: &RenderOptions,
         order: &[usize],
         underpaints: bool,
     ) -> Drawing {
@@ -225,14 +228,21 @@ impl Drawing {
         // parts' visible shapes do not overlap, so their order is free.)
         groups.sort_by_key(|g| !scene.opaque[g.instance]);
 
-        // Outlines on top of every fill, as clipart draws its line layer.
+        // The clipart's style strokes over the fills, as it paints them (input view).
+        let strokes: Vec<(Rgba, Shapes)> = scene.strokes.clone();
+
+        // Outlines on top of every fill, as clipart draws its line layer: one stroke per
+        // outline style, in the order the styles first appear back to front.
         let mut lines = Vec::new();
-        let outline = style.outline.filter(|_| options.outlines);
         let any_highlight = scene.highlight.iter().any(|&h| h);
-        if outline.is_some() || any_highlight {
+        let any_outline = scene.outline.iter().any(Option::is_some);
+        if any_outline || any_highlight {
             let stretches = visible_edges(scene);
             let mut segments: Vec<Vec<[[f64; 2]; 2]>> = vec![Vec::new(); n];
             for (e, st) in scene.edges.iter().zip(&stretches) {
+                if scene.outline[e.instance].is_none() && !scene.highlight[e.instance] {
+                    continue;
+                }
                 for s in st {
                     // The ends exactly: stretches that meet at a vertex join there.
                     let p = |t: f64| {
@@ -250,36 +260,56 @@ impl Drawing {
                     segments[e.instance].push([p(s[0]), p(s[1])]);
                 }
             }
-            let mut pick = |highlighted: bool| -> Vec<(usize, Vec<Vec<[f64; 2]>>)> {
+            let mut styles: Vec<clipflip_clipart::StrokeStyle> = Vec::new();
+            for &mi in order {
+                if let Some(o) = scene.outline[mi] {
+                    if !scene.highlight[mi] && !styles.contains(&o) {
+                        styles.push(o);
+                    }
+                }
+            }
+            for (k, o) in styles.iter().enumerate() {
                 let mut paths = Vec::new();
                 for &mi in order {
-                    if scene.highlight[mi] == highlighted && !segments[mi].is_empty() {
+                    if !scene.highlight[mi]
+                        && scene.outline[mi] == Some(*o)
+                        && !segments[mi].is_empty()
+                    {
                         paths.push((mi, polylines(std::mem::take(&mut segments[mi]))));
                     }
                 }
-                paths
-            };
-            if let Some(o) = outline {
                 lines.push(Lines {
-                    id: "clipflip-outlines",
+                    id: if k == 0 {
+                        "clipflip-outlines".to_string()
+                    } else {
+                        format!("clipflip-outlines-{}", k + 1)
+                    },
                     color: o.color,
                     width: o.width,
-                    paths: pick(false),
+                    paths,
                 });
             }
             if any_highlight {
                 let extent = vb.width().max(vb.height());
+                let widest = scene.outline.iter().flatten().map(|o| o.width).reduce(f64::max);
+                let mut paths = Vec::new();
+                for &mi in order {
+                    if scene.highlight[mi] && !segments[mi].is_empty() {
+                        paths.push((mi, polylines(std::mem::take(&mut segments[mi]))));
+                    }
+                }
                 lines.push(Lines {
-                    id: "clipflip-highlight",
+                    id: "clipflip-highlight".to_string(),
                     color: HIGHLIGHT,
-                    width: highlight_width(outline.map(|o| o.width), extent),
-                    paths: pick(true),
+                    width: highlight_width(widest, extent),
+                    paths,
                 });
             }
         }
         Drawing {
             underpaint,
             groups,
+            strokes,
             lines,
         }
     }

@@ -23,6 +23,7 @@ pub(crate) fn fill_png(
     ph: u32,
 ) -> Result<Vec<u8>, crate::Error> {
     let tones_only = drawing.lines.iter().all(|l| l.paths.is_empty())
+        && drawing.strokes.is_empty()
         && drawing.groups.iter().all(|g| {
             scene.opaque[g.instance] && g.layers.iter().all(|l| l.kind != LayerKind::Shading)
         });
@@ -151,6 +152,10 @@ pub(crate) fn fill_pixmap(drawing: &Drawing, scene: &Scene, pw: u32, ph: u32) ->
         for layer in g.layers.iter().filter(|l| l.kind == LayerKind::Shading) {
             fill(&mut pixmap, layer.color, &layer.shapes);
         }
+    }
+    // The clipart's style strokes over every fill (input view).
+    for (color, shapes) in &drawing.strokes {
+        fill(&mut pixmap, *color, shapes);
     }
     for lines in &drawing.lines {
         let mut paint = Paint {

@@ -3,8 +3,10 @@
 //! - [`Camera`]: orthographic cameras of DESIGN.md §6 (the canonical views, `upper45`,
 //!   any azimuth/elevation) and the clipart's own camera ([`Camera::input`]), which is
 //!   framed exactly like the clipart so the scaffold overlays it 1:1.
-//! - [`Style`]: what the scaffold takes from the clipart: the outline stroke and the
-//!   shading parts, laid back onto the caps they sit on.
+//! - [`Style`]: what the scaffold takes from the clipart: each part's outline stroke, the
+//!   clipart's style strokes as painted (drawn in the input view, where the model's
+//!   visible edges are the clipart's own boundaries), and the shading parts, laid back
+//!   onto the caps they sit on.
 //! - [`render`]: the [`Scaffold`], as SVG with exact visibility (every face clipped by the
 //!   half-planes where other faces are in front, see the `visibility` module) and as PNG,
 //!   by default those same visible regions filled with analytic anti-aliasing
@@ -31,7 +33,7 @@ mod visibility;
 pub use camera::Camera;
 pub use error::Error;
 pub use scene::Viewport;
-pub use style::{Decal, Raster, RenderOptions, Style, HIGHLIGHT};
+pub use style::{Decal, Raster, RenderOptions, StrokeShape, Style, HIGHLIGHT};
 pub use tiny_skia::Pixmap;
 
 use clipflip_model::Model;
@@ -60,12 +62,12 @@ pub fn render(
     options: &RenderOptions,
 ) -> Result<Scaffold, Error> {
     let scene = scene_for(model, style, camera, options);
-    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera), true);
+    let drawing = Drawing::new(model, &scene, &order(model, camera), true);
     let svg = svg::write_svg(model, &scene, &drawing, &title(camera));
     let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
     let png = match options.raster {
         Raster::Vector => fill::fill_png(&drawing, &scene, pw, ph)?,
-        Raster::ZBuffer => encode(pixmap_of(model, style, &scene, options, camera))?,
+        Raster::ZBuffer => encode(pixmap_of(model, &scene, options, camera))?,
     };
     Ok(Scaffold {
         view: camera.name.clone(),
@@ -82,7 +84,7 @@ pub fn render_svg(
     options: &RenderOptions,
 ) -> String {
     let scene = scene_for(model, style, camera, options);
-    let drawing = Drawing::new(model, style, &scene, options, &order(model, camera), true);
+    let drawing = Drawing::new(model, &scene, &order(model, camera), true);
     svg::write_svg(model, &scene, &drawing, &title(camera))
 }
 
@@ -94,7 +96,7 @@ pub fn render_pixmap(
     options: &RenderOptions,
 ) -> Pixmap {
     let scene = scene_for(model, style, camera, options);
-    pixmap_of(model, style, &scene, options, camera)
+    pixmap_of(model, &scene, options, camera)
 }
 
 /// The raster scaffold alone, as PNG bytes.
@@ -141,7 +143,6 @@ fn scene_for(model: &Model, style: &Style, camera: &Camera, options: &RenderOpti
 
 fn pixmap_of(
     model: &Model,
-    style: &Style,
     scene: &Scene,
     options: &RenderOptions,
     camera: &Camera,
@@ -149,11 +150,11 @@ fn pixmap_of(
     let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
     match options.raster {
         Raster::Vector => {
-            let drawing = Drawing::new(model, style, scene, options, &order(model, camera), false);
+            let drawing = Drawing::new(model, scene, &order(model, camera), false);
             fill::fill_pixmap(&drawing, scene, pw, ph)
         }
         Raster::ZBuffer => {
-            raster::render_pixmap(style, scene, options, &order(model, camera), pw, ph)
+            raster::render_pixmap(scene, options, &order(model, camera), pw, ph)
         }
     }
 }

@@ -17,11 +17,12 @@
 //! the opaque parts as colourless occluders, laid over them back to front, so what lies
 //! behind a translucent part shows through it.
 
-use tiny_skia::{LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
+use clipflip_clipart::StrokeStyle;
+use tiny_skia::{FillRule, LineCap, LineJoin, Paint, PathBuilder, Pixmap, Stroke, Transform};
 
 use crate::drawing::highlight_width;
 use crate::scene::{lay_over, premultiplied, Scene, Viewport};
-use crate::style::{RenderOptions, Style, HIGHLIGHT};
+use crate::style::{RenderOptions, HIGHLIGHT};
 use crate::visibility::visible_edges;
 
 const EMPTY: u32 = u32::MAX;
@@ -303,7 +304,6 @@ struct Passes {
 /// changes between neighbours (every edge, silhouette or crease between different tones)
 /// then get `samples × samples` samples, and only those. Interiors cost one sample.
 pub(crate) fn render_pixmap(
-    style: &Style,
     scene: &Scene,
     options: &RenderOptions,
     order: &[usize],
@@ -396,21 +396,55 @@ pub(crate) fn render_pixmap(
         });
     }
 
-    let outline = style.outline.filter(|_| options.outlines);
+    // The clipart's style strokes over every fill (input view).
+    let transform = Transform::identity();
+    for (color, shapes) in &scene.strokes {
+        let mut pb = PathBuilder::new();
+        for c in shapes.iter().flatten().filter(|c| c.len() >= 3) {
+            for (i, p) in c.iter().enumerate() {
+                let q = ts1.apply(*p);
+                if i == 0 {
+                    pb.move_to(q[0] as f32, q[1] as f32);
+                } else {
+                    pb.line_to(q[0] as f32, q[1] as f32);
+                }
+            }
+            pb.close();
+        }
+        if let Some(path) = pb.finish() {
+            let mut paint = Paint {
+                anti_alias: true,
+                ..Paint::default()
+            };
+            paint.set_color_rgba8(color.r, color.g, color.b, color.a);
+            pixmap.fill_path(&path, &paint, FillRule::Winding, transform, None);
+        }
+    }
+
+    let any_outline = scene.outline.iter().any(Option::is_some);
     let any_highlight = scene.highlight.iter().any(|&h| h);
-    if outline.is_some() || any_highlight {
+    if any_outline || any_highlight {
         let extent = scene
             .viewport
             .view_box
             .width()
             .max(scene.viewport.view_box.height());
-        let mut normal = PathBuilder::new();
+        // One path per outline style, then the highlights.
+        let mut styles: Vec<(StrokeStyle, PathBuilder)> = Vec::new();
         let mut high = PathBuilder::new();
         for (e, stretches) in scene.edges.iter().zip(visible_edges(scene)) {
             let pb = if scene.highlight[e.instance] {
                 &mut high
+            } else if let Some(o) = scene.outline[e.instance] {
+                match styles.iter().position(|(s, _)| *s == o) {
+                    Some(k) => &mut styles[k].1,
+                    None => {
+                        styles.push((o, PathBuilder::new()));
+                        &mut styles.last_mut().expect("just pushed").1
+                    }
+                }
             } else {
-                &mut normal
+                continue;
             };
             for [t0, t1] in stretches {
                 let at = |t: f64| {
@@ -424,12 +458,14 @@ pub(crate) fn render_pixmap(
                 pb.line_to(q[0] as f32, q[1] as f32);
             }
         }
-        let transform = Transform::identity();
-        if let (Some(o), Some(path)) = (outline, normal.finish()) {
-            stroke(&mut pixmap, &path, o.color, o.width * s, transform);
+        for (o, pb) in styles {
+            if let Some(path) = pb.finish() {
+                stroke(&mut pixmap, &path, o.color, o.width * s, transform);
+            }
         }
         if let Some(path) = high.finish() {
-            let w = highlight_width(outline.map(|o| o.width), extent);
+            let widest = scene.outline.iter().flatten().map(|o| o.width).reduce(f64::max);
+            let w = highlight_width(widest, extent);
             stroke(&mut pixmap, &path, HIGHLIGHT, w * s, transform);
         }
     }

@@ -3,6 +3,7 @@
 
 use std::collections::HashMap;
 
+use clipflip_clipart::StrokeStyle;
 use clipflip_geom::{Frame, Point, Rect, Rgba, P3, V3};
 use clipflip_model::{FaceKind, Model, Tone};
 
@@ -115,6 +116,13 @@ pub(crate) struct Scene {
     /// (fill opacity below 1) shows what is behind it, as in the clipart: it hides only
     /// the rest of its own slab, so that it reads as one translucent layer.
     pub opaque: Vec<bool>,
+    /// Per instance, the stroke of its visible outline edges in this view (`None`: no
+    /// outline; in the input view a part outlined by the clipart's strokes has none, the
+    /// strokes themselves are drawn).
+    pub outline: Vec<Option<StrokeStyle>>,
+    /// The input view only: the clipart's style strokes as it paints them, in image
+    /// units, drawn over every part.
+    pub strokes: Vec<(Rgba, Vec<Vec<Contour>>)>,
     /// Per instance, whether its slab is convex (one convex outline, no hole): its front
     /// faces then tile its silhouette without overlapping, so none hides another (a ray
     /// enters a convex solid once) and they need no tests against each other.
@@ -266,6 +274,19 @@ impl Scene {
                 .collect(),
             toward_w: camera.toward.normalize().dot(&towards.normalize()),
             opaque: model.instances.iter().map(|m| m.fill.a == 255).collect(),
+            outline: model
+                .instances
+                .iter()
+                .map(|m| {
+                    let own = style.part_outlines.iter().any(|(p, _)| *p == m.part_id);
+                    if !options.outlines || (camera.input && own) {
+                        None
+                    } else {
+                        style.outline_of(&m.part_id)
+                    }
+                })
+                .collect(),
+            strokes: Vec::new(),
             convex: model
                 .instances
                 .iter()
@@ -449,6 +470,31 @@ impl Scene {
                         });
                     }
                 }
+            }
+        }
+        if camera.input && options.outlines {
+            for stroke in &style.strokes {
+                let shapes: Vec<Vec<Contour>> = stroke
+                    .regions
+                    .iter()
+                    .map(|region| {
+                        let contours = region
+                            .rings()
+                            .map(|r| {
+                                r.points()
+                                    .iter()
+                                    .map(|&p: &Point| {
+                                        let q = frame.to_world(Frame::svg_to_view(p, 0.0));
+                                        let (x, y, _) = camera.project(&q);
+                                        [x, y]
+                                    })
+                                    .collect()
+                            })
+                            .collect();
+                        orient(contours)
+                    })
+                    .collect();
+                s.strokes.push((stroke.color, shapes));
             }
         }
         if options.shading {

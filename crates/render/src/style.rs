@@ -7,15 +7,37 @@ use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::float::single::SingleFloatOverlay;
 use serde::{Deserialize, Serialize};
 
-/// What a scaffold takes from the clipart besides the model: its outline style and its
-/// shading parts.
+/// What a scaffold takes from the clipart besides the model: its outline styles, its
+/// style strokes as painted and its shading parts.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct Style {
-    /// Stroke of silhouette and crease edges: the clipart's outline style
-    /// ([`Clipart::outline_style`]); `None` draws no outlines.
+    /// Stroke of the silhouette and crease edges of every part without an entry in
+    /// `part_outlines`; `None` draws none. [`Style::from_clipart`] leaves it `None`: a
+    /// clipart's outlines are per part.
     pub outline: Option<StrokeStyle>,
+    /// Per part, the stroke of its visible edges in every view but the input view
+    /// ([`clipflip_clipart::Part::outline`]: its own stroke, or the line layer that
+    /// traces it).
+    #[serde(default)]
+    pub part_outlines: Vec<(PartId, StrokeStyle)>,
+    /// The clipart's style strokes as it paints them ([`Clipart::stroke_paint`]), drawn
+    /// over the parts in the input view instead of the parts' outlines there: in the view
+    /// the clipart was drawn from the model's visible edges are the clipart's own
+    /// boundaries, and these shapes are the clipart's own strokes along them (where a line
+    /// layer leaves a boundary unstroked, or strokes inside a part, so does this).
+    #[serde(default)]
+    pub strokes: Vec<StrokeShape>,
     /// Shading parts laid back onto the front caps they sit on.
     pub decals: Vec<Decal>,
+}
+
+/// A style stroke as the clipart paints it, SVG user units.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct StrokeShape {
+    /// The element it comes from.
+    pub element: String,
+    pub regions: Vec<Region>,
+    pub color: Rgba,
 }
 
 /// A shading part (role `shading`), or the piece of it over one host part.
@@ -31,6 +53,15 @@ pub struct Decal {
 }
 
 impl Style {
+    /// The outline stroke of the instances of `part` outside the input view.
+    pub fn outline_of(&self, part: &PartId) -> Option<StrokeStyle> {
+        self.part_outlines
+            .iter()
+            .find(|(p, _)| p == part)
+            .map(|(_, s)| *s)
+            .or(self.outline)
+    }
+
     /// The clipart's outline style and its shading parts, each split over the parts it
     /// covers: a piece goes to the geometry part painted last before it under that piece
     /// (the cap it was drawn on), on that part's front-most instance.
@@ -71,8 +102,27 @@ impl Style {
                 });
             }
         }
+        // Outlines of the parts in the model: a shading or ignored part has none.
+        let part_outlines = clipart
+            .parts
+            .iter()
+            .zip(&structure.parts)
+            .filter(|(_, sp)| sp.role == Role::Geometry)
+            .filter_map(|(p, _)| p.outline.map(|o| (p.id.clone(), o)))
+            .collect();
+        let strokes = clipart
+            .stroke_paint
+            .iter()
+            .map(|s| StrokeShape {
+                element: s.element.clone(),
+                regions: s.regions.clone(),
+                color: s.color,
+            })
+            .collect();
         Style {
-            outline: clipart.outline_style(),
+            outline: None,
+            part_outlines,
+            strokes,
             decals,
         }
     }
@@ -119,7 +169,8 @@ pub struct RenderOptions {
     /// Space around the model in views other than the input view, as a fraction of the
     /// model's larger projected side; default 0.06.
     pub margin: f64,
-    /// Draw outlines (when the style has an outline stroke); default true.
+    /// Draw outlines (when the style has outline strokes) and, in the input view, the
+    /// clipart's style strokes; default true.
     pub outlines: bool,
     /// Lay shading parts onto their caps; default true.
     pub shading: bool,

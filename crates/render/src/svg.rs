@@ -217,6 +217,17 @@ pub(crate) fn write_svg(model: &Model, scene: &Scene, drawing: &Drawing, title: 
         out.push_str("\n</g>\n");
     }
 
+    if !drawing.strokes.is_empty() {
+        out.push_str("<g id=\"clipflip-strokes\">");
+        for (color, shapes) in &drawing.strokes {
+            out.push_str("\n<path");
+            color_attrs(&mut out, "fill", *color);
+            out.push_str(" d=\"");
+            path_data(&mut out, &num, shapes);
+            out.push_str("\"/>");
+        }
+        out.push_str("\n</g>\n");
+    }
     for lines in &drawing.lines {
         let _ = write!(out, "<g id=\"{}\" fill=\"none\"", lines.id);
         color_attrs(&mut out, "stroke", lines.color);
