@@ -1,6 +1,9 @@
 //! Stage 1 on real clipart and on small SVGs that pin each rule down.
 
-use clipflip_clipart::{Clipart, Error, FillRule, ParseOptions, WarningKind};
+use clipflip_clipart::{
+    Clipart, Error, FillRule, ParseOptions, PartId, PartSource, StrokeRole, StrokeStyle,
+    WarningKind, MAX_DASHES,
+};
 use clipflip_geom::{Frame, Point, Rgba, View, P3};
 
 fn parse(svg: &str) -> Clipart {
@@ -218,27 +221,224 @@ fn opacity_and_gradients_give_a_flat_colour() {
 }
 
 #[test]
-fn stroke_only_paths_are_outlines_not_parts() {
+fn an_open_stroke_over_a_fill_is_a_rod_of_its_own() {
     let c = parse(&svg(
         r##"<rect width="50" height="50" fill="#abcdef"/><path d="M0 0L50 50" fill="none" stroke="#123456" stroke-width="3"/>"##,
     ));
-    assert_eq!(ids(&c), ["path0"]);
+    assert_eq!(ids(&c), ["path0", "path1"]);
+    let rod = c.part("path1").unwrap();
+    assert_eq!(rod.source, PartSource::Stroke);
+    assert_eq!(rod.fill.unwrap().color, "#123456".parse().unwrap());
+    // Butt caps: a 3-wide band as long as the line.
+    let len = 50.0 * 2f64.sqrt();
+    assert!(
+        (rod.region.area() - 3.0 * len).abs() < 0.05,
+        "{}",
+        rod.region.area()
+    );
+    assert_eq!(c.strokes.len(), 1);
+    assert_eq!(c.strokes[0].role, StrokeRole::Part);
+    assert_eq!(c.strokes[0].parts, [PartId::new("path1")]);
+    // The fill it crosses is not outlined by it, and nothing is painted as style.
+    assert!(c.part("path0").unwrap().outline.is_none());
+    assert!(c.stroke_paint.is_empty());
+    // Its centreline stays an outline for the sketch and the outline style.
     assert_eq!(c.outlines.len(), 1);
-    assert_eq!(c.outlines[0].element, "path1");
     let s = c.outline_style().unwrap();
     assert_eq!(s.color, "#123456".parse().unwrap());
     assert!((s.width - 3.0).abs() < 1e-9);
 }
 
 #[test]
-fn closed_outlines_become_unfilled_parts_when_nothing_is_filled() {
+fn closed_strokes_in_a_drawing_without_fills_are_hoops() {
     let c = parse(&svg(
         r##"<rect x="10" y="10" width="30" height="30" fill="none" stroke="#000"/><path d="M0 0L50 50" fill="none" stroke="#000"/>"##,
     ));
-    assert_eq!(ids(&c), ["path0"]);
-    assert!(c.parts[0].fill.is_none());
-    assert!((c.parts[0].region.area() - 900.0).abs() < 1e-6);
+    assert_eq!(ids(&c), ["path0", "path1"]);
+    let hoop = &c.parts[0].region;
+    assert_eq!(hoop.holes().len(), 1);
+    // A band of width 1 around a 30 × 30 square: 31² − 29².
+    assert!((hoop.area() - 120.0).abs() < 1e-6, "{}", hoop.area());
+    assert!(c.parts.iter().all(|p| p.source == PartSource::Stroke));
     assert_eq!(c.outlines.len(), 2);
+}
+
+#[test]
+fn a_fills_own_stroke_widens_it_and_in_another_colour_is_its_outline() {
+    let c = parse(&svg(
+        r##"<rect id="red" x="10" y="10" width="40" height="40" fill="#f00" stroke="#00f" stroke-width="4"/>
+        <rect id="same" x="60" y="10" width="20" height="20" fill="#0f0" stroke="#0f0" stroke-width="2"/>"##,
+    ));
+    let red = c.part("red").unwrap();
+    assert_eq!(red.source, PartSource::FillAndStroke);
+    // Widened by half the stroke width on every side; miter joins keep the corners.
+    assert!(
+        (red.region.area() - 44.0 * 44.0).abs() < 1e-6,
+        "{}",
+        red.region.area()
+    );
+    assert_eq!(red.outline.unwrap().color, Rgba::rgb(0, 0, 255));
+    assert_eq!(red.fill.unwrap().color, Rgba::rgb(255, 0, 0));
+    // The blue band is painted over the red fill as the clipart paints it.
+    let band: f64 = c.stroke_paint[0].regions.iter().map(|r| r.area()).sum();
+    assert_eq!(c.stroke_paint.len(), 1);
+    assert!((band - (44.0 * 44.0 - 36.0 * 36.0)).abs() < 1e-6, "{band}");
+    let same = c.part("same").unwrap();
+    assert!((same.region.area() - 22.0 * 22.0).abs() < 1e-6);
+    assert!(
+        same.outline.is_none(),
+        "a stroke in the fill's colour only widens"
+    );
+    assert!(c.strokes.iter().all(|s| s.role == StrokeRole::Widens));
+}
+
+#[test]
+fn dashed_strokes_make_one_part_per_dash() {
+    let c = parse(&svg(
+        r##"<path d="M10 50H90" fill="none" stroke="#000" stroke-width="4" stroke-dasharray="10 10"/>"##,
+    ));
+    assert_eq!(ids(&c), ["path0/0", "path0/1", "path0/2", "path0/3"]);
+    for (k, p) in c.parts.iter().enumerate() {
+        let b = p.region.bbox();
+        let x0 = 10.0 + 20.0 * k as f64;
+        assert!(
+            (b.x0 - x0).abs() < 1e-4 && (b.x1 - x0 - 10.0).abs() < 1e-4,
+            "{k}: {b:?}"
+        );
+        assert!((p.region.area() - 40.0).abs() < 1e-4);
+    }
+    assert!(c.warnings.is_empty());
+}
+
+#[test]
+fn a_pattern_of_tiny_dashes_is_bounded_and_drawn_solid() {
+    let c = parse(&svg(
+        r##"<path id="fine" d="M10 50H90" fill="none" stroke="#000" stroke-width="4" stroke-dasharray="0.001 0.001"/>"##,
+    ));
+    let w = c
+        .warnings
+        .iter()
+        .find(|w| w.kind == WarningKind::StrokeLimit)
+        .expect("warned");
+    assert_eq!(w.element, "fine");
+    assert!(w.message.contains("40000 dashes"), "{}", w.message);
+    assert!(w.message.contains(&MAX_DASHES.to_string()), "{}", w.message);
+    assert_eq!(ids(&c), ["fine"]);
+    assert!((c.parts[0].region.area() - 320.0).abs() < 1e-4);
+}
+
+#[test]
+fn round_caps_and_joins_follow_the_stroke() {
+    let c = parse(&svg(
+        r##"<path d="M20 20H80V80" fill="none" stroke="#000" stroke-width="10" stroke-linecap="round" stroke-linejoin="round"/>"##,
+    ));
+    let r = &c.parts[0].region;
+    // Two 60 × 10 bands sharing a 5 × 5 corner, a quarter disc at the join and a half
+    // disc at each end (radius 5).
+    let quarter = std::f64::consts::PI * 25.0 / 4.0;
+    let expected = 600.0 + 600.0 - 25.0 + quarter + 4.0 * quarter;
+    assert!(
+        (r.area() - expected).abs() < 0.3,
+        "{} vs {expected}",
+        r.area()
+    );
+    let b = r.bbox();
+    assert!(
+        (b.x0 - 15.0).abs() < 0.01 && (b.y1 - 85.0).abs() < 0.01,
+        "{b:?}"
+    );
+    assert!(
+        (b.y0 - 15.0).abs() < 0.01 && (b.x1 - 85.0).abs() < 0.01,
+        "{b:?}"
+    );
+    // The same path with butt caps and miter joins: a square corner, flat ends.
+    let c = parse(&svg(
+        r##"<path d="M20 20H80V80" fill="none" stroke="#000" stroke-width="10"/>"##,
+    ));
+    assert!((c.parts[0].region.area() - 1200.0).abs() < 1e-4);
+}
+
+#[test]
+fn an_outline_layer_over_fills_is_their_outline_style_not_a_sheet() {
+    // Two fills side by side, a black line layer over them tracing their outer boundary
+    // and the edge they share, one detail line across the left fill, and a later fill
+    // painted over part of the line layer.
+    let c = parse(&svg(
+        r##"<rect id="left" x="10" y="10" width="40" height="40" fill="#fcea2b"/>
+        <rect id="right" x="50" y="10" width="40" height="40" fill="#92d3f5"/>
+        <g id="line" fill="none" stroke="#000" stroke-width="2">
+          <path id="frame" d="M10 10H90V50H10Z M50 10V50"/>
+          <path id="detail" d="M20 30H40"/>
+        </g>
+        <rect id="sticker" x="80" y="40" width="20" height="20" fill="#d22f27"/>"##,
+    ));
+    assert_eq!(ids(&c), ["left", "right", "detail", "sticker"]);
+    let black = StrokeStyle {
+        color: Rgba::BLACK,
+        width: 2.0,
+    };
+    assert_eq!(c.part("left").unwrap().outline, Some(black));
+    assert_eq!(c.part("right").unwrap().outline, Some(black));
+    assert_eq!(c.part("detail").unwrap().source, PartSource::Stroke);
+    assert!(c.part("sticker").unwrap().outline.is_none());
+    let frame = c.strokes.iter().find(|s| s.element == "frame").unwrap();
+    assert_eq!(frame.role, StrokeRole::Outline);
+    assert_eq!(frame.parts, [PartId::new("left"), PartId::new("right")]);
+    // No part is made of the line layer's frame; its paint is the frame less the sticker
+    // painted over it.
+    assert!(c.parts.iter().all(|p| p.element != "frame"));
+    assert_eq!(c.stroke_paint.len(), 1);
+    let paint: f64 = c.stroke_paint[0].regions.iter().map(|r| r.area()).sum();
+    // The frame's band (miter corners) and the shared edge's between it.
+    let band = 82.0 * 42.0 - 78.0 * 38.0 + 2.0 * 38.0;
+    // Under the sticker: 11 units of the right and the bottom band, less their corner.
+    let under_sticker = 2.0 * 11.0 + 2.0 * 11.0 - 4.0;
+    assert!((paint - (band - under_sticker)).abs() < 1e-4, "{paint}");
+}
+
+#[test]
+fn a_floor_lamps_pole_and_foot_are_rods() {
+    let c = Clipart::from_svg(
+        &fixture("corpus/openmoji/1F6CB.svg"),
+        &ParseOptions::default(),
+    )
+    .unwrap();
+    let rods: Vec<&str> = c
+        .parts
+        .iter()
+        .filter(|p| p.source == PartSource::Stroke)
+        .map(|p| p.id.as_str())
+        .collect();
+    assert_eq!(rods, ["path16", "path17"]);
+    // The pole rises from the foot to the shade, 2 units wide.
+    let pole = c.part("path16").unwrap().region.bbox();
+    assert!(pole.height() > 40.0 && pole.width() > 10.0, "{pole:?}");
+    // The couch and the shade keep their fills, outlined by the black line layer, which
+    // is not geometry.
+    let fills = c.parts.iter().filter(|p| p.source == PartSource::Fill);
+    assert_eq!(fills.clone().count(), 9);
+    assert!(fills
+        .clone()
+        .all(|p| p.outline.is_some_and(|o| o.color == Rgba::BLACK)));
+    assert!(c
+        .strokes
+        .iter()
+        .filter(|s| s.role == StrokeRole::Outline)
+        .all(|s| !s.parts.is_empty()));
+}
+
+#[test]
+fn a_tractors_fender_is_a_rod() {
+    let c = Clipart::from_svg(
+        &fixture("corpus/openmoji/1F69C.svg"),
+        &ParseOptions::default(),
+    )
+    .unwrap();
+    let fender = c.part("path14").expect("the fender is a part");
+    assert_eq!(fender.source, PartSource::Stroke);
+    let b = fender.region.bbox();
+    // An arc over the big rear wheel.
+    assert!(b.width() > 20.0 && b.height() > 10.0, "{b:?}");
 }
 
 #[test]
@@ -346,9 +546,10 @@ fn bad_input_is_an_error_not_a_panic() {
         Clipart::from_svg(svg("").as_bytes(), &o),
         Err(Error::NoParts)
     );
+    // A path that neither fills nor strokes anything.
     assert_eq!(
         Clipart::from_svg(
-            svg(r#"<path d="M0 0L10 10" stroke="black"/>"#).as_bytes(),
+            svg(r#"<path d="M0 0L10 10" fill="none"/><path d="M5 5" stroke="black"/>"#).as_bytes(),
             &o
         ),
         Err(Error::NoParts)

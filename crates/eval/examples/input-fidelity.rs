@@ -41,8 +41,8 @@ fn agreement(a: &[[u8; 4]], b: &[[u8; 4]]) -> f64 {
         }
         covered += 1;
         let alpha_ok = (i32::from(p[3]) - i32::from(q[3])).abs() <= ALPHA_TOL;
-        let color_ok = !(ca && cb)
-            || (0..3).all(|k| (i32::from(p[k]) - i32::from(q[k])).abs() <= CHANNEL_TOL);
+        let color_ok =
+            !(ca && cb) || (0..3).all(|k| (i32::from(p[k]) - i32::from(q[k])).abs() <= CHANNEL_TOL);
         if alpha_ok && color_ok {
             agree += 1;
         }
@@ -150,7 +150,11 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         files
             .par_iter()
             .map(|f| {
-                let name = f.file_name().unwrap_or_default().to_string_lossy().into_owned();
+                let name = f
+                    .file_name()
+                    .unwrap_or_default()
+                    .to_string_lossy()
+                    .into_owned();
                 let r = std::fs::read(f).map_err(|e| e.to_string()).and_then(|d| {
                     std::panic::catch_unwind(|| score(&d, svg))
                         .unwrap_or_else(|_| Err("PANIC".to_string()))
@@ -170,7 +174,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 if let Some(b) = b {
                     svg_rows.push((*b, name.as_str()));
                 }
-                lines.push_str(&format!("{a:.5} {} {name}\n", b.map_or(String::new(), |b| format!("{b:.5}"))));
+                lines.push_str(&format!(
+                    "{a:.5} {} {name}\n",
+                    b.map_or(String::new(), |b| format!("{b:.5}"))
+                ));
             }
             Err(e) => {
                 failures.push((name, e));

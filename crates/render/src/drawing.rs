@@ -88,12 +88,7 @@ impl Drawing {
     /// underpaints (the SVG needs them, the filled raster does not).
     /// The scene carries the style (outline strokes, style strokes, decals) and the
     /// options as they apply to its view.
-    pub fn new(
-        model: &Model,
-        scene: &Scene,
-        order: &[usize],
-        underpaints: bool,
-    ) -> Drawing {
+    pub fn new(model: &Model, scene: &Scene, order: &[usize], underpaints: bool) -> Drawing {
         let vb = scene.viewport.view_box;
         let visible = visible_faces(scene);
         // Image units per CSS pixel of the SVG's own size.
@@ -291,7 +286,12 @@ impl Drawing {
             }
             if any_highlight {
                 let extent = vb.width().max(vb.height());
-                let widest = scene.outline.iter().flatten().map(|o| o.width).reduce(f64::max);
+                let widest = scene
+                    .outline
+                    .iter()
+                    .flatten()
+                    .map(|o| o.width)
+                    .reduce(f64::max);
                 let mut paths = Vec::new();
                 for &mi in order {
                     if scene.highlight[mi] && !segments[mi].is_empty() {

@@ -141,21 +141,14 @@ fn scene_for(model: &Model, style: &Style, camera: &Camera, options: &RenderOpti
     Scene::new(model, style, camera, vp, options)
 }
 
-fn pixmap_of(
-    model: &Model,
-    scene: &Scene,
-    options: &RenderOptions,
-    camera: &Camera,
-) -> Pixmap {
+fn pixmap_of(model: &Model, scene: &Scene, options: &RenderOptions, camera: &Camera) -> Pixmap {
     let (pw, ph) = raster::raster_size(&scene.viewport, options.size.max(1));
     match options.raster {
         Raster::Vector => {
             let drawing = Drawing::new(model, scene, &order(model, camera), false);
             fill::fill_pixmap(&drawing, scene, pw, ph)
         }
-        Raster::ZBuffer => {
-            raster::render_pixmap(scene, options, &order(model, camera), pw, ph)
-        }
+        Raster::ZBuffer => raster::render_pixmap(scene, options, &order(model, camera), pw, ph),
     }
 }
 
