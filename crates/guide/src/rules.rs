@@ -37,6 +37,9 @@
 //!    its size ([`RulesOptions::join`]) *joins* it (a roof on its walls, an armrest on a
 //!    seat, a blanket on a mattress).
 //! 4. **Own thickness.**
+//!    - A *rod* (a part made of a stroke, [`rod_width`]: a lamp's pole, a fender, a
+//!      spoke) is as deep as its stroke is wide, whatever it is drawn on or crosses: a
+//!      drawn pole or wire is round in section.
 //!    - A *board seen edge-on* (a shelf, a seat, a table top, a side panel) is a plank at
 //!      most `D/3` thick ([`RulesOptions::board_thickness`]) and at least 0.4 of the
 //!      silhouette long along its axis ([`RulesOptions::board_length`]), horizontal or
@@ -212,6 +215,18 @@ pub enum DepthRule {
     /// A broad part reaching out of a comparable earlier one (a roof on its walls):
     /// spans its depth.
     Joined,
+    /// A rod (a part made of a stroke: a pole, a fender, a spoke): as deep as its stroke
+    /// is wide, placed by the paint order.
+    Rod,
+}
+
+/// The stroke width of a part made of a stroke ([`PartSource::Stroke`]), `None` for any
+/// other part.
+pub fn rod_width(part: &clipflip_clipart::Part) -> Option<f64> {
+    (part.source == clipflip_clipart::PartSource::Stroke)
+        .then(|| part.stroke.map(|s| s.width))
+        .flatten()
+        .filter(|w| w.is_finite() && *w > 0.0)
 }
 
 impl DepthRule {
@@ -293,7 +308,11 @@ fn layout_in(
         let pi = inst.part;
         let own = shapes[pi].width.min(depth);
         d[i] = own;
-        if structure.parts[pi].copies == 1 {
+        if let Some(w) = rod_width(&clipart.parts[pi]) {
+            // A rod is round: as deep as it is wide, whatever it is drawn on or crosses.
+            d[i] = w.min(depth);
+            rule[i] = DepthRule::Rod;
+        } else if structure.parts[pi].copies == 1 {
             if rel.board[pi] {
                 d[i] = depth;
                 // Seen from above, a board stands on what it is drawn on.

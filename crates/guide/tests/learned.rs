@@ -305,3 +305,23 @@ fn details_never_stand_far_in_front_of_what_they_are_drawn_on() {
     }
     assert!(checked > 20, "{checked} hosted parts");
 }
+
+/// The floor lamp's pole and foot (open strokes) are rods: the learned guide makes them
+/// as deep as their stroke is wide, whatever slab the trees would give them.
+#[test]
+fn a_floor_lamps_pole_is_as_deep_as_it_is_wide() {
+    let path =
+        PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../fixtures/corpus/openmoji/1F6CB.svg");
+    let c = Clipart::from_svg(&std::fs::read(path).unwrap(), &ParseOptions::default()).unwrap();
+    let p = predict(Model::builtin(), &c, &features(&c), None);
+    let mut rods = 0;
+    for (part, q) in c.parts.iter().zip(&p.parts) {
+        if part.source == clipflip_clipart::PartSource::Stroke {
+            rods += 1;
+            let w = part.stroke.unwrap().width;
+            assert!((q.front - q.back - w).abs() < 1e-9, "{}: {q:?}", part.id);
+            assert!((q.thickness - w).abs() < 1e-9, "{}", part.id);
+        }
+    }
+    assert_eq!(rods, 2);
+}

@@ -208,3 +208,22 @@ fn benchmark_layouts_are_finite_and_consistent_with_the_paint_order() {
     }
     assert!(cases >= 4, "the repository's benchmark cases are missing");
 }
+
+/// A rod (a part made of a stroke) is as deep as its stroke is wide, even drawn over a
+/// broad part it would otherwise be a relief on.
+#[test]
+fn a_rod_is_as_deep_as_its_stroke_is_wide() {
+    let (s, _, depth) = slabs(
+        r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
+  <rect id="body" x="10" y="10" width="80" height="60" fill="#92d3f5"/>
+  <path id="pole" d="M50 20V90" fill="none" stroke="#000" stroke-width="4"/>
+</svg>"##,
+        r#"{"version": 1}"#,
+    );
+    let pole = get(&s, "pole");
+    assert_eq!(pole.rule, DepthRule::Rod);
+    assert!((pole.d - 4.0).abs() < 1e-9, "{pole:?}");
+    assert!(pole.d < depth);
+    // Paint order still puts it in front of the body it is drawn over.
+    assert!(front(pole) > front(get(&s, "body")));
+}

@@ -303,7 +303,26 @@ pub fn predict(model: &Model, clipart: &Clipart, f: &Features, view: Option<View
     };
     let class = view.map(ViewClass::of).unwrap_or(chosen);
     let pr = prior(clipart, class, f.scale);
-    predict_with(model, f, &pr, view, probs, predicted, chosen)
+    let mut p = predict_with(model, f, &pr, view, probs, predicted, chosen);
+    rods_are_round(clipart, &mut p);
+    p
+}
+
+/// A rod (a part made of a stroke: a lamp's pole, a fender, a spoke) is as deep as it is
+/// wide, centred where the model put it. A rule over the model's output: the training
+/// drawings draw no strokes as parts (their line layers are outlines), so the trees have
+/// never seen a rod's slab and give it the span of whatever it resembles.
+fn rods_are_round(clipart: &Clipart, p: &mut Prediction) {
+    for (part, q) in clipart.parts.iter().zip(&mut p.parts) {
+        let Some(w) = crate::rules::rod_width(part) else {
+            continue;
+        };
+        let d = w.min(p.depth);
+        let c = 0.5 * (q.front + q.back);
+        q.front = c + d / 2.0;
+        q.back = c - d / 2.0;
+        q.thickness = if q.copies > 1 { q.thickness.min(d) } else { d };
+    }
 }
 
 /// [`predict`] once the view is chosen and its prior made: `probs` the view classes'
