@@ -3,7 +3,7 @@
 //! paints like resvg's rendering of the clipart at the same size.
 //!
 //! ```text
-//! cargo run -p clipflip-eval --release --example input-fidelity -- DIR [JOBS] [--svg] [--out FILE]
+//! cargo run -p clipflip-eval --release --example input-fidelity -- DIR [JOBS] [--svg] [--out FILE] [--diff DIR]
 //! ```
 //!
 //! Agreement: of the pixels covered in either image (alpha > 32), the share where the two
@@ -11,7 +11,9 @@
 //! alpha) within 48. `--svg` also rasterises the scaffold's SVG with resvg and scores it
 //! the same way. Prints one line per file (agreement, then the file) to `--out` if given,
 //! and the summary: files, failures (no parts or an error, by message), min / p1 /
-//! median, the share of files at 0.99 or more, and the ten worst.
+//! median, the share of files at 0.99 or more, and the ten worst. `--diff DIR` writes, for
+//! each file below 0.99, the scaffold, resvg's rendering and the disagreeing pixels side
+//! by side.
 
 use clipflip_pipeline::{BuildOptions, GuideInput, Project};
 use rayon::prelude::*;
@@ -66,8 +68,41 @@ fn resvg_render(tree: &usvg::Tree, w: u32, h: u32) -> Option<tiny_skia::Pixmap> 
     Some(pixmap)
 }
 
-/// (agreement of the PNG, of the SVG through resvg) or the error.
-fn score(data: &[u8], svg: bool) -> Result<(f64, Option<f64>), String> {
+/// The scaffold, resvg's rendering and the pixels where they disagree (magenta), side by
+/// side over white.
+fn diff_image(png: &tiny_skia::Pixmap, reference: &tiny_skia::Pixmap) -> Option<Vec<u8>> {
+    let (w, h) = (png.width(), png.height());
+    let mut out = tiny_skia::Pixmap::new(3 * w, h)?;
+    out.fill(tiny_skia::Color::WHITE);
+    let paint = tiny_skia::PixmapPaint::default();
+    let id = tiny_skia::Transform::identity();
+    out.draw_pixmap(0, 0, png.as_ref(), &paint, id, None);
+    out.draw_pixmap(w as i32, 0, reference.as_ref(), &paint, id, None);
+    let (a, b) = (straight(png), straight(reference));
+    let mut mask = tiny_skia::Pixmap::new(w, h)?;
+    for (i, px) in mask.pixels_mut().iter_mut().enumerate() {
+        let one = agreement(&a[i..=i], &b[i..=i]);
+        let covered = a[i][3] > COVERED || b[i][3] > COVERED;
+        let c = if !covered {
+            [255, 255, 255, 255]
+        } else if one < 1.0 {
+            [255, 0, 255, 255]
+        } else {
+            [200, 200, 200, 255]
+        };
+        *px = tiny_skia::ColorU8::from_rgba(c[0], c[1], c[2], c[3]).premultiply();
+    }
+    out.draw_pixmap(2 * w as i32, 0, mask.as_ref(), &paint, id, None);
+    out.encode_png().ok()
+}
+
+/// (agreement of the PNG, of the SVG through resvg) or the error; with `diff`, the diff
+/// image of a file below 0.99 is written there.
+fn score(
+    data: &[u8],
+    svg: bool,
+    diff: Option<&std::path::Path>,
+) -> Result<(f64, Option<f64>), String> {
     let project = Project::open(data, None, GuideInput::Learned, &BuildOptions::default())
         .map_err(|e| e.to_string())?;
     let camera = project
@@ -82,9 +117,14 @@ fn score(data: &[u8], svg: bool) -> Result<(f64, Option<f64>), String> {
     let png = tiny_skia::Pixmap::decode_png(&scaffold.png).map_err(|e| e.to_string())?;
     let (w, h) = (png.width(), png.height());
     let tree = usvg::Tree::from_data(data, &usvg::Options::default()).map_err(|e| e.to_string())?;
-    let reference = resvg_render(&tree, w, h).ok_or("empty raster")?;
-    let reference = straight(&reference);
+    let reference_pixmap = resvg_render(&tree, w, h).ok_or("empty raster")?;
+    let reference = straight(&reference_pixmap);
     let a = agreement(&straight(&png), &reference);
+    if let Some(path) = diff.filter(|_| a < 0.99) {
+        if let Some(bytes) = diff_image(&png, &reference_pixmap) {
+            std::fs::write(path, bytes).map_err(|e| e.to_string())?;
+        }
+    }
     let b = if svg {
         let t = usvg::Tree::from_str(&scaffold.svg, &usvg::Options::default())
             .map_err(|e| e.to_string())?;
@@ -129,16 +169,21 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut jobs = 2;
     let mut svg = false;
     let mut out = None;
+    let mut diff: Option<std::path::PathBuf> = None;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--svg" => svg = true,
             "--out" => out = args.next(),
+            "--diff" => diff = args.next().map(Into::into),
             _ if dir.is_none() => dir = Some(std::path::PathBuf::from(a)),
             _ => jobs = a.parse()?,
         }
     }
-    let dir = dir.ok_or("usage: input-fidelity DIR [JOBS] [--svg] [--out FILE]")?;
+    let dir = dir.ok_or("usage: input-fidelity DIR [JOBS] [--svg] [--out FILE] [--diff DIR]")?;
+    if let Some(d) = &diff {
+        std::fs::create_dir_all(d)?;
+    }
     let mut files: Vec<_> = std::fs::read_dir(&dir)?
         .filter_map(|e| e.ok().map(|e| e.path()))
         .filter(|p| p.extension().is_some_and(|x| x.eq_ignore_ascii_case("svg")))
@@ -156,7 +201,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                     .to_string_lossy()
                     .into_owned();
                 let r = std::fs::read(f).map_err(|e| e.to_string()).and_then(|d| {
-                    std::panic::catch_unwind(|| score(&d, svg))
+                    let stem = f.file_stem().unwrap_or_default().to_string_lossy();
+                    let path = diff.as_ref().map(|d| d.join(format!("{stem}.png")));
+                    std::panic::catch_unwind(|| score(&d, svg, path.as_deref()))
                         .unwrap_or_else(|_| Err("PANIC".to_string()))
                 });
                 (name, r)
