@@ -538,13 +538,17 @@ impl Walker<'_> {
                 };
                 let samples = trace::samples(&centre.points, centre.closed, 0.5 * p.style.width);
                 let mut hits: Vec<(usize, f64)> = Vec::new();
-                let mut on = 0.0;
-                let mut total = 0.0;
+                let (mut on, mut total) = (0.0, 0.0);
+                // Counts too: a zero-length subpath (a dot of a round cap) is one sample
+                // of no length.
+                let (mut n_on, mut n) = (0usize, 0usize);
                 for (q, len) in samples {
                     total += len;
+                    n += 1;
                     index.near(q, r, &mut near);
                     if !near.is_empty() {
                         on += len;
+                        n_on += 1;
                     }
                     for &f in &near {
                         match hits.iter_mut().find(|h| h.0 == f) {
@@ -553,7 +557,11 @@ impl Walker<'_> {
                         }
                     }
                 }
-                let is_outline = total > 0.0 && on >= trace::TRACED_SHARE * total;
+                let is_outline = if total > 0.0 {
+                    on >= trace::TRACED_SHARE * total
+                } else {
+                    n > 0 && n_on as f64 >= trace::TRACED_SHARE * n as f64
+                };
                 if is_outline {
                     for (f, len) in hits {
                         if !touched.contains(&f) {
