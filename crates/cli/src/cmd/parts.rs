@@ -7,7 +7,7 @@ use std::path::PathBuf;
 use std::process::ExitCode;
 
 use anyhow::{Context, Result};
-use clipflip_clipart::{Clipart, ParseOptions};
+use clipflip_clipart::{Clipart, ParseOptions, StrokeRole};
 use clipflip_geom::View;
 use clipflip_guide::learned::{self, Model, Prediction, Suggestion, SuggestionValue};
 use clipflip_structure::{Annotations, OrderSource, Role, Structure};
@@ -60,6 +60,8 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 "opacity": p.fill.map(|f| f.color.opacity()),
                 "fill_rule": p.fill.map(|f| f.rule),
                 "stroke": p.stroke,
+                "source": p.source,
+                "outline": p.outline,
                 "bbox": rect(p.region.bbox()),
                 "area": p.region.area(),
                 "holes": p.region.holes().len(),
@@ -67,6 +69,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
                 "role": role,
             })).collect::<Vec<_>>(),
             "outline": clipart.outline_style(),
+            "strokes": clipart.strokes,
             "warnings": clipart.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
         });
         if let Some(s) = &structure {
@@ -172,7 +175,7 @@ fn role_name(r: Role) -> &'static str {
 }
 
 fn print_table(c: &Clipart, roles: &[Role]) {
-    let rows: Vec<[String; 8]> = c
+    let rows: Vec<[String; 10]> = c
         .parts
         .iter()
         .zip(roles)
@@ -184,6 +187,10 @@ fn print_table(c: &Clipart, roles: &[Role]) {
                 p.fill
                     .map(|f| f.color.to_string())
                     .unwrap_or_else(|| "none".into()),
+                p.source.name().to_string(),
+                p.outline
+                    .map(|o| format!("{} {}", o.color, o.width))
+                    .unwrap_or_else(|| "-".into()),
                 format!("{:.2},{:.2} {:.2}x{:.2}", b.x0, b.y0, b.width(), b.height()),
                 format!("{:.2}", p.region.area()),
                 p.region.holes().len().to_string(),
@@ -193,7 +200,7 @@ fn print_table(c: &Clipart, roles: &[Role]) {
         })
         .collect();
     let head = [
-        "id", "element", "fill", "bbox", "area", "holes", "paint", "role",
+        "id", "element", "fill", "from", "outline", "bbox", "area", "holes", "paint", "role",
     ];
     let widths: Vec<usize> = (0..head.len())
         .map(|i| {
@@ -226,6 +233,24 @@ fn print_table(c: &Clipart, roles: &[Role]) {
     );
     if let Some(o) = c.outline_style() {
         println!("outline: {} width {}", o.color, o.width);
+    }
+    // What every stroke became: parts of its own, its fill widened, or the outline
+    // style of the parts it traces.
+    for s in &c.strokes {
+        let parts: Vec<&str> = s.parts.iter().map(|p| p.as_str()).collect();
+        let what = match s.role {
+            StrokeRole::Part => format!("parts {}", parts.join(", ")),
+            StrokeRole::Widens => format!("widens {}", parts.join(", ")),
+            StrokeRole::Outline if parts.is_empty() => {
+                "outline layer (of no part's boundary for long enough)".to_string()
+            }
+            StrokeRole::Outline => format!("outline of {}", parts.join(", ")),
+            StrokeRole::Dropped => "dropped (draws no area)".to_string(),
+        };
+        println!(
+            "stroke {} ({} width {}): {what}",
+            s.element, s.style.color, s.style.width
+        );
     }
     for w in &c.warnings {
         println!("warning: {w}");

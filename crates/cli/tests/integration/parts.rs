@@ -72,6 +72,39 @@ fn openmoji_json_has_its_outline_style() {
     assert_eq!(v["outline"]["width"], 2.0);
 }
 
+/// Which strokes became parts and which became outline style: a column per part and a
+/// line per stroke in the table, the same in JSON.
+#[test]
+fn the_floor_lamps_strokes_say_what_they_became() {
+    let file = fixture("corpus/openmoji/1F6CB.svg");
+    let o = clipflip(&["parts", file.to_str().unwrap()]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let out = stdout(&o);
+    let header = out.lines().next().unwrap();
+    assert!(header.contains("from") && header.contains("outline"), "{header}");
+    let pole = out.lines().find(|l| l.starts_with("path16 ")).unwrap();
+    assert!(pole.contains("stroke"), "{pole}");
+    let shade = out.lines().find(|l| l.starts_with("path8 ")).unwrap();
+    assert!(shade.contains(" fill ") && shade.contains("#000000 2"), "{shade}");
+    assert!(
+        out.contains("stroke path16 (#000000 width 2): parts path16"),
+        "{out}"
+    );
+    assert!(
+        out.contains("stroke path12 (#000000 width 2): outline of path8"),
+        "{out}"
+    );
+    let v = json(&["parts", "--json", file.to_str().unwrap()]);
+    let parts = v["parts"].as_array().unwrap();
+    let pole = parts.iter().find(|p| p["id"] == "path16").unwrap();
+    assert_eq!(pole["source"], "stroke");
+    assert!(pole["outline"].is_null());
+    let strokes = v["strokes"].as_array().unwrap();
+    let s12 = strokes.iter().find(|s| s["element"] == "path12").unwrap();
+    assert_eq!(s12["role"], "outline");
+    assert_eq!(s12["parts"], serde_json::json!(["path8"]));
+}
+
 #[test]
 fn annotations_add_the_resolved_structure() {
     let case = fixture("benchmark/kitchen_chair_front");
