@@ -152,6 +152,15 @@ impl Session {
             "palette": c.palette().iter().map(|p| p.hex()).collect::<Vec<_>>(),
             "outline": c.outline_style().map(|s| json!({"color": s.color.hex(), "width": s.width})),
             "warnings": c.warnings.iter().map(|w| w.to_string()).collect::<Vec<_>>(),
+            // What every stroke became: parts (rods), a widening of its fill, or the
+            // outline style of the parts it traces.
+            "strokes": c.strokes.iter().map(|s| json!({
+                "element": s.element,
+                "color": s.style.color.hex(),
+                "width": s.style.width,
+                "role": s.role.name(),
+                "parts": s.parts,
+            })).collect::<Vec<_>>(),
             "parts": c.parts.iter().zip(&roles).map(|(p, role)| json!({
                 "id": p.id,
                 "element": p.element,
@@ -159,6 +168,8 @@ impl Session {
                 "fill": p.fill.map(|f| f.color.hex()),
                 "opacity": p.fill.map(|f| f.color.opacity()),
                 "stroke": p.stroke.map(|s| json!({"color": s.color.hex(), "width": s.width})),
+                "source": p.source.name(),
+                "outline": p.outline.map(|s| json!({"color": s.color.hex(), "width": s.width})),
                 "bbox": rect(p.region.bbox()),
                 "area": p.region.area(),
                 "holes": p.region.holes().len(),

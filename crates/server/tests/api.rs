@@ -876,3 +876,31 @@ async fn a_guide_file_beside_the_svg_is_used_and_a_bad_one_is_named() {
     assert_eq!(r.status, StatusCode::OK);
     assert_eq!(r.json()["guide"], "learned");
 }
+
+/// The app learns which strokes became parts and which became outline style.
+#[tokio::test]
+async fn parts_say_what_the_strokes_became() {
+    let p = project("strokes");
+    std::fs::copy(fixture("corpus/openmoji/1F6CB.svg"), p.dir.join("lamp.svg")).unwrap();
+    let r = post(&p.app, "/api/open?file=lamp.svg", Body::empty()).await;
+    assert_eq!(r.status, StatusCode::OK, "{}", r.text());
+    let v = get(&p.app, "/api/parts").await.json();
+    let part = |id: &str| {
+        v["parts"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .find(|q| q["id"] == id)
+            .unwrap_or_else(|| panic!("no {id}"))
+            .clone()
+    };
+    assert_eq!(part("path16")["source"], "stroke");
+    assert_eq!(part("path8")["source"], "fill");
+    assert_eq!(part("path8")["outline"]["color"], "#000000");
+    let strokes = v["strokes"].as_array().unwrap();
+    let pole = strokes.iter().find(|s| s["element"] == "path16").unwrap();
+    assert_eq!(pole["role"], "part");
+    let shade = strokes.iter().find(|s| s["element"] == "path12").unwrap();
+    assert_eq!(shade["role"], "outline");
+    assert_eq!(shade["parts"], serde_json::json!(["path8"]));
+}

@@ -81,11 +81,17 @@ fn the_floor_lamps_strokes_say_what_they_became() {
     assert!(o.status.success(), "{}", stderr(&o));
     let out = stdout(&o);
     let header = out.lines().next().unwrap();
-    assert!(header.contains("from") && header.contains("outline"), "{header}");
+    assert!(
+        header.contains("from") && header.contains("outline"),
+        "{header}"
+    );
     let pole = out.lines().find(|l| l.starts_with("path16 ")).unwrap();
     assert!(pole.contains("stroke"), "{pole}");
     let shade = out.lines().find(|l| l.starts_with("path8 ")).unwrap();
-    assert!(shade.contains(" fill ") && shade.contains("#000000 2"), "{shade}");
+    assert!(
+        shade.contains(" fill ") && shade.contains("#000000 2"),
+        "{shade}"
+    );
     assert!(
         out.contains("stroke path16 (#000000 width 2): parts path16"),
         "{out}"

@@ -8,6 +8,7 @@
 import { h, s, frameThrottle } from './dom.js';
 import * as A from '../core/annotations.js';
 import * as S from '../core/suggestions.js';
+import { drawnAs, strokeSummary } from '../core/strokes.js';
 
 const VIEWS = ['front', 'back', 'left', 'right', 'top', 'bottom'];
 
@@ -230,6 +231,8 @@ export class ReferenceArea {
       rows.push(h('h3', { text: 'Annotations' }));
       rows.push(h('p', { class: 'hint', text: 'Click a part to set its role, copies and locks; Shift+click several for groups and depth order.' }));
       rows.push(this.viewRow(ann));
+      const strokes = strokeSummary(app.project.clipart.strokes ?? []);
+      if (strokes) rows.push(h('p', { class: 'hint', id: 'strokes-summary', text: strokes }));
     } else {
       const first = parts.get(sel[0]);
       const title = sel.length === 1 ? sel[0] : `${sel.length} parts`;
@@ -268,6 +271,7 @@ export class ReferenceArea {
       rows.push(h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Copies' }), copiesInput,
         h('span', { class: 'hint', text: copiesSuggestion ? `suggested (${S.percent(copiesSuggestion.confidence)})` : 'identical objects behind each other (legs, wheels)' })]));
       if (sel.length === 1 && first) {
+        rows.push(h('div', { class: 'row', id: 'drawn-as' }, [h('span', { class: 'lbl', text: 'Drawn as' }), h('span', { class: 'hint', text: drawnAs(first) })]));
         for (const field of /** @type {const} */ (['thickness', 'depth'])) {
           const locked = A.partOf(ann, sel[0])[field];
           const solved = app.solved(sel[0], field);
@@ -315,3 +319,4 @@ function shortError(err) {
   const m = String(err.error ?? '');
   return m.length > 90 ? `${m.slice(0, 87)}…` : m;
 }
+
