@@ -54,9 +54,9 @@ pub struct ParseOptions {
 }
 
 /// A flattened subpath in user space.
-struct Subpath {
-    points: Vec<Point>,
-    closed: bool,
+pub(crate) struct Subpath {
+    pub(crate) points: Vec<Point>,
+    pub(crate) closed: bool,
 }
 
 /// Contours in i_overlay's form.
@@ -526,9 +526,14 @@ impl Walker<'_> {
         // Per stroke item: which subpaths are outlines, and the fills they traced.
         let mut outline_pieces: Vec<(Vec<bool>, Vec<usize>)> = Vec::new();
         let mut near = Vec::new();
-        for it in &items {
-            let Item::Stroke(p) = it else { continue };
-            let r = trace::NEAR * p.style.width;
+        let strokes: Vec<&PendingStroke> = items
+            .iter()
+            .filter_map(|it| match it {
+                Item::Stroke(p) => Some(p),
+                Item::Filled { .. } => None,
+            })
+            .collect();
+        for p in &strokes {
             let mut flags = Vec::with_capacity(p.pieces.len());
             let mut touched = Vec::new();
             for (centre, _) in &p.pieces {
@@ -536,47 +541,90 @@ impl Walker<'_> {
                     flags.push(false);
                     continue;
                 };
-                let samples = trace::samples(&centre.points, centre.closed, 0.5 * p.style.width);
-                let mut hits: Vec<(usize, f64)> = Vec::new();
-                let (mut on, mut total) = (0.0, 0.0);
-                // Counts too: a zero-length subpath (a dot of a round cap) is one sample
-                // of no length.
-                let (mut n_on, mut n) = (0usize, 0usize);
-                for (q, len) in samples {
-                    total += len;
-                    n += 1;
-                    index.near(q, r, &mut near);
-                    if !near.is_empty() {
-                        on += len;
-                        n_on += 1;
-                    }
-                    for &f in &near {
-                        match hits.iter_mut().find(|h| h.0 == f) {
-                            Some(h) => h.1 += len,
-                            None => hits.push((f, len)),
-                        }
-                    }
-                }
-                let is_outline = if total > 0.0 {
-                    on >= trace::TRACED_SHARE * total
-                } else {
-                    n > 0 && n_on as f64 >= trace::TRACED_SHARE * n as f64
-                };
+                let (is_outline, hits) =
+                    trace::trace(index, centre, p.style.width, |_| true, &mut near);
                 if is_outline {
                     for (f, len) in hits {
                         if !touched.contains(&f) {
                             touched.push(f);
                         }
-                        let t = &mut traced[f];
-                        match t.iter_mut().find(|(s, _)| *s == p.style) {
-                            Some(x) => x.1 += len,
-                            None => t.push((p.style, len)),
-                        }
+                        add_length(&mut traced[f], p.style, len);
                     }
                 }
                 flags.push(is_outline);
             }
             outline_pieces.push((flags, touched));
+        }
+        // Then a stroke that traces no fill may trace a rod painted over it: the dark rim
+        // of a coloured stroke drawn on the same centreline (OpenMoji draws coloured
+        // strokes over a black line layer so), or the outline of a stroke drawn over it.
+        // It is that rod's outline style. Only rods painted later count, and only those
+        // that stay rods (checked from the last painted down), so no two strokes make
+        // each other vanish.
+        let mut rod_traced: Vec<Vec<(StrokeStyle, f64)>> = vec![Vec::new(); strokes.len()];
+        let mut rods_touched: Vec<Vec<usize>> = vec![Vec::new(); strokes.len()];
+        let candidates: Vec<(usize, usize, Vec<Region>)> = strokes
+            .iter()
+            .enumerate()
+            .flat_map(|(k, p)| {
+                let flags = &outline_pieces[k].0;
+                p.pieces
+                    .iter()
+                    .enumerate()
+                    .filter(move |(j, _)| !flags[*j])
+                    .map(move |(j, (_, contours))| {
+                        let regions = contours
+                            .simplify_shape(OverlayFillRule::NonZero)
+                            .iter()
+                            .filter_map(|s| shape_to_region(s))
+                            .collect();
+                        (k, j, regions)
+                    })
+            })
+            .collect();
+        if candidates.len() >= 2 {
+            let extent = candidates
+                .iter()
+                .flat_map(|c| c.2.iter().map(Region::bbox))
+                .fold(extent, |a, b| a.union(b));
+            let index = trace::Boundaries::new(
+                candidates
+                    .iter()
+                    .enumerate()
+                    .flat_map(|(c, (_, _, rs))| rs.iter().map(move |r| (c, r))),
+                extent,
+                trace::NEAR * widest,
+            );
+            let mut stays = vec![true; candidates.len()];
+            for c in (0..candidates.len()).rev() {
+                let (k, j, _) = candidates[c];
+                let p = strokes[k];
+                let later = |o: usize| stays[o] && candidates[o].0 > k;
+                let (is_outline, hits) =
+                    trace::trace(&index, &p.pieces[j].0, p.style.width, later, &mut near);
+                if is_outline {
+                    stays[c] = false;
+                    outline_pieces[k].0[j] = true;
+                    for (o, len) in hits {
+                        let rod = candidates[o].0;
+                        // Under a rod on the same centreline, only what reaches beyond
+                        // the rod shows: a rim of half the difference of the widths
+                        // each side, which an outline that much wider draws (none when
+                        // the rod is as wide: the stroke is hidden).
+                        let rim = p.style.width - strokes[rod].style.width;
+                        if rim > 0.05 * p.style.width {
+                            let style = StrokeStyle {
+                                color: p.style.color,
+                                width: rim,
+                            };
+                            add_length(&mut rod_traced[rod], style, len);
+                        }
+                        if !rods_touched[k].contains(&rod) {
+                            rods_touched[k].push(rod);
+                        }
+                    }
+                }
+            }
         }
         // The outline style a traced fill takes (its own stroke's first).
         let traced_style: Vec<Option<StrokeStyle>> = fills
@@ -602,6 +650,11 @@ impl Walker<'_> {
         // (use index, fills the stroke traced).
         let mut outline_of: Vec<(usize, Vec<usize>)> = Vec::new();
         let mut flags = outline_pieces.into_iter();
+        // Per stroke item: the parts it made.
+        let mut stroke_parts: Vec<Vec<usize>> = Vec::new();
+        // (use index, stroke items whose rods it traced).
+        let mut rod_outline_of: Vec<(usize, Vec<usize>)> = Vec::new();
+        let mut stroke_no = 0;
         for it in items {
             match it {
                 Item::Filled {
@@ -623,6 +676,9 @@ impl Walker<'_> {
                     uses.extend(stroke);
                 }
                 Item::Stroke(p) => {
+                    let k = stroke_no;
+                    stroke_no += 1;
+                    stroke_parts.push(Vec::new());
                     let (flags, touched) = flags.next().unwrap_or_default();
                     let (mut rods, mut lines) = (Contours::new(), Contours::new());
                     for ((_, contours), is_outline) in p.pieces.into_iter().zip(&flags) {
@@ -644,6 +700,7 @@ impl Walker<'_> {
                             parts: Vec::new(),
                         });
                         outline_of.push((uses.len() - 1, touched));
+                        rod_outline_of.push((uses.len() - 1, std::mem::take(&mut rods_touched[k])));
                     }
                     let key: Vec<Vec<Point>> = rods
                         .iter()
@@ -671,10 +728,18 @@ impl Walker<'_> {
                     }
                     let many = regions.len() > 1;
                     let first = parts.len();
-                    for (k, region) in regions.into_iter().enumerate() {
+                    // The stroke that traces these rods along enough of their outline.
+                    let perimeter: f64 = regions.iter().map(Region::perimeter).sum();
+                    let outline = rod_traced[k]
+                        .iter()
+                        .filter(|(_, len)| *len >= trace::OUTLINED_SHARE * perimeter)
+                        .max_by(|a, b| a.1.total_cmp(&b.1))
+                        .map(|(s, _)| *s);
+                    for (n, region) in regions.into_iter().enumerate() {
+                        stroke_parts[k].push(parts.len());
                         parts.push(Part {
                             id: PartId::new(if many {
-                                format!("{}/{k}", p.element)
+                                format!("{}/{n}", p.element)
                             } else {
                                 p.element.clone()
                             }),
@@ -689,7 +754,7 @@ impl Walker<'_> {
                             }),
                             stroke: Some(p.style),
                             source: PartSource::Stroke,
-                            outline: None,
+                            outline,
                         });
                     }
                     uses.push(StrokeUse {
@@ -714,7 +779,15 @@ impl Walker<'_> {
                 .map(|f| fill_part[f])
                 .filter(|&i| parts[i].outline == Some(style))
                 .collect();
+            if let Some((_, rods)) = rod_outline_of.iter().find(|(v, _)| *v == u) {
+                list.extend(
+                    rods.iter()
+                        .flat_map(|&k| stroke_parts[k].iter().copied())
+                        .filter(|&i| parts[i].outline.is_some_and(|o| o.color == style.color)),
+                );
+            }
             list.sort_unstable();
+            list.dedup();
             uses[u].parts = list.into_iter().map(|i| parts[i].id.clone()).collect();
         }
         let min_area = self.size_eps * self.size_eps;
@@ -820,6 +893,14 @@ impl Walker<'_> {
             element,
             message: message.to_string(),
         });
+    }
+}
+
+/// Adds `len` to the length traced in `style`.
+fn add_length(t: &mut Vec<(StrokeStyle, f64)>, style: StrokeStyle, len: f64) {
+    match t.iter_mut().find(|(s, _)| *s == style) {
+        Some(x) => x.1 += len,
+        None => t.push((style, len)),
     }
 }
 

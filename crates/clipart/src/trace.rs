@@ -100,6 +100,45 @@ impl Boundaries {
     }
 }
 
+/// Whether the centreline of a stroke `width` wide traces the boundaries in `index`
+/// (those of the parts `keep` accepts), and the length it traced along each part.
+pub(crate) fn trace(
+    index: &Boundaries,
+    centre: &crate::parse::Subpath,
+    width: f64,
+    keep: impl Fn(usize) -> bool,
+    near: &mut Vec<usize>,
+) -> (bool, Vec<(usize, f64)>) {
+    let r = NEAR * width;
+    let mut hits: Vec<(usize, f64)> = Vec::new();
+    let (mut on, mut total) = (0.0, 0.0);
+    // Counts too: a zero-length subpath (the dot of a round cap) is one sample of no
+    // length.
+    let (mut n_on, mut n) = (0usize, 0usize);
+    for (q, len) in samples(&centre.points, centre.closed, 0.5 * width) {
+        total += len;
+        n += 1;
+        index.near(q, r, near);
+        near.retain(|&f| keep(f));
+        if !near.is_empty() {
+            on += len;
+            n_on += 1;
+        }
+        for &f in near.iter() {
+            match hits.iter_mut().find(|h| h.0 == f) {
+                Some(h) => h.1 += len,
+                None => hits.push((f, len)),
+            }
+        }
+    }
+    let is_outline = if total > 0.0 {
+        on >= TRACED_SHARE * total
+    } else {
+        n > 0 && n_on as f64 >= TRACED_SHARE * n as f64
+    };
+    (is_outline, hits)
+}
+
 /// Points along a polyline about `step` apart (at most [`MAX_SAMPLES`]), each with the
 /// length it stands for.
 pub(crate) fn samples(points: &[Point], closed: bool, step: f64) -> Vec<(Point, f64)> {

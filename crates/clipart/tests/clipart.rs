@@ -397,6 +397,34 @@ fn an_outline_layer_over_fills_is_their_outline_style_not_a_sheet() {
 }
 
 #[test]
+fn a_dark_stroke_under_a_coloured_one_is_its_rim() {
+    // OpenMoji draws coloured strokes over a black line layer on the same centreline.
+    let c = parse(&svg(
+        r##"<path id="rim" d="M10 50H90" fill="none" stroke="#000" stroke-width="4"/>
+        <path id="rod" d="M10 50H90" fill="none" stroke="#ea5a47" stroke-width="2"/>
+        <path id="hidden" d="M10 80H90" fill="none" stroke="#000" stroke-width="2"/>
+        <path id="cover" d="M10 80H90" fill="none" stroke="#ea5a47" stroke-width="2.1"/>"##,
+    ));
+    assert_eq!(ids(&c), ["rod", "cover"]);
+    // The rim shows 1 unit each side: an outline 2 wide on the rod's edges.
+    assert_eq!(
+        c.part("rod").unwrap().outline,
+        Some(StrokeStyle {
+            color: Rgba::BLACK,
+            width: 2.0
+        })
+    );
+    let rim = c.strokes.iter().find(|s| s.element == "rim").unwrap();
+    assert_eq!(rim.role, StrokeRole::Outline);
+    assert_eq!(rim.parts, [PartId::new("rod")]);
+    // A stroke no wider than the one over it shows nothing: no outline, no part.
+    assert!(c.part("cover").unwrap().outline.is_none());
+    let hidden = c.strokes.iter().find(|s| s.element == "hidden").unwrap();
+    assert_eq!(hidden.role, StrokeRole::Outline);
+    assert!(hidden.parts.is_empty());
+}
+
+#[test]
 fn a_floor_lamps_pole_and_foot_are_rods() {
     let c = Clipart::from_svg(
         &fixture("corpus/openmoji/1F6CB.svg"),
