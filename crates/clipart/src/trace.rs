@@ -55,13 +55,25 @@ impl Boundaries {
                 for (p, q) in ring.edges() {
                     let k = b.segments.len() as u32;
                     b.segments.push((p, q, part));
-                    let (i0, j0) = b.key(Point::new(p.x.min(q.x), p.y.min(q.y)));
-                    let (i1, j1) = b.key(Point::new(p.x.max(q.x), p.y.max(q.y)));
-                    // A segment far longer than a cell (a flag's edge) is listed in every
-                    // cell of its box: bounded by the grid's size.
-                    for i in i0..=i1 {
-                        for j in j0..=j1 {
-                            b.cells.entry((i, j)).or_default().push(k);
+                    // Listed in the cells along it, a cell's length at a time: a long
+                    // diagonal edge visits as many cells as it is long (at most
+                    // √2 · MAX_CELLS_PER_SIDE stretches), not every cell of its box.
+                    let pieces = ((q - p).hypot() / cell)
+                        .ceil()
+                        .clamp(1.0, 2.0 * MAX_CELLS_PER_SIDE);
+                    let n = pieces as usize;
+                    for t in 0..n {
+                        let a = p + (q - p) * (t as f64 / pieces);
+                        let c = p + (q - p) * ((t + 1) as f64 / pieces);
+                        let (i0, j0) = b.key(Point::new(a.x.min(c.x), a.y.min(c.y)));
+                        let (i1, j1) = b.key(Point::new(a.x.max(c.x), a.y.max(c.y)));
+                        for i in i0..=i1 {
+                            for j in j0..=j1 {
+                                let list = b.cells.entry((i, j)).or_default();
+                                if list.last() != Some(&k) {
+                                    list.push(k);
+                                }
+                            }
                         }
                     }
                 }
@@ -200,6 +212,24 @@ mod tests {
         assert!(out.is_empty());
         idx.near(Point::new(15.0, 9.8), 0.5, &mut out);
         assert_eq!(out, [1]);
+    }
+
+    #[test]
+    fn a_long_diagonal_edge_is_found_along_its_length() {
+        let pts = vec![
+            Point::new(0.0, 0.0),
+            Point::new(100.0, 100.0),
+            Point::new(0.0, 100.0),
+        ];
+        let tri = Region::new(Ring::new(pts).unwrap(), Vec::new());
+        let idx = Boundaries::new([(0, &tri)], Rect::new(0.0, 0.0, 100.0, 100.0), 0.1);
+        // Far fewer cells than the diagonal's box (512 × 512).
+        assert!(idx.cells.len() < 5_000, "{}", idx.cells.len());
+        let mut out = Vec::new();
+        idx.near(Point::new(37.05, 37.0), 0.1, &mut out);
+        assert_eq!(out, [0]);
+        idx.near(Point::new(60.0, 50.0), 0.1, &mut out);
+        assert!(out.is_empty());
     }
 
     #[test]

@@ -223,9 +223,11 @@ pub enum DepthRule {
 /// The stroke width of a part made of a stroke ([`PartSource::Stroke`]), `None` for any
 /// other part.
 pub fn rod_width(part: &clipflip_clipart::Part) -> Option<f64> {
-    (part.source == clipflip_clipart::PartSource::Stroke)
-        .then(|| part.stroke.map(|s| s.width))
-        .flatten()
+    if part.source != clipflip_clipart::PartSource::Stroke {
+        return None;
+    }
+    part.stroke
+        .map(|s| s.width)
         .filter(|w| w.is_finite() && *w > 0.0)
 }
 
