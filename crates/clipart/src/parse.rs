@@ -576,7 +576,7 @@ impl Walker<'_> {
                         let regions = contours
                             .simplify_shape(OverlayFillRule::NonZero)
                             .iter()
-                            .filter_map(|s| shape_to_region(s))
+                            .filter_map(shape_to_region)
                             .collect();
                         (k, j, regions)
                     })
@@ -797,7 +797,7 @@ impl Walker<'_> {
                 let shapes = cut_by_later(shapes, &parts[before..]);
                 let regions: Vec<Region> = shapes
                     .iter()
-                    .filter_map(|s| shape_to_region(s))
+                    .filter_map(shape_to_region)
                     .filter(|r| r.area() > min_area)
                     .collect();
                 (!regions.is_empty()).then_some(StrokePaint {

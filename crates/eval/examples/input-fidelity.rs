@@ -96,13 +96,11 @@ fn diff_image(png: &tiny_skia::Pixmap, reference: &tiny_skia::Pixmap) -> Option<
     out.encode_png().ok()
 }
 
-/// (agreement of the PNG, of the SVG through resvg) or the error; with `diff`, the diff
-/// image of a file below 0.99 is written there.
-fn score(
-    data: &[u8],
-    svg: bool,
-    diff: Option<&std::path::Path>,
-) -> Result<(f64, Option<f64>), String> {
+/// The agreement of the PNG and of the SVG through resvg (when asked for), or the error.
+type Score = Result<(f64, Option<f64>), String>;
+
+/// A file's [`Score`]; with `diff`, the diff image of a file below 0.99 is written there.
+fn score(data: &[u8], svg: bool, diff: Option<&std::path::Path>) -> Score {
     let project = Project::open(data, None, GuideInput::Learned, &BuildOptions::default())
         .map_err(|e| e.to_string())?;
     let camera = project
@@ -191,7 +189,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     files.sort();
     let t = std::time::Instant::now();
     let pool = rayon::ThreadPoolBuilder::new().num_threads(jobs).build()?;
-    let results: Vec<(String, Result<(f64, Option<f64>), String>)> = pool.install(|| {
+    let results: Vec<(String, Score)> = pool.install(|| {
         files
             .par_iter()
             .map(|f| {
