@@ -12,8 +12,8 @@
 //! the same way. Prints one line per file (agreement, then the file) to `--out` if given,
 //! and the summary: files, failures (no parts or an error, by message), min / p1 /
 //! median, the share of files at 0.99 or more, and the ten worst. `--diff DIR` writes, for
-//! each file below 0.99, the scaffold, resvg's rendering and the disagreeing pixels side
-//! by side.
+//! each file below 0.99 (`--diff-below X`), the scaffold, resvg's rendering and the
+//! disagreeing pixels side by side.
 
 use clipflip_pipeline::{BuildOptions, GuideInput, Project};
 use rayon::prelude::*;
@@ -99,8 +99,8 @@ fn diff_image(png: &tiny_skia::Pixmap, reference: &tiny_skia::Pixmap) -> Option<
 /// The agreement of the PNG and of the SVG through resvg (when asked for), or the error.
 type Score = Result<(f64, Option<f64>), String>;
 
-/// A file's [`Score`]; with `diff`, the diff image of a file below 0.99 is written there.
-fn score(data: &[u8], svg: bool, diff: Option<&std::path::Path>) -> Score {
+/// A file's [`Score`]; with `diff`, the diff image of a file below `below` is written there.
+fn score(data: &[u8], svg: bool, diff: Option<&std::path::Path>, below: f64) -> Score {
     let project = Project::open(data, None, GuideInput::Learned, &BuildOptions::default())
         .map_err(|e| e.to_string())?;
     let camera = project
@@ -118,7 +118,7 @@ fn score(data: &[u8], svg: bool, diff: Option<&std::path::Path>) -> Score {
     let reference_pixmap = resvg_render(&tree, w, h).ok_or("empty raster")?;
     let reference = straight(&reference_pixmap);
     let a = agreement(&straight(&png), &reference);
-    if let Some(path) = diff.filter(|_| a < 0.99) {
+    if let Some(path) = diff.filter(|_| a < below) {
         if let Some(bytes) = diff_image(&png, &reference_pixmap) {
             std::fs::write(path, bytes).map_err(|e| e.to_string())?;
         }
@@ -168,12 +168,14 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut svg = false;
     let mut out = None;
     let mut diff: Option<std::path::PathBuf> = None;
+    let mut below = 0.99;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
             "--svg" => svg = true,
             "--out" => out = args.next(),
             "--diff" => diff = args.next().map(Into::into),
+            "--diff-below" => below = args.next().ok_or("--diff-below takes a number")?.parse()?,
             _ if dir.is_none() => dir = Some(std::path::PathBuf::from(a)),
             _ => jobs = a.parse()?,
         }
@@ -201,7 +203,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let r = std::fs::read(f).map_err(|e| e.to_string()).and_then(|d| {
                     let stem = f.file_stem().unwrap_or_default().to_string_lossy();
                     let path = diff.as_ref().map(|d| d.join(format!("{stem}.png")));
-                    std::panic::catch_unwind(|| score(&d, svg, path.as_deref()))
+                    std::panic::catch_unwind(|| score(&d, svg, path.as_deref(), below))
                         .unwrap_or_else(|_| Err("PANIC".to_string()))
                 });
                 (name, r)
