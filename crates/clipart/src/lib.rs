@@ -11,6 +11,8 @@
 //!   in another colour than the fill it is the parts' outline style,
 //! - a stroke-only subpath that traces the boundaries of fills (a line layer over a colour
 //!   layer, as in OpenMoji) is the outline style of the parts it traces,
+//! - a stroke-only subpath under a rod on the same centreline (a dark rim under a
+//!   coloured stroke) is that rod's outline style,
 //! - any other stroke-only subpath is geometry: a rod ([`PartSource::Stroke`]).
 //!
 //! [`Clipart::strokes`] says which became what; [`Clipart::stroke_paint`] keeps the style

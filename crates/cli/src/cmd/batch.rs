@@ -3,8 +3,8 @@
 //! `OUT_DIR/<file stem>/`, in parallel, with a progress bar.
 //!
 //! A failure never stops the batch: each is listed with its reason, and so is a panic
-//! inside one item (caught and reported as a failure). An SVG with nothing to build (no
-//! filled path and no closed outline) is skipped. The last line is
+//! inside one item (caught and reported as a failure). An SVG with nothing to build
+//! (nothing in it fills or strokes any area) is skipped. The last line is
 //! `N ok, F failed, S skipped`; `OUT_DIR/batch.json` lists every item. Exit 0 when none
 //! failed, 1 otherwise, 2 when the folders themselves are unusable.
 
