@@ -28,7 +28,7 @@ mod part;
 mod trace;
 
 pub use error::Error;
-pub use parse::{ParseOptions, Tolerance, MAX_DASHES, MAX_STROKE_VERTICES};
+pub use parse::{ParseOptions, Tolerance, MAX_CLIPART_DASHES, MAX_DASHES, MAX_STROKE_VERTICES};
 pub use part::{
     Clipart, Fill, FillRule, Outline, Part, PartId, PartSource, StrokePaint, StrokeRole,
     StrokeStyle, StrokeUse, Warning, WarningKind,

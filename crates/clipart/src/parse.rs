@@ -120,16 +120,18 @@ impl Clipart {
             items: Vec::new(),
             outlines: Vec::new(),
             warnings: &mut warnings,
+            dashes: 0.0,
         };
         walker.group(tree.root(), user_from_px, 1.0, &[]);
         let (parts, strokes, stroke_paint) = walker.finish(view_box);
         let outlines = std::mem::take(&mut walker.outlines);
 
-        if parts.is_empty() {
-            return Err(Error::NoParts);
-        }
+        // Logged before a "no parts" error too: a stroke left out at a limit says why.
         for w in &warnings {
             log::warn!("{w}");
+        }
+        if parts.is_empty() {
+            return Err(Error::NoParts);
         }
         Ok(Clipart {
             view_box,
@@ -148,6 +150,10 @@ impl Clipart {
 /// long path would otherwise make millions of pieces (tiny-skia itself gives up at a
 /// million); above this the stroke is drawn solid, with a warning.
 pub const MAX_DASHES: usize = 10_000;
+
+/// The most dashes all of a clipart's strokes together may be cut into (each dash is a
+/// part); past it, further dashed strokes are drawn solid, with a warning.
+pub const MAX_CLIPART_DASHES: usize = 20_000;
 
 /// The most vertices one element's flattened stroke outline may have; above this the
 /// stroke is left out, with a warning (a hand-drawn icon's whole line layer has a few
@@ -188,6 +194,8 @@ struct Walker<'a> {
     items: Vec<Item>,
     outlines: Vec<Outline>,
     warnings: &'a mut Vec<Warning>,
+    /// Dashes made so far, against [`MAX_CLIPART_DASHES`].
+    dashes: f64,
 }
 
 impl Walker<'_> {
@@ -434,6 +442,18 @@ impl Walker<'_> {
                     ),
                 );
                 ts_stroke.dash = None;
+            } else if self.dashes + dashes > MAX_CLIPART_DASHES as f64 {
+                self.warn(
+                    WarningKind::StrokeLimit,
+                    element.to_string(),
+                    &format!(
+                        "the clipart's dashed strokes would make more than \
+                         {MAX_CLIPART_DASHES} dashes in all; stroked solid"
+                    ),
+                );
+                ts_stroke.dash = None;
+            } else {
+                self.dashes += dashes;
             }
         }
         // tiny-skia approximates curves within about a quarter of a unit over the
@@ -464,7 +484,13 @@ impl Walker<'_> {
                 continue;
             };
             let Some(flat) = flatten(&outline, ts, self.tolerance, self.bound) else {
-                continue;
+                self.warn(
+                    WarningKind::OutOfRange,
+                    element.to_string(),
+                    "the stroke reaches more than 1000 drawing sizes outside the viewBox; \
+                     the stroke is left out",
+                );
+                return Vec::new();
             };
             let contours: Contours = flat
                 .into_iter()

@@ -2,7 +2,7 @@
 
 use clipflip_clipart::{
     Clipart, Error, FillRule, ParseOptions, PartId, PartSource, StrokeRole, StrokeStyle,
-    WarningKind, MAX_DASHES,
+    WarningKind, MAX_CLIPART_DASHES, MAX_DASHES,
 };
 use clipflip_geom::{Frame, Point, Rgba, View, P3};
 
@@ -325,6 +325,39 @@ fn a_pattern_of_tiny_dashes_is_bounded_and_drawn_solid() {
     assert!(w.message.contains(&MAX_DASHES.to_string()), "{}", w.message);
     assert_eq!(ids(&c), ["fine"]);
     assert!((c.parts[0].region.area() - 320.0).abs() < 1e-4);
+}
+
+#[test]
+fn the_dashes_of_a_whole_clipart_are_bounded() {
+    // 50 strokes of 4,000 dashes each: each within the element limit, 200,000 in all.
+    let body: String = (0..50)
+        .map(|i| {
+            format!(
+                r##"<path d="M0 {i}H80" fill="none" stroke="#000" stroke-width="0.5" stroke-dasharray="0.01 0.01"/>"##
+            )
+        })
+        .collect();
+    let c = parse(&svg(&body));
+    let dashes = c.parts.len();
+    assert!(dashes <= MAX_CLIPART_DASHES + 50, "{dashes} parts");
+    let solid = c
+        .warnings
+        .iter()
+        .filter(|w| w.kind == WarningKind::StrokeLimit)
+        .count();
+    assert!(solid >= 40, "{solid} strokes drawn solid");
+    // A stroke reaching absurdly far is left out with a warning, not flattened.
+    let c = Clipart::from_svg(
+        svg(r##"<path id="wide" d="M10 10L90 90" stroke="#000" stroke-width="1e12" fill="none"/><rect width="5" height="5"/>"##).as_bytes(),
+        &ParseOptions::default(),
+    )
+    .unwrap();
+    let w = c
+        .warnings
+        .iter()
+        .find(|w| w.kind == WarningKind::OutOfRange)
+        .unwrap();
+    assert_eq!(w.element, "wide");
 }
 
 #[test]
