@@ -9,8 +9,8 @@ pub enum Error {
     /// The bytes are not an SVG document usvg can read.
     #[error("not an SVG document: {0}")]
     NotSvg(String),
-    /// The SVG parsed but holds no filled region and no closed outline.
-    #[error("the SVG has no parts: no filled path and no closed outline")]
+    /// The SVG parsed but nothing in it fills or strokes any area.
+    #[error("the SVG has no parts: nothing in it fills or strokes any area")]
     NoParts,
     /// The clipart asks for more work than a [`Limits`](crate::Limits) allows.
     #[error("{}{what}; ClipFlip's limit is {limit} (the input is far larger or more tangled than clipart)", .element.as_ref().map(|e| format!("{e}: ")).unwrap_or_default())]
