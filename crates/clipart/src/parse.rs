@@ -188,12 +188,13 @@ impl Clipart {
 
 /// The most dashes one element's stroke may be cut into. A dash array of tiny dashes on a
 /// long path would otherwise make millions of pieces (tiny-skia itself gives up at a
-/// million); above this the stroke is drawn solid, with a warning.
-pub const MAX_DASHES: usize = 10_000;
+/// million), each a part; above this the stroke is drawn solid, with a warning.
+pub const MAX_DASHES: usize = 1_000;
 
 /// The most dashes all of a clipart's strokes together may be cut into (each dash is a
-/// part); past it, further dashed strokes are drawn solid, with a warning.
-pub const MAX_CLIPART_DASHES: usize = 20_000;
+/// part, and a clipart has at most [`Limits::parts`](crate::Limits) parts by default);
+/// past it, further dashed strokes are drawn solid, with a warning.
+pub const MAX_CLIPART_DASHES: usize = 1_000;
 
 /// The most vertices one element's flattened stroke outline may have; above this the
 /// stroke is left out, with a warning (a hand-drawn icon's whole line layer has a few

@@ -331,11 +331,11 @@ fn a_pattern_of_tiny_dashes_is_bounded_and_drawn_solid() {
 
 #[test]
 fn the_dashes_of_a_whole_clipart_are_bounded() {
-    // 50 strokes of 4,000 dashes each: each within the element limit, 200,000 in all.
+    // 50 strokes of 400 dashes each: each within the element limit, 20,000 in all.
     let body: String = (0..50)
         .map(|i| {
             format!(
-                r##"<path d="M0 {i}H80" fill="none" stroke="#000" stroke-width="0.5" stroke-dasharray="0.01 0.01"/>"##
+                r##"<path d="M0 {i}H80" fill="none" stroke="#000" stroke-width="0.5" stroke-dasharray="0.1 0.1"/>"##
             )
         })
         .collect();
