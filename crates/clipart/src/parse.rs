@@ -304,11 +304,7 @@ impl Walker<'_> {
         self.vertices += start - budget;
         let element = element_name("clipPath", clip.id());
         if within.is_err() {
-            self.exceeded.get_or_insert(exceeded(
-                "its curves flatten into more points than the limit for a clipart".to_string(),
-                Some(element),
-                self.limits.vertices,
-            ));
+            self.too_many_points("its curves flatten into", element);
             return Shapes::new();
         }
         let points: Vec<Vec<Point>> = contours
@@ -316,15 +312,7 @@ impl Walker<'_> {
             .map(|c| c.iter().map(|q| Point::new(q[0], q[1])).collect())
             .collect();
         let rings: Vec<&[Point]> = points.iter().map(Vec::as_slice).collect();
-        if crossings_exceed(&rings, self.limits.crossings) {
-            self.exceeded.get_or_insert(exceeded(
-                format!(
-                    "the clip path crosses itself over {} times",
-                    self.limits.crossings
-                ),
-                Some(element),
-                self.limits.crossings,
-            ));
+        if self.tangled(&rings, "the clip path", element) {
             return Shapes::new();
         }
         let mut shapes = contours.simplify_shape(OverlayFillRule::NonZero);
@@ -333,6 +321,29 @@ impl Walker<'_> {
             shapes = shapes.overlay(&inner, OverlayRule::Intersect, OverlayFillRule::NonZero);
         }
         shapes
+    }
+
+    /// Records that `element` passed the limit on flattened points (the first limit
+    /// passed is the one reported: the walk stops there).
+    fn too_many_points(&mut self, what: &str, element: String) {
+        let message = format!("{what} more points than the limit for a clipart");
+        self.exceeded
+            .get_or_insert(exceeded(message, Some(element), self.limits.vertices));
+    }
+
+    /// Whether `rings` (of `what`, e.g. "the path") cross themselves more often than the
+    /// limit allows; if so, records it against `element`.
+    fn tangled(&mut self, rings: &[&[Point]], what: &str, element: String) -> bool {
+        let limit = self.limits.crossings;
+        if !crossings_exceed(rings, limit) {
+            return false;
+        }
+        self.exceeded.get_or_insert(exceeded(
+            format!("{what} crosses itself over {limit} times"),
+            Some(element),
+            limit,
+        ));
+        true
     }
 
     fn path(&mut self, path: &usvg::Path, ts: Affine, opacity: f64, clips: &[Shapes]) {
@@ -348,11 +359,7 @@ impl Walker<'_> {
         let budget = self.limits.vertices.saturating_sub(self.vertices);
         let flat = match flatten_within(path.data(), ts, self.tolerance, self.bound, budget) {
             Err(Exceeded) => {
-                self.exceeded = Some(exceeded(
-                    "its curves flatten into more points than the limit for a clipart".to_string(),
-                    Some(element),
-                    self.limits.vertices,
-                ));
+                self.too_many_points("its curves flatten into", element);
                 return;
             }
             Ok(f) => f,
@@ -365,15 +372,7 @@ impl Walker<'_> {
                 .map(|s| s.points.as_slice())
                 .collect();
             // Only a filled path's subpaths go through the fill rule.
-            if path.fill().is_some() && crossings_exceed(&rings, self.limits.crossings) {
-                self.exceeded = Some(exceeded(
-                    format!(
-                        "the path crosses itself over {} times",
-                        self.limits.crossings
-                    ),
-                    Some(element),
-                    self.limits.crossings,
-                ));
+            if path.fill().is_some() && self.tangled(&rings, "the path", element.clone()) {
                 return;
             }
         }
@@ -619,11 +618,7 @@ impl Walker<'_> {
             vertices += n;
             self.vertices += n;
             if self.vertices > self.limits.vertices {
-                self.exceeded.get_or_insert(exceeded(
-                    "its stroke outline has more points than the limit for a clipart".to_string(),
-                    Some(element.to_string()),
-                    self.limits.vertices,
-                ));
+                self.too_many_points("its stroke outline has", element.to_string());
                 return Vec::new();
             }
             if vertices > MAX_STROKE_VERTICES {

@@ -258,12 +258,13 @@ impl Run<'_> {
     /// front to back.
     fn place_spread(&mut self, sol: &Solution) {
         let s = self.structure;
+        let overlaps: Vec<_> = s.default_overlaps().collect();
         for (p, part) in s.parts.iter().enumerate() {
             if !self.spread[p] {
                 continue;
             }
             let mut others: Vec<usize> = Vec::new();
-            for o in s.default_overlaps() {
+            for o in &overlaps {
                 let (a, b) = (o.front, o.back);
                 let other = if a == p {
                     b

@@ -4,9 +4,9 @@
 
 use std::fs;
 use std::io::{self, Write};
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-fn named(path: &Path, what: &str, e: io::Error) -> io::Error {
+pub(crate) fn named(path: &Path, what: &str, e: io::Error) -> io::Error {
     io::Error::new(e.kind(), format!("cannot {what} {}: {e}", path.display()))
 }
 
@@ -41,6 +41,22 @@ pub fn same_file(a: &Path, b: &Path) -> bool {
     }
 }
 
+/// The error for a write that would replace the input file `input`.
+pub(crate) fn refuse_input(input: &Path) -> io::Error {
+    io::Error::new(
+        io::ErrorKind::AlreadyExists,
+        format!("refusing to overwrite the input file {}", input.display()),
+    )
+}
+
+/// The folder `path` is in (`.` for a bare name).
+pub(crate) fn parent_dir(path: &Path) -> &Path {
+    match path.parent() {
+        Some(d) if !d.as_os_str().is_empty() => d,
+        _ => Path::new("."),
+    }
+}
+
 /// What a crash of the machine may leave of a file [`write_atomic`] writes. A crash of the
 /// program cannot leave half a file either way: the rename is atomic, and what was written
 /// is in the kernel's cache.
@@ -65,18 +81,10 @@ pub fn write_atomic(
     inputs: &[&Path],
     durability: Durability,
 ) -> io::Result<()> {
-    for input in inputs {
-        if same_file(path, input) {
-            return Err(io::Error::new(
-                io::ErrorKind::AlreadyExists,
-                format!("refusing to overwrite the input file {}", input.display()),
-            ));
-        }
+    if let Some(input) = inputs.iter().find(|i| same_file(path, i)) {
+        return Err(refuse_input(input));
     }
-    let dir = match path.parent() {
-        Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
+    let dir = parent_dir(path).to_path_buf();
     let name = path.file_name().ok_or_else(|| {
         io::Error::new(
             io::ErrorKind::InvalidInput,

@@ -28,7 +28,7 @@ use std::fs;
 use std::io;
 use std::path::Path;
 
-use crate::files::same_file;
+use crate::files::{named, parent_dir, refuse_input, same_file};
 
 /// The manifest's name inside an output folder.
 pub const MANIFEST: &str = ".clipflip-outputs";
@@ -44,10 +44,6 @@ pub enum Replaced {
     Swapped,
     /// File by file from a staging folder inside the output folder.
     FileByFile,
-}
-
-fn named(path: &Path, what: &str, e: io::Error) -> io::Error {
-    io::Error::new(e.kind(), format!("cannot {what} {}: {e}", path.display()))
 }
 
 /// The names an output folder's manifest lists (none when it has no manifest).
@@ -104,17 +100,21 @@ fn alive(pid: u32) -> bool {
     !proc.is_dir() || proc.join(pid.to_string()).exists()
 }
 
+/// The staging folders beside `dir` are `.NAME.clipflip-staging-PID` in its parent:
+/// `(parent, ".NAME.clipflip-staging-")`; none for a path without a name (`/`).
+fn beside(dir: &Path) -> Option<(&Path, String)> {
+    let name = dir.file_name()?;
+    Some((
+        parent_dir(dir),
+        format!(".{}.{STAGING}", name.to_string_lossy()),
+    ))
+}
+
 /// Removes what killed builds left: staging folders beside `dir` and inside it, and temp
 /// files of [`write_atomic`](crate::files::write_atomic) inside it, of processes that are
 /// gone. A complete staging folder inside `dir` is first rolled forward.
 pub fn clean_stale(dir: &Path, inputs: &[&Path]) -> io::Result<()> {
-    if let (Some(parent), Some(name)) = (dir.parent(), dir.file_name()) {
-        let parent = if parent.as_os_str().is_empty() {
-            Path::new(".")
-        } else {
-            parent
-        };
-        let prefix = format!(".{}.{STAGING}", name.to_string_lossy());
+    if let Some((parent, prefix)) = beside(dir) {
         if let Ok(entries) = fs::read_dir(parent) {
             for e in entries.flatten() {
                 let n = e.file_name().to_string_lossy().into_owned();
@@ -201,10 +201,7 @@ pub fn replace(dir: &Path, outputs: &[(&str, &[u8])], inputs: &[&Path]) -> io::R
         check_name(name)?;
         let target = dir.join(name);
         if let Some(input) = inputs.iter().find(|i| same_file(&target, i)) {
-            return Err(io::Error::new(
-                io::ErrorKind::AlreadyExists,
-                format!("refusing to overwrite the input file {}", input.display()),
-            ));
+            return Err(refuse_input(input));
         }
     }
     if dir.exists() && !dir.is_dir() {
@@ -214,23 +211,11 @@ pub fn replace(dir: &Path, outputs: &[(&str, &[u8])], inputs: &[&Path]) -> io::R
         ));
     }
     clean_stale(dir, inputs)?;
-    let names: Vec<&str> = outputs.iter().map(|(n, _)| *n).collect();
     let pid = std::process::id();
-
-    let beside = match (dir.parent(), dir.file_name()) {
-        (Some(parent), Some(name)) => {
-            let parent = if parent.as_os_str().is_empty() {
-                Path::new(".")
-            } else {
-                parent
-            };
-            Some(parent.join(format!(".{}.{STAGING}{pid}", name.to_string_lossy())))
-        }
-        _ => None,
-    };
+    let staging_beside = beside(dir).map(|(parent, prefix)| parent.join(format!("{prefix}{pid}")));
     let whole = !dir.exists() || owned(dir, inputs)?;
-    if let (true, Some(staging)) = (whole, &beside) {
-        if let Ok(()) = stage(staging, outputs, &names) {
+    if let (true, Some(staging)) = (whole, &staging_beside) {
+        if let Ok(()) = stage(staging, outputs) {
             if !dir.exists() {
                 fs::rename(staging, dir).map_err(|e| named(dir, "create", e))?;
                 return Ok(Replaced::Created);
@@ -246,7 +231,7 @@ pub fn replace(dir: &Path, outputs: &[(&str, &[u8])], inputs: &[&Path]) -> io::R
     }
     fs::create_dir_all(dir).map_err(|e| named(dir, "create the output folder", e))?;
     let staging = dir.join(format!(".{STAGING}{pid}"));
-    stage(&staging, outputs, &names)?;
+    stage(&staging, outputs)?;
     move_into(dir, &staging, inputs)?;
     let _ = fs::remove_dir_all(&staging);
     Ok(Replaced::FileByFile)
@@ -254,15 +239,16 @@ pub fn replace(dir: &Path, outputs: &[(&str, &[u8])], inputs: &[&Path]) -> io::R
 
 /// Writes the files and then the manifest (last: a staging folder with a manifest is
 /// complete) into a new folder `staging`.
-fn stage(staging: &Path, outputs: &[(&str, &[u8])], names: &[&str]) -> io::Result<()> {
+fn stage(staging: &Path, outputs: &[(&str, &[u8])]) -> io::Result<()> {
     let _ = fs::remove_dir_all(staging);
     fs::create_dir(staging).map_err(|e| named(staging, "create", e))?;
     for (name, bytes) in outputs {
         let p = staging.join(name);
         fs::write(&p, bytes).map_err(|e| named(&p, "write", e))?;
     }
+    let names: Vec<&str> = outputs.iter().map(|(n, _)| *n).collect();
     let m = staging.join(MANIFEST);
-    fs::write(&m, manifest_bytes(names)).map_err(|e| named(&m, "write", e))
+    fs::write(&m, manifest_bytes(&names)).map_err(|e| named(&m, "write", e))
 }
 
 /// Moves a complete staging folder's files into `dir`, the manifest last, then removes
@@ -400,12 +386,7 @@ mod tests {
         fs::create_dir_all(root.join(format!(".out.{STAGING}{dead}"))).unwrap();
         fs::write(out.join(format!(".a.svg.tmp{dead}")), b"x").unwrap();
         let inside = out.join(format!(".{STAGING}{dead}"));
-        stage(
-            &inside,
-            &[("a.svg", b"9"), ("c.svg", b"9")],
-            &["a.svg", "c.svg"],
-        )
-        .unwrap();
+        stage(&inside, &[("a.svg", b"9"), ("c.svg", b"9")]).unwrap();
         clean_stale(&out, &[]).unwrap();
         assert_eq!(listing(&root), ["out"]);
         assert_eq!(listing(&out), [MANIFEST, "a.svg", "c.svg"]);

@@ -286,12 +286,7 @@ impl Drawing {
             }
             if any_highlight {
                 let extent = vb.width().max(vb.height());
-                let widest = scene
-                    .outline
-                    .iter()
-                    .flatten()
-                    .map(|o| o.width)
-                    .reduce(f64::max);
+                let widest = scene.widest_outline();
                 let mut paths = Vec::new();
                 for &mi in order {
                     if scene.highlight[mi] && !segments[mi].is_empty() {

@@ -464,12 +464,7 @@ pub(crate) fn render_pixmap(
             }
         }
         if let Some(path) = high.finish() {
-            let widest = scene
-                .outline
-                .iter()
-                .flatten()
-                .map(|o| o.width)
-                .reduce(f64::max);
+            let widest = scene.widest_outline();
             let w = highlight_width(widest, extent);
             stroke(&mut pixmap, &path, HIGHLIGHT, w * s, transform);
         }

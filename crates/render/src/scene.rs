@@ -241,6 +241,15 @@ fn orient(mut contours: Vec<Contour>) -> Vec<Contour> {
 }
 
 impl Scene {
+    /// The widest outline any instance has (what a highlight is sized from).
+    pub(crate) fn widest_outline(&self) -> Option<f64> {
+        self.outline
+            .iter()
+            .flatten()
+            .map(|o| o.width)
+            .reduce(f64::max)
+    }
+
     pub fn new(
         model: &Model,
         style: &Style,
