@@ -3,10 +3,11 @@ use std::collections::HashMap;
 use clipflip_clipart::Clipart;
 use clipflip_extrude::Layout;
 use clipflip_geom::{Frame, Rect, Region, Rgba, P3};
-use clipflip_structure::Structure;
+use clipflip_structure::{Profile, Structure};
 use serde::{Deserialize, Serialize};
 
 use crate::mesh::{FaceKind, FaceTag, InstanceMesh, Mesh};
+use crate::profile::{profiled, Levels};
 use crate::{Error, Tone, Tones};
 
 /// Options of [`Model::build`].
@@ -15,6 +16,11 @@ pub struct BuildOptions {
     /// The darker tones of faces turned away from the input viewer (used by the exports'
     /// vertex colours and by the renderer); default [`Tones::default`].
     pub tones: Tones,
+    /// How far a profiled part's surface may stray from its exact profile, in SVG user
+    /// units (chord error of the sampled profile and of its inset rings); default
+    /// `None`: 1/500 of the viewBox's longer side.
+    #[serde(default)]
+    pub tolerance: Option<f64>,
 }
 
 /// The reference 3D model: one closed mesh per part instance, in the world frame.
@@ -44,6 +50,28 @@ impl Model {
         layout: &Layout,
         options: &BuildOptions,
     ) -> Result<Model, Error> {
+        Model::build_profiled(clipart, structure, layout, &[], options)
+    }
+
+    /// Like [`Model::build`], each part across its slab in the shape of its profile
+    /// (`profiles[part]`, by clipart part; missing entries are flat). A profile that
+    /// cannot be built (see [`crate::profile`]) leaves its part flat, with a warning.
+    pub fn build_profiled(
+        clipart: &Clipart,
+        structure: &Structure,
+        layout: &Layout,
+        profiles: &[Profile],
+        options: &BuildOptions,
+    ) -> Result<Model, Error> {
+        let tol = options.tolerance.unwrap_or_else(|| {
+            clipart.view_box.width().max(clipart.view_box.height()) / 500.0
+        });
+        if !(tol.is_finite() && tol > 0.0) {
+            return Err(Error::Value {
+                id: "tolerance".into(),
+                message: format!("the profile tolerance {tol} is not a finite number > 0"),
+            });
+        }
         if layout.instances.len() != structure.instances.len() {
             return Err(Error::InstanceCount {
                 layout: layout.instances.len(),
@@ -80,7 +108,29 @@ impl Model {
             }
             let part = &clipart.parts[inst.part];
             let (front, back) = (lay.front(), lay.back());
-            match extrude(&part.region, front, back, &frame) {
+            let profile = profiles.get(inst.part).copied().unwrap_or_default();
+            let shaped = if profile.is_flat() || front <= back {
+                None
+            } else {
+                let s = profiled(&part.region, front, back, &frame, &profile, tol);
+                if s.is_none() {
+                    warnings.push(format!(
+                        "instance `{}`: its {} profile could not be built; left flat",
+                        inst.id,
+                        profile.name()
+                    ));
+                }
+                s
+            };
+            let (mesh, levels, profile) = match shaped {
+                Some((mesh, levels)) => (Some(mesh), levels, profile),
+                None => (
+                    extrude(&part.region, front, back, &frame),
+                    Levels::default(),
+                    Profile::Flat,
+                ),
+            };
+            match mesh {
                 Some(mesh) => instances.push(InstanceMesh {
                     id: inst.id.clone(),
                     instance: i,
@@ -91,6 +141,8 @@ impl Model {
                     front,
                     back,
                     mesh,
+                    profile,
+                    levels,
                 }),
                 None => warnings.push(format!(
                     "instance `{}`: its region could not be triangulated; left out of the model",
@@ -387,6 +439,7 @@ mod tests {
                 FaceKind::Front => assert!(toward > 0.0),
                 FaceKind::Back => assert!(toward < 0.0),
                 FaceKind::Wall => assert!(toward.abs() < 1e-9),
+                FaceKind::Band => unreachable!("a prism has no bands"),
             }
         }
     }

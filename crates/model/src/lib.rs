@@ -15,10 +15,12 @@ mod build;
 mod error;
 mod export;
 mod mesh;
+pub mod profile;
 mod tone;
 
 pub use build::{BuildOptions, Model};
 pub use error::Error;
 pub use export::{obj_name, to_glb, to_mtl, to_obj, to_ply};
-pub use mesh::{FaceKind, FaceTag, InstanceMesh, Mesh};
+pub use mesh::{Facet, FaceKind, FaceTag, InstanceMesh, Mesh};
+pub use profile::Levels;
 pub use tone::{Tone, Tones};

@@ -2,7 +2,9 @@ use clipflip_clipart::PartId;
 use clipflip_geom::{Region, Rgba, P3};
 use serde::{Deserialize, Serialize};
 
+use crate::profile::Levels;
 use crate::Tone;
+use clipflip_structure::Profile;
 
 /// What a triangle is part of.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -14,13 +16,16 @@ pub enum FaceKind {
     Back,
     /// A side wall (one planar quad per boundary edge of the cap, two triangles).
     Wall,
+    /// A facet of a profiled part's curved surface (see [`Mesh::facets`]).
+    Band,
 }
 
 /// The tag of one triangle.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct FaceTag {
     pub kind: FaceKind,
-    /// For walls, the index of the wall quad in [`Mesh::walls`]; 0 for caps.
+    /// For walls, the index of the wall quad in [`Mesh::walls`]; for a profiled part's
+    /// caps and bands, the index of the facet in [`Mesh::facets`]; else 0.
     pub wall: u32,
     pub tone: Tone,
 }
@@ -38,6 +43,21 @@ pub struct Mesh {
     /// The wall quads, each as `[a_back, b_back, b_front, a_front]` vertex indices, counter-
     /// clockwise from outside.
     pub walls: Vec<[u32; 4]>,
+    /// A profiled part's planar faces other than walls: its caps and the facets of its
+    /// curved bands. Empty for a prism, whose caps are its region.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub facets: Vec<Facet>,
+}
+
+/// One planar face of a profiled part.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Facet {
+    /// Vertex indices: the outer ring first, then holes; counter-clockwise seen from
+    /// outside (holes clockwise).
+    pub rings: Vec<Vec<u32>>,
+    pub tone: Tone,
+    /// `Front` or `Back` for the flat caps, `Band` for the curved surface.
+    pub kind: FaceKind,
 }
 
 impl Mesh {
@@ -102,4 +122,21 @@ pub struct InstanceMesh {
     pub front: f64,
     pub back: f64,
     pub mesh: Mesh,
+    /// The profile it was built with (`Flat` where a profile could not be built).
+    pub profile: Profile,
+    /// That profile as sampled (empty when flat).
+    pub levels: Levels,
+}
+
+impl InstanceMesh {
+    /// `w` of the front surface over a point of the region (SVG user space): the front
+    /// cap's for a prism, the profile's height at the point's distance to the outline
+    /// for a profiled part.
+    pub fn front_at(&self, p: clipflip_geom::Point) -> f64 {
+        if self.levels.0.is_empty() {
+            return self.front;
+        }
+        let (mid, half) = (0.5 * (self.front + self.back), 0.5 * (self.front - self.back));
+        mid + half * self.levels.height_at(self.region.distance_to_outline(p))
+    }
 }

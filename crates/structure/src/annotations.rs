@@ -4,6 +4,7 @@ use std::collections::BTreeMap;
 
 use serde::{Deserialize, Serialize};
 
+use crate::profile::Profile;
 use crate::resolve::Role;
 use crate::Error;
 
@@ -115,6 +116,10 @@ pub struct PartAnnotation {
     /// Locked depth centre `z`, user units, along the view axis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub depth: Option<f64>,
+    /// The part's shape across its slab (`flat`, `bevel`, `{"bevel": r}`, `round`);
+    /// default: the guide's suggestion. Per part: every copy has the same profile.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub profile: Option<Profile>,
 }
 
 fn one() -> u64 {

@@ -9,11 +9,13 @@
 mod annotations;
 mod error;
 mod overlap;
+mod profile;
 mod resolve;
 
 pub use annotations::{Annotations, PartAnnotation, DEFAULT_OMEGA};
 pub use error::Error;
 pub use overlap::{overlap_area, overlap_tolerance};
+pub use profile::{Profile, DEFAULT_BEVEL};
 pub use resolve::{
     Group, Instance, InstanceIdx, OrderPair, OrderSource, Overlap, PartStructure, Role, Structure,
 };

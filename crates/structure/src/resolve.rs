@@ -7,7 +7,7 @@ use clipflip_geom::{Frame, View};
 use serde::{Deserialize, Serialize};
 
 use crate::overlap::{overlap_area, overlap_tolerance};
-use crate::{Annotations, Error, DEFAULT_OMEGA};
+use crate::{Annotations, Error, Profile, DEFAULT_OMEGA};
 
 /// Index into [`Structure::instances`].
 pub type InstanceIdx = usize;
@@ -35,6 +35,8 @@ pub struct PartStructure {
     pub copies: usize,
     /// Its instances, `instances[first..first + copies]`, front to back.
     pub first_instance: InstanceIdx,
+    /// The profile the user gave (`None`: the guide's suggestion applies).
+    pub profile: Option<Profile>,
 }
 
 impl PartStructure {
@@ -208,13 +210,15 @@ impl Structure {
         // Part keys first (roles, copies), so instance ids exist before instance keys.
         let mut roles = vec![Role::Geometry; clipart.parts.len()];
         let mut copies = vec![1usize; clipart.parts.len()];
+        let mut profiles = vec![None; clipart.parts.len()];
         for (key, pa) in &a.parts {
             let Some(&pi) = part_index.get(key.as_str()) else {
                 if split_instance(key).is_some_and(|(p, _)| part_index.contains_key(p)) {
-                    if pa.role.is_some() || pa.copies.is_some() {
+                    if pa.role.is_some() || pa.copies.is_some() || pa.profile.is_some() {
                         return Err(Error::Value {
                             key: format!("parts.{key}"),
-                            message: "`role` and `copies` belong to the part, not one instance"
+                            message: "`role`, `copies` and `profile` belong to the part, not \
+                                      one instance"
                                 .into(),
                         });
                     }
@@ -227,6 +231,9 @@ impl Structure {
             };
             if let Some(r) = pa.role {
                 roles[pi] = r;
+            }
+            if pa.profile.is_some() {
+                profiles[pi] = pa.profile;
             }
             if let Some(c) = pa.copies {
                 if c < 1 {
@@ -281,6 +288,7 @@ impl Structure {
                 role: roles[pi],
                 copies: n,
                 first_instance: instances.len(),
+                profile: profiles[pi],
             });
             for k in 0..n {
                 instances.push(Instance {

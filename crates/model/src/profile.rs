@@ -1,0 +1,785 @@
+//! Profiled solids: a part's region bevelled or inflated across its slab.
+//!
+//! A profile is sampled at levels `(δ_j, h_j)`: at distance `δ_j` inside the outline the
+//! solid's front surface stands `h_j × d/2` in front of the slab's middle and its back
+//! surface as far behind (`h` rises from the outline to 1, so the solid touches both faces
+//! of the slab). Each level is the region inset by `δ_j` (i_overlay's outline offset with
+//! round joins: the level sets of the region's distance transform); consecutive levels are
+//! joined by a band triangulated between their rings (earcut), and the innermost level is
+//! a flat cap. Level 0 is the region's own outline, so the silhouette from the input view
+//! is the region exactly. A round profile samples an ellipse over the distance
+//! (`δ = R (1 − cos θ)`, `h ∝ sin θ`, `R` the inscribed radius), as Igarashi et al.'s Teddy
+//! (1999) and Dvorožňák et al.'s Monster Mash (2020) inflate a drawn region: a rod of even
+//! width gets an elliptic cross-section and a disc a dome. A bevel rounds the outline's
+//! front and back edges by a quarter ellipse and keeps straight walls between them.
+//!
+//! Limits: the distance transform is global, so a narrow neck of a wide part is thicker
+//! than a body of revolution would be (its depth follows the distance to the outline, not
+//! the local width). The number of levels follows the tolerance (chord error of the
+//! sampled ellipse), between [`MIN_LEVELS`] and [`MAX_LEVELS`]; each inset ring is
+//! simplified to the tolerance. A profile that would need more than
+//! [`MAX_PROFILE_VERTICES`] vertices, or whose bands do not close, is left flat.
+
+use std::collections::HashMap;
+
+use clipflip_geom::{Frame, Region, P3};
+use clipflip_structure::Profile;
+use i_overlay::mesh::float::outline::offset::OutlineOffset;
+use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
+
+use crate::mesh::{Facet, FaceKind, FaceTag, Mesh};
+use crate::Tone;
+
+/// Fewest levels a curved profile is sampled at (a quarter turn in steps under 30°, the
+/// renderer's default crease angle, so that bands never read as creases).
+pub const MIN_LEVELS: usize = 4;
+/// Most levels a profile is sampled at.
+pub const MAX_LEVELS: usize = 8;
+/// Most vertices one profiled instance may have (all levels, both sides).
+pub const MAX_PROFILE_VERTICES: usize = 200_000;
+
+/// The highest angle of a round profile's ellipse that is sampled; the rest is the flat
+/// top cap (the inset at `R (1 − cos θ)` of a disc is a disc of `R cos θ`: 26 % of `R`).
+const ROUND_TOP: f64 = 75.0 * std::f64::consts::PI / 180.0;
+
+/// A profile sampled for one instance: `(δ, h)` pairs, `δ` from 0 ascending, `h` in
+/// `[0, 1]` ascending, the last `h` = 1.
+#[derive(Clone, Debug, Default, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct Levels(pub Vec<[f64; 2]>);
+
+impl Levels {
+    /// The height share at distance `delta` from the outline (piecewise linear between
+    /// levels; 1 beyond the last).
+    pub fn height_at(&self, delta: f64) -> f64 {
+        let l = &self.0;
+        match l.iter().position(|s| s[0] >= delta) {
+            None => 1.0,
+            Some(0) => l.first().map_or(1.0, |s| s[1]),
+            Some(k) => {
+                let ([d0, h0], [d1, h1]) = (l[k - 1], l[k]);
+                if d1 > d0 {
+                    h0 + (h1 - h0) * (delta - d0) / (d1 - d0)
+                } else {
+                    h1
+                }
+            }
+        }
+    }
+}
+
+/// The levels of `profile` for a region of inscribed radius `r`, a slab of half depth
+/// `half`, sampled to `tol`; `None` when the profile is flat or too small to see.
+pub(crate) fn levels(profile: &Profile, r: f64, half: f64, tol: f64) -> Option<Levels> {
+    let steps = |angle: f64, rho: f64| -> usize {
+        // Chord error of an arc of radius rho in steps of a: rho (1 − cos(a/2)) ≤ tol.
+        let c = (1.0 - tol / rho.max(1e-12)).clamp(-1.0, 1.0);
+        let a = 2.0 * c.acos();
+        let n = if a > 0.0 {
+            (angle / a).ceil() as usize
+        } else {
+            MAX_LEVELS
+        };
+        n.clamp(MIN_LEVELS, MAX_LEVELS)
+    };
+    match *profile {
+        Profile::Flat => None,
+        Profile::Round => {
+            if r < 2.0 * tol || half <= 0.0 {
+                return None;
+            }
+            let k = steps(ROUND_TOP, r.max(half));
+            let top = ROUND_TOP.sin();
+            Some(Levels(
+                (0..=k)
+                    .map(|j| {
+                        let t = ROUND_TOP * j as f64 / k as f64;
+                        [r * (1.0 - t.cos()), t.sin() / top]
+                    })
+                    .collect(),
+            ))
+        }
+        Profile::Bevel { radius } => {
+            let depth = (radius * 2.0 * half).min(half);
+            let inplane = depth.min(0.8 * r);
+            if inplane < tol || depth < tol {
+                return None;
+            }
+            let k = steps(std::f64::consts::FRAC_PI_2, inplane.max(depth));
+            Some(Levels(
+                (0..=k)
+                    .map(|j| {
+                        let t = std::f64::consts::FRAC_PI_2 * j as f64 / k as f64;
+                        [
+                            inplane * (1.0 - t.cos()),
+                            ((half - depth + depth * t.sin()) / half).clamp(0.0, 1.0),
+                        ]
+                    })
+                    .collect(),
+            ))
+        }
+    }
+}
+
+/// A ring of one level in the view frame's `(u, v)`, outer rings counter-clockwise and
+/// holes clockwise.
+struct LevelRing {
+    pts: Vec<[f64; 2]>,
+    hole: bool,
+    /// `|area|`, for nesting.
+    area: f64,
+}
+
+fn signed_area(c: &[[f64; 2]]) -> f64 {
+    let n = c.len();
+    (0..n)
+        .map(|i| {
+            let (p, q) = (c[i], c[(i + 1) % n]);
+            p[0] * q[1] - q[0] * p[1]
+        })
+        .sum::<f64>()
+        * 0.5
+}
+
+fn ring_contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    let n = ring.len();
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+            if p[0] < x {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
+/// The region in `(u, v)` (`v = −y`), outer counter-clockwise, holes clockwise, with
+/// repeated and exactly collinear points dropped (as earcut drops them; the shape is the
+/// same, and every level then keeps every point it has).
+fn base_shape(region: &Region) -> Vec<Vec<[f64; 2]>> {
+    region
+        .rings()
+        .enumerate()
+        .map(|(k, ring)| {
+            let mut pts: Vec<[f64; 2]> = ring.points().iter().map(|p| [p.x, -p.y]).collect();
+            pts.dedup();
+            while pts.len() > 1 && pts.first() == pts.last() {
+                pts.pop();
+            }
+            let mut changed = true;
+            while changed && pts.len() > 3 {
+                changed = false;
+                let n = pts.len();
+                let keep: Vec<bool> = (0..n)
+                    .map(|i| {
+                        let (a, b, c) = (pts[(i + n - 1) % n], pts[i], pts[(i + 1) % n]);
+                        (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]) != 0.0
+                    })
+                    .collect();
+                if keep.iter().any(|k| !k) {
+                    changed = true;
+                    let mut it = keep.iter();
+                    pts.retain(|_| *it.next().unwrap_or(&true));
+                }
+            }
+            let ccw = signed_area(&pts) > 0.0;
+            if ccw == (k > 0) {
+                pts.reverse();
+            }
+            pts
+        })
+        .collect()
+}
+
+/// Douglas–Peucker on a closed ring, keeping at least three points.
+fn simplify_ring(pts: &[[f64; 2]], tol: f64) -> Vec<[f64; 2]> {
+    let n = pts.len();
+    if n <= 4 || tol <= 0.0 {
+        return pts.to_vec();
+    }
+    // Split at the point farthest from the first.
+    let far = (1..n)
+        .max_by(|&a, &b| {
+            let d = |i: usize| (pts[i][0] - pts[0][0]).hypot(pts[i][1] - pts[0][1]);
+            d(a).total_cmp(&d(b))
+        })
+        .unwrap_or(n / 2);
+    let mut keep = vec![false; n];
+    keep[0] = true;
+    keep[far] = true;
+    fn dp(pts: &[[f64; 2]], idx: &[usize], tol: f64, keep: &mut [bool]) {
+        if idx.len() < 3 {
+            return;
+        }
+        let (a, b) = (pts[idx[0]], pts[idx[idx.len() - 1]]);
+        let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+        let len = dx.hypot(dy);
+        let mut best = (0.0, 0);
+        for (k, &i) in idx.iter().enumerate().take(idx.len() - 1).skip(1) {
+            let p = pts[i];
+            let d = if len > 0.0 {
+                ((p[0] - a[0]) * dy - (p[1] - a[1]) * dx).abs() / len
+            } else {
+                (p[0] - a[0]).hypot(p[1] - a[1])
+            };
+            if d > best.0 {
+                best = (d, k);
+            }
+        }
+        if best.0 > tol {
+            keep[idx[best.1]] = true;
+            dp(pts, &idx[..=best.1], tol, keep);
+            dp(pts, &idx[best.1..], tol, keep);
+        }
+    }
+    let first: Vec<usize> = (0..=far).collect();
+    let second: Vec<usize> = (far..n).chain(std::iter::once(0)).collect();
+    dp(pts, &first, tol, &mut keep);
+    dp(pts, &second, tol, &mut keep);
+    let out: Vec<[f64; 2]> = (0..n).filter(|&i| keep[i]).map(|i| pts[i]).collect();
+    if out.len() >= 3 {
+        out
+    } else {
+        pts.to_vec()
+    }
+}
+
+/// The region inset by `delta`, as rings (outer counter-clockwise, holes clockwise).
+fn inset(shape: &[Vec<[f64; 2]>], delta: f64, tol: f64) -> Vec<LevelRing> {
+    // Round joins in segments of at most 2·sqrt(2·tol·δ) (chord error ≤ tol); the
+    // parameter is segment length over radius.
+    let step = (2.0 * (2.0 * tol / delta.max(1e-12)).sqrt()).clamp(0.05, 1.0);
+    let style = OutlineStyle::new(-delta).line_join(LineJoin::Round(step));
+    let shapes = vec![shape.to_vec()].outline(&style);
+    let mut out = Vec::new();
+    for s in shapes {
+        for (k, ring) in s.into_iter().enumerate() {
+            if ring.len() < 3 {
+                continue;
+            }
+            let mut pts = simplify_ring(&ring, tol);
+            let a = signed_area(&pts);
+            let hole = k > 0;
+            if (a > 0.0) == hole {
+                pts.reverse();
+            }
+            out.push(LevelRing {
+                pts,
+                hole,
+                area: a.abs(),
+            });
+        }
+    }
+    out
+}
+
+/// The inscribed radius: the largest inset that leaves something (bisection to 0.1 %).
+fn inscribed_radius(shape: &[Vec<[f64; 2]>]) -> f64 {
+    let (mut lo, mut hi) = (0.0f64, {
+        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
+        for p in shape.iter().flatten() {
+            x0 = x0.min(p[0]);
+            y0 = y0.min(p[1]);
+            x1 = x1.max(p[0]);
+            y1 = y1.max(p[1]);
+        }
+        0.5 * (x1 - x0).min(y1 - y0)
+    });
+    if !(hi > 0.0) {
+        return 0.0;
+    }
+    while hi - lo > 1e-3 * hi {
+        let mid = 0.5 * (lo + hi);
+        let any = !vec![shape.to_vec()]
+            .outline(&OutlineStyle::new(-mid).line_join(LineJoin::Round(0.5)))
+            .is_empty();
+        if any {
+            lo = mid;
+        } else {
+            hi = mid;
+        }
+    }
+    lo
+}
+
+/// A profiled solid of `region` over `w ∈ [back, front]`, or `None` when the profile
+/// leaves it flat (too small to see, too many vertices, a band that did not close).
+pub(crate) fn profiled(
+    region: &Region,
+    front: f64,
+    back: f64,
+    frame: &Frame,
+    profile: &Profile,
+    tol: f64,
+) -> Option<(Mesh, Levels)> {
+    let base = base_shape(region);
+    if base.iter().any(|r| r.len() < 3) {
+        return None;
+    }
+    let half = 0.5 * (front - back);
+    let mid = 0.5 * (front + back);
+    let r = inscribed_radius(&base);
+    let mut lv = levels(profile, r, half, tol)?;
+    let k = lv.0.len() - 1;
+
+    // Level rings; level 0 is the region's own. The top level must leave something: it
+    // is sampled below the inscribed radius, but bisection and offsets are approximate.
+    let mut rings: Vec<Vec<LevelRing>> = Vec::with_capacity(k + 1);
+    rings.push(
+        base.iter()
+            .enumerate()
+            .map(|(i, pts)| LevelRing {
+                pts: pts.clone(),
+                hole: i > 0,
+                area: signed_area(pts).abs(),
+            })
+            .collect(),
+    );
+    for j in 1..=k {
+        let gap = (lv.0[j][0] - lv.0[j - 1][0]).min(if j < k {
+            lv.0[j + 1][0] - lv.0[j][0]
+        } else {
+            f64::INFINITY
+        });
+        let level_tol = tol.min(0.3 * gap);
+        let mut level = inset(&base, lv.0[j][0], level_tol);
+        if level.is_empty() && j == k {
+            // Shrink the top level until it has area.
+            for _ in 0..6 {
+                lv.0[j][0] = 0.5 * (lv.0[j][0] + lv.0[j - 1][0]);
+                level = inset(&base, lv.0[j][0], level_tol);
+                if !level.is_empty() {
+                    break;
+                }
+            }
+        }
+        if level.is_empty() {
+            return None;
+        }
+        rings.push(level);
+    }
+    let total: usize = rings.iter().flatten().map(|r| r.pts.len()).sum();
+    if 2 * total > MAX_PROFILE_VERTICES {
+        return None;
+    }
+
+    // Vertices: per level, per ring, per point, a front and a back copy (one vertex
+    // when the level lies on the slab's middle).
+    let mut mesh = Mesh::default();
+    let mut ids: Vec<Vec<Vec<[u32; 2]>>> = Vec::with_capacity(k + 1);
+    for (j, level) in rings.iter().enumerate() {
+        let h = lv.0[j][1];
+        let mut lids = Vec::with_capacity(level.len());
+        for ring in level {
+            let mut rids = Vec::with_capacity(ring.pts.len());
+            for p in &ring.pts {
+                let f = mesh.positions.len() as u32;
+                mesh.positions
+                    .push(frame.to_world(P3::new(p[0], p[1], mid + half * h)));
+                let b = if h > 0.0 {
+                    mesh.positions
+                        .push(frame.to_world(P3::new(p[0], p[1], mid - half * h)));
+                    f + 1
+                } else {
+                    f
+                };
+                rids.push([f, b]);
+            }
+            lids.push(rids);
+        }
+        ids.push(lids);
+    }
+
+    let add_facet = |mesh: &mut Mesh, rings: Vec<Vec<u32>>, tris: &[[u32; 3]], cap: Option<FaceKind>| {
+        let index = mesh.facets.len() as u32;
+        let p = |i: u32| mesh.positions[i as usize];
+        // Newell's normal of the outer ring: robust for any planar polygon.
+        let outer = &rings[0];
+        let mut n = clipflip_geom::V3::zeros();
+        for i in 0..outer.len() {
+            let (a, b) = (p(outer[i]), p(outer[(i + 1) % outer.len()]));
+            n += clipflip_geom::V3::new(
+                (a.y - b.y) * (a.z + b.z),
+                (a.z - b.z) * (a.x + b.x),
+                (a.x - b.x) * (a.y + b.y),
+            );
+        }
+        let kind = cap.unwrap_or(FaceKind::Band);
+        let tone = match kind {
+            FaceKind::Front => Tone::Fill,
+            FaceKind::Back => Tone::Dark,
+            _ => band_tone(frame.vector_to_view(n)),
+        };
+        mesh.facets.push(Facet { rings, tone, kind });
+        for t in tris {
+            mesh.triangles.push(*t);
+            mesh.tags.push(FaceTag {
+                kind,
+                wall: index,
+                tone,
+            });
+        }
+    };
+
+    // Bands between consecutive levels, then the top cap, each face triangulated once and
+    // used for the front side as is and mirrored for the back.
+    let mut walls_from: Vec<(u32, u32)> = Vec::new();
+    for j in 0..=k {
+        let faces: Vec<Vec<(usize, usize, bool)>> = if j < k {
+            band_faces(&rings[j], &rings[j + 1])
+        } else {
+            band_faces(&rings[k], &[])
+        }
+        .into_iter()
+        .map(|f| f.into_iter().map(|(l, i, r)| (j + l, i, r)).collect())
+        .collect();
+        for face in faces {
+            // The face's rings, its outer one first, as earcut's flat input; each point's
+            // level and vertex ids.
+            let mut flat: Vec<f64> = Vec::new();
+            let mut holes = Vec::new();
+            let mut vid: Vec<[u32; 2]> = Vec::new();
+            let mut vlevel: Vec<usize> = Vec::new();
+            let mut rings_f: Vec<Vec<u32>> = Vec::new();
+            let mut rings_b: Vec<Vec<u32>> = Vec::new();
+            for (n, &(lvl, ri, reverse)) in face.iter().enumerate() {
+                if n > 0 {
+                    holes.push(vid.len());
+                }
+                let ring = &rings[lvl][ri];
+                let order: Vec<usize> = if reverse {
+                    (0..ring.pts.len()).rev().collect()
+                } else {
+                    (0..ring.pts.len()).collect()
+                };
+                let mut rf = Vec::with_capacity(order.len());
+                let mut rb = Vec::with_capacity(order.len());
+                for i in order {
+                    flat.extend(ring.pts[i]);
+                    let id = ids[lvl][ri][i];
+                    vid.push(id);
+                    vlevel.push(lvl);
+                    rf.push(id[0]);
+                    rb.push(id[1]);
+                }
+                rb.reverse();
+                rings_f.push(rf);
+                rings_b.push(rb);
+            }
+            let idx = earcutr::earcut(&flat, &holes, 2).ok()?;
+            if idx.is_empty() {
+                return None;
+            }
+            let at = |i: usize| [flat[2 * i], flat[2 * i + 1]];
+            let area2: f64 = idx
+                .chunks_exact(3)
+                .map(|t| {
+                    let (a, b, c) = (at(t[0]), at(t[1]), at(t[2]));
+                    (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+                })
+                .sum();
+            let mut tris: Vec<[usize; 3]> = idx
+                .chunks_exact(3)
+                .map(|t| {
+                    if area2 < 0.0 {
+                        [t[0], t[2], t[1]]
+                    } else {
+                        [t[0], t[1], t[2]]
+                    }
+                })
+                .collect();
+            if j == 0 && lv.0[0][1] == 0.0 {
+                // An edge between two points of the outline, where the outline is the
+                // slab's middle line, would pinch the front and back surfaces together
+                // along a chord (and a triangle with every corner on it would be a fin
+                // of no thickness): split every such chord at its middle, lifted to the
+                // profile's height there, so that the solid stays closed and the outline
+                // keeps all its points.
+                let mut edge: HashMap<(usize, usize), usize> = HashMap::new();
+                for (ti, t) in tris.iter().enumerate() {
+                    for e in 0..3 {
+                        edge.insert((t[e], t[(e + 1) % 3]), ti);
+                    }
+                }
+                let mut chords: Vec<(usize, usize)> = edge
+                    .keys()
+                    .filter(|&&(a, b)| {
+                        a < b
+                            && vlevel[a] == 0
+                            && vlevel[b] == 0
+                            && edge.contains_key(&(b, a))
+                    })
+                    .copied()
+                    .collect();
+                chords.sort_unstable();
+                for (a, b) in chords {
+                    let (Some(&t1), Some(&t2)) = (edge.get(&(a, b)), edge.get(&(b, a))) else {
+                        continue;
+                    };
+                    let c = [0, 1].map(|x| 0.5 * (flat[2 * a + x] + flat[2 * b + x]));
+                    let dist =
+                        region.distance_to_outline(clipflip_geom::Point::new(c[0], -c[1]));
+                    let h = lv.height_at(dist).max(1e-9);
+                    let f = mesh.positions.len() as u32;
+                    mesh.positions
+                        .push(frame.to_world(P3::new(c[0], c[1], mid + half * h)));
+                    mesh.positions
+                        .push(frame.to_world(P3::new(c[0], c[1], mid - half * h)));
+                    let m = vid.len();
+                    vid.push([f, f + 1]);
+                    vlevel.push(1);
+                    flat.extend(c);
+                    let apex = |t: [usize; 3], p: usize| {
+                        let k = t.iter().position(|&i| i == p).unwrap_or(0);
+                        t[(k + 2) % 3]
+                    };
+                    let (x, y) = (apex(tris[t1], a), apex(tris[t2], b));
+                    for t in [tris[t1], tris[t2]] {
+                        for e in 0..3 {
+                            edge.remove(&(t[e], t[(e + 1) % 3]));
+                        }
+                    }
+                    tris[t1] = [a, m, x];
+                    tris[t2] = [b, m, y];
+                    let (t3, t4) = (tris.len(), tris.len() + 1);
+                    tris.push([m, b, x]);
+                    tris.push([m, a, y]);
+                    for ti in [t1, t2, t3, t4] {
+                        let t = tris[ti];
+                        for e in 0..3 {
+                            edge.insert((t[e], t[(e + 1) % 3]), ti);
+                        }
+                    }
+                }
+            }
+            if j == 0 && lv.0[0][1] > 0.0 {
+                // Walls along the outline where the band meets it.
+                let mut directed: HashMap<(usize, usize), i32> = HashMap::new();
+                for t in &tris {
+                    for e in 0..3 {
+                        *directed.entry((t[e], t[(e + 1) % 3])).or_default() += 1;
+                    }
+                }
+                for t in &tris {
+                    for e in 0..3 {
+                        let (a, b) = (t[e], t[(e + 1) % 3]);
+                        if vlevel[a] == 0 && vlevel[b] == 0 && !directed.contains_key(&(b, a)) {
+                            walls_from.push((vid[a][0], vid[b][0]));
+                            walls_from.push((vid[a][1], vid[b][1]));
+                        }
+                    }
+                }
+            }
+            let cap = (j == k).then_some(FaceKind::Front);
+            // One facet per triangle on the bands (each is its own plane); the top cap is
+            // one planar polygon.
+            if j == k {
+                let tf: Vec<[u32; 3]> = tris.iter().map(|t| t.map(|i| vid[i][0])).collect();
+                add_facet(&mut mesh, rings_f.clone(), &tf, cap);
+                let tb: Vec<[u32; 3]> = tris
+                    .iter()
+                    .map(|t| [vid[t[0]][1], vid[t[2]][1], vid[t[1]][1]])
+                    .collect();
+                add_facet(&mut mesh, rings_b, &tb, Some(FaceKind::Back));
+            } else {
+                for t in &tris {
+                    let f = t.map(|i| vid[i][0]);
+                    add_facet(&mut mesh, vec![f.to_vec()], &[f], None);
+                    let b = [vid[t[0]][1], vid[t[2]][1], vid[t[1]][1]];
+                    add_facet(&mut mesh, vec![b.to_vec()], &[b], None);
+                }
+            }
+        }
+    }
+    // Walls: (front a → front b) and (back a → back b) were pushed in pairs.
+    for pair in walls_from.chunks_exact(2) {
+        let ((fa, fb), (ba, bb)) = (pair[0], pair[1]);
+        let (pa, pb) = (
+            frame.to_view(mesh.positions[fa as usize]),
+            frame.to_view(mesh.positions[fb as usize]),
+        );
+        let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
+        let len = dx.hypot(dy).max(f64::MIN_POSITIVE);
+        let tone = Tone::of_wall(dy / len, -dx / len);
+        let q = [ba, bb, fb, fa];
+        let wall = mesh.walls.len() as u32;
+        mesh.walls.push(q);
+        let tag = FaceTag {
+            kind: FaceKind::Wall,
+            wall,
+            tone,
+        };
+        mesh.triangles.push([q[0], q[1], q[2]]);
+        mesh.triangles.push([q[0], q[2], q[3]]);
+        mesh.tags.extend([tag, tag]);
+    }
+    if !mesh.open_edges().is_empty() || mesh.volume() <= 0.0 {
+        return None;
+    }
+    Some((mesh, lv))
+}
+
+/// The tone of a curved facet by its normal `n` in the view frame: facing the input viewer, the part's fill (so the input
+/// view paints exactly like the clipart); facing away, the wall tone of its direction
+/// across the view, or the back cap's where it faces mostly away.
+fn band_tone(n: clipflip_geom::V3) -> Tone {
+    let toward = n.z;
+    if toward >= 0.0 {
+        return Tone::Fill;
+    }
+    let across = n.x.hypot(n.y);
+    if across < -toward {
+        Tone::Dark
+    } else {
+        Tone::of_wall(n.x / across, n.y / across)
+    }
+}
+
+/// The faces of the band between levels `a` (outer) and `b` (inner), as lists of
+/// `(level, ring, reverse)` with the face's outer ring first: every outer ring of `a`
+/// with what lies directly inside it, and every hole of `b` with the holes of `a` inside
+/// it (see the module docs). With `b` empty, the faces of `a` itself (the top cap).
+fn band_faces(a: &[LevelRing], b: &[LevelRing]) -> Vec<Vec<(usize, usize, bool)>> {
+    // Level indices are relative: 0 = a, 1 = b; the caller's levels are j and j + 1.
+    let all: Vec<(usize, usize, &LevelRing)> = a
+        .iter()
+        .enumerate()
+        .map(|(i, r)| (0, i, r))
+        .chain(b.iter().enumerate().map(|(i, r)| (1, i, r)))
+        .collect();
+    let parent: Vec<Option<usize>> = all
+        .iter()
+        .enumerate()
+        .map(|(x, &(_, _, rx))| {
+            let p = rx.pts[0];
+            all.iter()
+                .enumerate()
+                .filter(|&(y, &(_, _, ry))| y != x && ry.area > rx.area && ring_contains(&ry.pts, p))
+                .min_by(|(_, (_, _, r1)), (_, (_, _, r2))| r1.area.total_cmp(&r2.area))
+                .map(|(y, _)| y)
+        })
+        .collect();
+    let mut faces = Vec::new();
+    for (x, &(lvl, i, r)) in all.iter().enumerate() {
+        let is_face = (lvl == 0 && !r.hole) || (lvl == 1 && r.hole);
+        if !is_face {
+            continue;
+        }
+        // Outer ring counter-clockwise; a hole of b is clockwise: reversed.
+        let mut face = vec![(lvl, i, r.hole)];
+        for (y, &(l2, i2, r2)) in all.iter().enumerate() {
+            if parent[y] == Some(x) {
+                // As a hole: clockwise; an outer ring of b is counter-clockwise.
+                face.push((l2, i2, !r2.hole));
+            }
+        }
+        faces.push(face);
+    }
+    faces
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use clipflip_geom::{Point, Ring, View};
+
+    fn disc(r: f64, n: usize) -> Region {
+        let pts = (0..n)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / n as f64;
+                Point::new(r * a.cos(), r * a.sin())
+            })
+            .collect();
+        Region::new(Ring::new(pts).unwrap(), vec![])
+    }
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Ring {
+        Ring::new(vec![
+            Point::new(x0, y0),
+            Point::new(x1, y0),
+            Point::new(x1, y1),
+            Point::new(x0, y1),
+        ])
+        .unwrap()
+    }
+
+    #[test]
+    fn a_round_disc_is_a_closed_dome_on_both_faces_touching_the_slab() {
+        for view in View::ALL {
+            let f = Frame::new(view, 15.0);
+            let (m, lv) = profiled(&disc(10.0, 96), 3.0, -5.0, &f, &Profile::Round, 0.05).unwrap();
+            assert!(m.open_edges().is_empty(), "{view}");
+            // An ellipsoid of semi-axes 10, 10, 4, a little fuller (its top is flat).
+            let ell = 4.0 / 3.0 * std::f64::consts::PI * 100.0 * 4.0;
+            let v = m.volume();
+            assert!(v > 0.97 * ell && v < 1.12 * ell, "{view}: {v} vs {ell}");
+            let w: Vec<f64> = m.positions.iter().map(|p| f.to_view(*p).z).collect();
+            let (lo, hi) = w.iter().fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+            assert!((hi - 3.0).abs() < 1e-9 && (lo + 5.0).abs() < 1e-9, "{lo} {hi}");
+            assert_eq!(lv.0.first().unwrap(), &[0.0, 0.0]);
+            assert!((lv.0.last().unwrap()[1] - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn the_silhouette_from_the_input_view_is_the_region() {
+        // Every vertex projects inside the region (or onto its outline), and the outline's
+        // own points are all vertices.
+        let region = Region::new(rect(0.0, 0.0, 30.0, 8.0), vec![rect(5.0, 2.0, 9.0, 6.0)]);
+        let f = Frame::new(View::Front, 0.0);
+        let (m, _) = profiled(&region, 2.0, -2.0, &f, &Profile::Round, 0.02).unwrap();
+        assert!(m.open_edges().is_empty());
+        for p in &m.positions {
+            let q = Frame::view_to_svg(&f.to_view(*p));
+            assert!(region.contains(q) || region.distance_to_outline(q) < 1e-9, "{q:?}");
+        }
+        for ring in region.rings() {
+            for p in ring.points() {
+                assert!(m
+                    .positions
+                    .iter()
+                    .any(|v| {
+                        let q = Frame::view_to_svg(&f.to_view(*v));
+                        (q.x - p.x).hypot(q.y - p.y) < 1e-12
+                    }));
+            }
+        }
+    }
+
+    #[test]
+    fn a_bevel_keeps_straight_walls_and_a_flat_cap() {
+        let region = Region::new(rect(0.0, 0.0, 40.0, 20.0), vec![]);
+        let f = Frame::new(View::Right, 0.0);
+        let (m, lv) =
+            profiled(&region, 10.0, 0.0, &f, &Profile::Bevel { radius: 0.2 }, 0.01).unwrap();
+        assert!(m.open_edges().is_empty());
+        assert_eq!(m.walls.len(), 4);
+        // The walls span w ∈ [2, 8] (radius 0.2 × 10 at each face).
+        assert!((lv.0[0][1] - 0.6).abs() < 1e-12);
+        let v = m.volume();
+        // Box less the bevel: 4 edges × (r² − πr²/4) × length, r = 2.
+        let lost = (4.0 - std::f64::consts::PI) * (2.0 * (40.0 - 4.0) + 2.0 * (20.0 - 4.0)) * 2.0;
+        let want = 40.0 * 20.0 * 10.0 - lost;
+        assert!((v - want).abs() < 0.02 * want, "{v} vs {want}");
+        let caps = m.facets.iter().filter(|f| f.kind == FaceKind::Front).count();
+        assert_eq!(caps, 1);
+    }
+
+    #[test]
+    fn a_profile_too_small_to_see_is_flat() {
+        let f = Frame::new(View::Front, 0.0);
+        assert!(profiled(&disc(0.05, 12), 1.0, 0.0, &f, &Profile::Round, 0.1).is_none());
+        assert!(levels(&Profile::Flat, 10.0, 1.0, 0.01).is_none());
+    }
+
+    #[test]
+    fn heights_interpolate_between_levels() {
+        let l = Levels(vec![[0.0, 0.0], [1.0, 0.5], [3.0, 1.0]]);
+        assert_eq!(l.height_at(0.0), 0.0);
+        assert_eq!(l.height_at(0.5), 0.25);
+        assert_eq!(l.height_at(2.0), 0.75);
+        assert_eq!(l.height_at(9.0), 1.0);
+    }
+}
