@@ -63,9 +63,9 @@ impl Model {
         profiles: &[Profile],
         options: &BuildOptions,
     ) -> Result<Model, Error> {
-        let tol = options.tolerance.unwrap_or_else(|| {
-            clipart.view_box.width().max(clipart.view_box.height()) / 500.0
-        });
+        let tol = options
+            .tolerance
+            .unwrap_or_else(|| clipart.view_box.width().max(clipart.view_box.height()) / 500.0);
         if !(tol.is_finite() && tol > 0.0) {
             return Err(Error::Value {
                 id: "tolerance".into(),

@@ -21,6 +21,6 @@ mod tone;
 pub use build::{BuildOptions, Model};
 pub use error::Error;
 pub use export::{obj_name, to_glb, to_mtl, to_obj, to_ply};
-pub use mesh::{Facet, FaceKind, FaceTag, InstanceMesh, Mesh};
+pub use mesh::{FaceKind, FaceTag, Facet, InstanceMesh, Mesh};
 pub use profile::Levels;
 pub use tone::{Tone, Tones};

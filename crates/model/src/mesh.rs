@@ -136,7 +136,10 @@ impl InstanceMesh {
         if self.levels.0.is_empty() {
             return self.front;
         }
-        let (mid, half) = (0.5 * (self.front + self.back), 0.5 * (self.front - self.back));
+        let (mid, half) = (
+            0.5 * (self.front + self.back),
+            0.5 * (self.front - self.back),
+        );
         mid + half * self.levels.height_at(self.region.distance_to_outline(p))
     }
 }

@@ -27,7 +27,7 @@ use clipflip_structure::Profile;
 use i_overlay::mesh::float::outline::offset::OutlineOffset;
 use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
 
-use crate::mesh::{Facet, FaceKind, FaceTag, Mesh};
+use crate::mesh::{FaceKind, FaceTag, Facet, Mesh};
 use crate::Tone;
 
 /// Fewest levels a curved profile is sampled at (a quarter turn in steps under 30°, the
@@ -275,34 +275,29 @@ fn inset(shape: &[Vec<[f64; 2]>], delta: f64, tol: f64) -> Vec<LevelRing> {
     out
 }
 
-/// The inscribed radius: the largest inset that leaves something (bisection to 0.1 %).
-fn inscribed_radius(shape: &[Vec<[f64; 2]>]) -> f64 {
-    let (mut lo, mut hi) = (0.0f64, {
-        let (mut x0, mut y0, mut x1, mut y1) = (f64::MAX, f64::MAX, f64::MIN, f64::MIN);
-        for p in shape.iter().flatten() {
-            x0 = x0.min(p[0]);
-            y0 = y0.min(p[1]);
-            x1 = x1.max(p[0]);
-            y1 = y1.max(p[1]);
-        }
-        0.5 * (x1 - x0).min(y1 - y0)
-    });
-    if !(hi > 0.0) {
-        return 0.0;
-    }
-    while hi - lo > 1e-3 * hi {
-        let mid = 0.5 * (lo + hi);
-        let any = !vec![shape.to_vec()]
-            .outline(&OutlineStyle::new(-mid).line_join(LineJoin::Round(0.5)))
-            .is_empty();
-        if any {
-            lo = mid;
-        } else {
-            hi = mid;
+/// The inscribed radius, estimated as the largest distance to the outline over a grid
+/// of [`RADIUS_GRID`]² points (low by at most half a grid step; the levels only need it
+/// roughly, and the top level is shrunk until it has area).
+fn inscribed_radius(region: &Region) -> f64 {
+    let b = region.bbox();
+    let (w, h) = (b.width(), b.height());
+    let mut best = 0.0f64;
+    for i in 0..RADIUS_GRID {
+        for j in 0..RADIUS_GRID {
+            let p = clipflip_geom::Point::new(
+                b.x0 + w * (i as f64 + 0.5) / RADIUS_GRID as f64,
+                b.y0 + h * (j as f64 + 0.5) / RADIUS_GRID as f64,
+            );
+            if region.contains(p) {
+                best = best.max(region.distance_to_outline(p));
+            }
         }
     }
-    lo
+    best
 }
+
+/// Grid points per side for [`inscribed_radius`].
+const RADIUS_GRID: usize = 24;
 
 /// A profiled solid of `region` over `w ∈ [back, front]`, or `None` when the profile
 /// leaves it flat (too small to see, too many vertices, a band that did not close).
@@ -320,7 +315,7 @@ pub(crate) fn profiled(
     }
     let half = 0.5 * (front - back);
     let mid = 0.5 * (front + back);
-    let r = inscribed_radius(&base);
+    let r = inscribed_radius(region);
     let mut lv = levels(profile, r, half, tol)?;
     let k = lv.0.len() - 1;
 
@@ -392,36 +387,39 @@ pub(crate) fn profiled(
         ids.push(lids);
     }
 
-    let add_facet = |mesh: &mut Mesh, rings: Vec<Vec<u32>>, tris: &[[u32; 3]], cap: Option<FaceKind>| {
-        let index = mesh.facets.len() as u32;
-        let p = |i: u32| mesh.positions[i as usize];
-        // Newell's normal of the outer ring: robust for any planar polygon.
-        let outer = &rings[0];
-        let mut n = clipflip_geom::V3::zeros();
-        for i in 0..outer.len() {
-            let (a, b) = (p(outer[i]), p(outer[(i + 1) % outer.len()]));
-            n += clipflip_geom::V3::new(
-                (a.y - b.y) * (a.z + b.z),
-                (a.z - b.z) * (a.x + b.x),
-                (a.x - b.x) * (a.y + b.y),
-            );
-        }
-        let kind = cap.unwrap_or(FaceKind::Band);
-        let tone = match kind {
-            FaceKind::Front => Tone::Fill,
-            FaceKind::Back => Tone::Dark,
-            _ => band_tone(frame.vector_to_view(n)),
+    let add_facet =
+        |mesh: &mut Mesh, rings: Vec<Vec<u32>>, tris: &[[u32; 3]], cap: Option<FaceKind>| {
+            let index = mesh.facets.len() as u32;
+            let p = |i: u32| mesh.positions[i as usize];
+            // Newell's normal of the outer ring: robust for any planar polygon.
+            let outer = &rings[0];
+            let mut n = clipflip_geom::V3::zeros();
+            for i in 0..outer.len() {
+                let (a, b) = (p(outer[i]), p(outer[(i + 1) % outer.len()]));
+                n += clipflip_geom::V3::new(
+                    (a.y - b.y) * (a.z + b.z),
+                    (a.z - b.z) * (a.x + b.x),
+                    (a.x - b.x) * (a.y + b.y),
+                );
+            }
+            let kind = cap.unwrap_or(FaceKind::Band);
+            // Facets facing the input viewer keep the fill (so the input view paints exactly
+            // like the clipart); those facing away are toned below, by smoothed normals.
+            let tone = match kind {
+                FaceKind::Back => Tone::Dark,
+                _ if frame.vector_to_view(n).z >= 0.0 => Tone::Fill,
+                _ => Tone::Dark,
+            };
+            mesh.facets.push(Facet { rings, tone, kind });
+            for t in tris {
+                mesh.triangles.push(*t);
+                mesh.tags.push(FaceTag {
+                    kind,
+                    wall: index,
+                    tone,
+                });
+            }
         };
-        mesh.facets.push(Facet { rings, tone, kind });
-        for t in tris {
-            mesh.triangles.push(*t);
-            mesh.tags.push(FaceTag {
-                kind,
-                wall: index,
-                tone,
-            });
-        }
-    };
 
     // Bands between consecutive levels, then the top cap, each face triangulated once and
     // used for the front side as is and mirrored for the back.
@@ -506,10 +504,7 @@ pub(crate) fn profiled(
                 let mut chords: Vec<(usize, usize)> = edge
                     .keys()
                     .filter(|&&(a, b)| {
-                        a < b
-                            && vlevel[a] == 0
-                            && vlevel[b] == 0
-                            && edge.contains_key(&(b, a))
+                        a < b && vlevel[a] == 0 && vlevel[b] == 0 && edge.contains_key(&(b, a))
                     })
                     .copied()
                     .collect();
@@ -519,8 +514,7 @@ pub(crate) fn profiled(
                         continue;
                     };
                     let c = [0, 1].map(|x| 0.5 * (flat[2 * a + x] + flat[2 * b + x]));
-                    let dist =
-                        region.distance_to_outline(clipflip_geom::Point::new(c[0], -c[1]));
+                    let dist = region.distance_to_outline(clipflip_geom::Point::new(c[0], -c[1]));
                     let h = lv.height_at(dist).max(1e-9);
                     let f = mesh.positions.len() as u32;
                     mesh.positions
@@ -593,6 +587,7 @@ pub(crate) fn profiled(
             }
         }
     }
+    tone_back_bands(&mut mesh, frame);
     // Walls: (front a → front b) and (back a → back b) were pushed in pairs.
     for pair in walls_from.chunks_exact(2) {
         let ((fa, fb), (ba, bb)) = (pair[0], pair[1]);
@@ -621,15 +616,59 @@ pub(crate) fn profiled(
     Some((mesh, lv))
 }
 
-/// The tone of a curved facet by its normal `n` in the view frame: facing the input viewer, the part's fill (so the input
-/// view paints exactly like the clipart); facing away, the wall tone of its direction
-/// across the view, or the back cap's where it faces mostly away.
+/// Newell's normal of a ring (area-weighted, robust for any planar polygon).
+fn newell(pos: &[P3], ring: &[u32]) -> clipflip_geom::V3 {
+    let mut n = clipflip_geom::V3::zeros();
+    for i in 0..ring.len() {
+        let (a, b) = (
+            pos[ring[i] as usize],
+            pos[ring[(i + 1) % ring.len()] as usize],
+        );
+        n += clipflip_geom::V3::new(
+            (a.y - b.y) * (a.z + b.z),
+            (a.z - b.z) * (a.x + b.x),
+            (a.x - b.x) * (a.y + b.y),
+        );
+    }
+    n
+}
+
+/// Tones the band facets turned away from the input viewer by the surface's smoothed
+/// normal (the sum of its corners' vertex normals, each the area-weighted sum over the
+/// facets around it) rather than by the facet's own: a band's triangles alternate
+/// between two rings and tilt either way, and toned one by one they would speckle
+/// where two tones meet. Cel shading wants few bands with clean borders.
+fn tone_back_bands(mesh: &mut Mesh, frame: &Frame) {
+    let mut vn = vec![clipflip_geom::V3::zeros(); mesh.positions.len()];
+    for f in &mesh.facets {
+        let n = newell(&mesh.positions, &f.rings[0]);
+        for &i in f.rings.iter().flatten() {
+            vn[i as usize] += n;
+        }
+    }
+    for f in &mut mesh.facets {
+        if f.kind != FaceKind::Band || f.tone == Tone::Fill {
+            continue;
+        }
+        let n: clipflip_geom::V3 = f.rings[0].iter().map(|&i| vn[i as usize]).sum();
+        f.tone = band_tone(frame.vector_to_view(n));
+    }
+    for t in &mut mesh.tags {
+        if t.kind == FaceKind::Band {
+            t.tone = mesh.facets[t.wall as usize].tone;
+        }
+    }
+}
+
+/// The tone of a surface turned away from the input viewer by its normal `n` in the
+/// view frame: the wall tone of its direction across the view (light facing up, mid
+/// facing sideways, dark facing down), or the back cap's where it faces mostly away.
 fn band_tone(n: clipflip_geom::V3) -> Tone {
     let toward = n.z;
-    if toward >= 0.0 {
-        return Tone::Fill;
-    }
     let across = n.x.hypot(n.y);
+    if across == 0.0 {
+        return Tone::Dark;
+    }
     if across < -toward {
         Tone::Dark
     } else {
@@ -656,7 +695,9 @@ fn band_faces(a: &[LevelRing], b: &[LevelRing]) -> Vec<Vec<(usize, usize, bool)>
             let p = rx.pts[0];
             all.iter()
                 .enumerate()
-                .filter(|&(y, &(_, _, ry))| y != x && ry.area > rx.area && ring_contains(&ry.pts, p))
+                .filter(|&(y, &(_, _, ry))| {
+                    y != x && ry.area > rx.area && ring_contains(&ry.pts, p)
+                })
                 .min_by(|(_, (_, _, r1)), (_, (_, _, r2))| r1.area.total_cmp(&r2.area))
                 .map(|(y, _)| y)
         })
@@ -716,8 +757,13 @@ mod tests {
             let v = m.volume();
             assert!(v > 0.97 * ell && v < 1.12 * ell, "{view}: {v} vs {ell}");
             let w: Vec<f64> = m.positions.iter().map(|p| f.to_view(*p).z).collect();
-            let (lo, hi) = w.iter().fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
-            assert!((hi - 3.0).abs() < 1e-9 && (lo + 5.0).abs() < 1e-9, "{lo} {hi}");
+            let (lo, hi) = w
+                .iter()
+                .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+            assert!(
+                (hi - 3.0).abs() < 1e-9 && (lo + 5.0).abs() < 1e-9,
+                "{lo} {hi}"
+            );
             assert_eq!(lv.0.first().unwrap(), &[0.0, 0.0]);
             assert!((lv.0.last().unwrap()[1] - 1.0).abs() < 1e-12);
         }
@@ -733,17 +779,17 @@ mod tests {
         assert!(m.open_edges().is_empty());
         for p in &m.positions {
             let q = Frame::view_to_svg(&f.to_view(*p));
-            assert!(region.contains(q) || region.distance_to_outline(q) < 1e-9, "{q:?}");
+            assert!(
+                region.contains(q) || region.distance_to_outline(q) < 1e-9,
+                "{q:?}"
+            );
         }
         for ring in region.rings() {
             for p in ring.points() {
-                assert!(m
-                    .positions
-                    .iter()
-                    .any(|v| {
-                        let q = Frame::view_to_svg(&f.to_view(*v));
-                        (q.x - p.x).hypot(q.y - p.y) < 1e-12
-                    }));
+                assert!(m.positions.iter().any(|v| {
+                    let q = Frame::view_to_svg(&f.to_view(*v));
+                    (q.x - p.x).hypot(q.y - p.y) < 1e-12
+                }));
             }
         }
     }
@@ -752,8 +798,15 @@ mod tests {
     fn a_bevel_keeps_straight_walls_and_a_flat_cap() {
         let region = Region::new(rect(0.0, 0.0, 40.0, 20.0), vec![]);
         let f = Frame::new(View::Right, 0.0);
-        let (m, lv) =
-            profiled(&region, 10.0, 0.0, &f, &Profile::Bevel { radius: 0.2 }, 0.01).unwrap();
+        let (m, lv) = profiled(
+            &region,
+            10.0,
+            0.0,
+            &f,
+            &Profile::Bevel { radius: 0.2 },
+            0.01,
+        )
+        .unwrap();
         assert!(m.open_edges().is_empty());
         assert_eq!(m.walls.len(), 4);
         // The walls span w ∈ [2, 8] (radius 0.2 × 10 at each face).
@@ -763,7 +816,11 @@ mod tests {
         let lost = (4.0 - std::f64::consts::PI) * (2.0 * (40.0 - 4.0) + 2.0 * (20.0 - 4.0)) * 2.0;
         let want = 40.0 * 20.0 * 10.0 - lost;
         assert!((v - want).abs() < 0.02 * want, "{v} vs {want}");
-        let caps = m.facets.iter().filter(|f| f.kind == FaceKind::Front).count();
+        let caps = m
+            .facets
+            .iter()
+            .filter(|f| f.kind == FaceKind::Front)
+            .count();
         assert_eq!(caps, 1);
     }
 

@@ -33,8 +33,8 @@ pub mod output_set;
 mod project;
 
 pub use error::{Error, Input};
-pub use options::{BuildOptions, GuideInput, LearnedOptions, DEFAULT_VIEWS};
-pub use project::{Output, Project, Timings};
+pub use options::{BuildOptions, GuideInput, LearnedOptions, Profiles, DEFAULT_VIEWS};
+pub use project::{Output, PartProfile, Project, Timings};
 
 pub use clipflip_extrude::{Attribution, Layout, SolveOptions, Solver};
 pub use clipflip_guide::{GuideFrame, GuideOptions};

@@ -58,6 +58,21 @@ pub struct BuildOptions {
     /// Also write `scaffold-<view>-step<k>.svg` for every view, k = 1, 2, … back to
     /// front. Default false.
     pub steps: bool,
+    /// Where parts' profiles come from; default [`Profiles::Suggested`].
+    pub profiles: Profiles,
+}
+
+/// Where parts' profiles (their shape across the slab) come from.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+pub enum Profiles {
+    /// The annotation's `profile` where given, else the guide's suggestion
+    /// ([`clipflip_guide::suggest_profile`]).
+    #[default]
+    Suggested,
+    /// The annotation's `profile` where given, else flat.
+    Annotated,
+    /// Every part flat, whatever the annotations say: straight extrusions.
+    Flat,
 }
 
 /// The learned guide's options.

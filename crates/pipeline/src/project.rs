@@ -7,10 +7,10 @@ use clipflip_guide::learned::{self, Features, Prediction, Suggestion, Suggestion
 use clipflip_guide::{Guide, GuideSample, GuideSource, Shape, Silhouette};
 use clipflip_model::Model;
 use clipflip_render::{Camera, RenderOptions, Scaffold, Style};
-use clipflip_structure::{Annotations, Role, Structure};
+use clipflip_structure::{Annotations, Profile, Role, Structure};
 use rayon::prelude::*;
 
-use crate::{BuildOptions, Error, GuideInput, DEFAULT_VIEWS};
+use crate::{BuildOptions, Error, GuideInput, Profiles, DEFAULT_VIEWS};
 
 /// One output file: its name inside the output folder, and its bytes.
 #[derive(Clone, Debug, PartialEq)]
@@ -140,8 +140,64 @@ pub struct Project {
     guide: Guide,
     layout: Layout,
     model: Model,
+    /// Per clipart part, its profile and where it came from.
+    profiles: Vec<PartProfile>,
     style: Style,
     timings: Timings,
+}
+
+/// A part's profile as built, and where it came from.
+#[derive(Clone, Debug, PartialEq, serde::Serialize)]
+pub struct PartProfile {
+    pub part: String,
+    pub profile: Profile,
+    /// `annotation`, `suggested` or `flat` (`--profiles flat`, or no geometry).
+    pub source: &'static str,
+    /// Why the guide suggested it (`source` = `suggested`).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub reason: Option<&'static str>,
+}
+
+/// The model, each part in its profile (see [`crate::Profiles`]).
+fn build_model(
+    clipart: &Clipart,
+    structure: &Structure,
+    layout: &Layout,
+    options: &BuildOptions,
+) -> Result<(Model, Vec<PartProfile>), Error> {
+    let mut profiles = Vec::with_capacity(clipart.parts.len());
+    for (pi, part) in clipart.parts.iter().enumerate() {
+        let ps = &structure.parts[pi];
+        let given = ps.profile.filter(|_| options.profiles != Profiles::Flat);
+        let entry = match given {
+            Some(p) => PartProfile {
+                part: part.id.to_string(),
+                profile: p,
+                source: "annotation",
+                reason: None,
+            },
+            None if options.profiles == Profiles::Suggested && ps.copies > 0 => {
+                let d = layout.instances.get(ps.first_instance).map_or(0.0, |l| l.d);
+                let (p, why) = clipflip_guide::suggest_profile(&part.region, d);
+                PartProfile {
+                    part: part.id.to_string(),
+                    profile: p,
+                    source: "suggested",
+                    reason: Some(why.describe()),
+                }
+            }
+            None => PartProfile {
+                part: part.id.to_string(),
+                profile: Profile::Flat,
+                source: "flat",
+                reason: None,
+            },
+        };
+        profiles.push(entry);
+    }
+    let list: Vec<Profile> = profiles.iter().map(|p| p.profile).collect();
+    let model = Model::build_profiled(clipart, structure, layout, &list, &options.model)?;
+    Ok((model, profiles))
 }
 
 impl Project {
@@ -207,6 +263,7 @@ impl Project {
             guide: Guide::default(),
             layout: placeholder_layout(),
             model: Model::empty(),
+            profiles: Vec::new(),
             style: Style::default(),
             timings: Timings::default(),
         };
@@ -227,7 +284,7 @@ impl Project {
     ) -> Result<Project, Error> {
         let clipart = Clipart::from_svg(svg, &ParseOptions::default())?;
         let structure = resolve(annotations, &clipart)?;
-        let model = Model::build(&clipart, &structure, &layout, &options.model)?;
+        let (model, profiles) = build_model(&clipart, &structure, &layout, options)?;
         let style = Style::from_clipart(&clipart, &structure, &model);
         Ok(Project {
             options: options.clone(),
@@ -238,6 +295,7 @@ impl Project {
             guide: Guide::default(),
             layout,
             model,
+            profiles,
             style,
             timings: Timings::default(),
         })
@@ -271,9 +329,11 @@ impl Project {
 
     /// Replaces the layout (the user set `z`/`d` by hand) and rebuilds the model.
     pub fn set_layout(&mut self, layout: Layout) -> Result<(), Error> {
-        let model = Model::build(&self.clipart, &self.structure, &layout, &self.options.model)?;
+        let (model, profiles) =
+            build_model(&self.clipart, &self.structure, &layout, &self.options)?;
         self.style = Style::from_clipart(&self.clipart, &self.structure, &model);
         self.model = model;
+        self.profiles = profiles;
         self.layout = layout;
         Ok(())
     }
@@ -327,12 +387,8 @@ impl Project {
             self.layout = layout;
         }
         let t = Instant::now();
-        self.model = Model::build(
-            &self.clipart,
-            &self.structure,
-            &self.layout,
-            &self.options.model,
-        )?;
+        (self.model, self.profiles) =
+            build_model(&self.clipart, &self.structure, &self.layout, &self.options)?;
         self.style = Style::from_clipart(&self.clipart, &self.structure, &self.model);
         self.timings.model = t.elapsed();
         Ok(())
@@ -458,6 +514,15 @@ impl Project {
             guide["object_depth"] = serde_json::json!(p.depth);
         }
         v["guide"] = guide;
+        // Profiles other than flat, with where each came from.
+        let shaped: Vec<&PartProfile> = self
+            .profiles
+            .iter()
+            .filter(|p| !p.profile.is_flat())
+            .collect();
+        if !shaped.is_empty() {
+            v["profiles"] = serde_json::to_value(&shaped).expect("serialises");
+        }
         serde_json::to_string_pretty(&v).expect("serialises")
     }
     /// The guide samples the layout was solved from (empty for a given layout).
@@ -466,6 +531,10 @@ impl Project {
     }
     pub fn layout(&self) -> &Layout {
         &self.layout
+    }
+    /// Per clipart part, the profile it was built with and where that came from.
+    pub fn profiles(&self) -> &[PartProfile] {
+        &self.profiles
     }
     pub fn model(&self) -> &Model {
         &self.model

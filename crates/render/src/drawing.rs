@@ -98,14 +98,36 @@ impl Drawing {
         // Visible shapes per instance and tone.
         let n = model.instances.len();
         let mut tones: Vec<[Shapes; 4]> = (0..n).map(|_| Default::default()).collect();
-        let mut host_visible: Vec<Shapes> = vec![Vec::new(); scene.surfaces.len()];
+        let mut host_visible: Vec<Shapes> = vec![Vec::new(); n];
         for (face, shapes) in scene.faces.iter().zip(visible) {
             let s = scene.surfaces[face.surface as usize];
             let slot = Tone::ALL.iter().position(|t| *t == s.tone).unwrap_or(0);
-            if s.tone == Tone::Fill && scene.decals.iter().any(|d| d.host == face.surface) {
-                host_visible[face.surface as usize] = shapes.clone();
+            if s.tone == Tone::Fill && scene.decals.iter().any(|d| d.instance == s.instance) {
+                // Shading parts lie on the part's surfaces in its fill: a prism's front
+                // cap, a profiled part's facets facing the input viewer.
+                host_visible[s.instance].extend(shapes.iter().cloned());
             }
             tones[s.instance][slot].extend(shapes);
+        }
+        // A profiled part's tone is the visible parts of hundreds of facets: merged into
+        // one shape per tone and simplified to a tenth of a pixel (far below what shows;
+        // the underpaints cover the seams it may open), so that its SVG stays a few
+        // editable paths rather than one polygon per facet.
+        for (mi, m) in model.instances.iter().enumerate() {
+            if m.mesh.facets.is_empty() {
+                continue;
+            }
+            for t in &mut tones[mi] {
+                if t.len() > 1 {
+                    let all: Vec<Contour> = t.iter().flatten().cloned().collect();
+                    *t = simplified(&all.simplify_shape(FillRule::NonZero), 0.1 * px);
+                }
+            }
+            let host = &mut host_visible[mi];
+            if host.len() > 1 {
+                let all: Vec<Contour> = host.iter().flatten().cloned().collect();
+                *host = all.simplify_shape(FillRule::NonZero);
+            }
         }
         // Underpaints, SVG only. Renderers anti-alias each path on its own, so where two
         // visible shapes meet, both half-covered edge pixels let the background show
@@ -196,7 +218,7 @@ impl Drawing {
                 }
             }
             for d in scene.decals.iter().filter(|d| d.instance == mi) {
-                let host = &host_visible[d.host as usize];
+                let host = &host_visible[mi];
                 if host.is_empty() {
                     continue;
                 }

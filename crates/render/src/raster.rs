@@ -554,7 +554,7 @@ impl Passes {
                     let Some((xa, xb)) = st.span(y) else { continue };
                     let row = y as usize * pwu;
                     for i in row + xa..=row + xb {
-                        if id[i] == *host {
+                        if id[i] != EMPTY && scene.host_of[id[i] as usize] == *host {
                             cls[i] = *k;
                         }
                     }
@@ -599,7 +599,7 @@ impl Passes {
                     };
                     scan_edges(&st, n, &edges, |slot, sub, _, _| {
                         let i = slot * nn + sub;
-                        if sid[i] == *host {
+                        if sid[i] != EMPTY && scene.host_of[sid[i] as usize] == *host {
                             scls[i] = *k;
                         }
                     });

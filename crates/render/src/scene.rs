@@ -127,6 +127,10 @@ pub(crate) struct Scene {
     /// faces then tile its silhouette without overlapping, so none hides another (a ray
     /// enters a convex solid once) and they need no tests against each other.
     pub convex: Vec<bool>,
+    /// Per surface, the surface a shading part names as its host when it lies on this
+    /// one: itself, except that every facet of a profiled part in its fill tone stands
+    /// for the first of them.
+    pub host_of: Vec<u32>,
 }
 
 /// Premultiplied channels in 0–1, as both rasters accumulate them.
@@ -300,8 +304,9 @@ impl Scene {
                 .instances
                 .iter()
                 .map(|m| {
-                    // No tolerance: a dent however slight keeps the face tests.
-                    m.region.holes().is_empty() && {
+                    // No tolerance: a dent however slight keeps the face tests. A profiled
+                    // part's facets are tested against each other whatever its outline.
+                    m.mesh.facets.is_empty() && m.region.holes().is_empty() && {
                         let ring: Vec<[f64; 2]> = m
                             .region
                             .outer()
@@ -313,10 +318,18 @@ impl Scene {
                     }
                 })
                 .collect(),
+            host_of: Vec::new(),
         };
         let mut front_surface = vec![0u32; model.instances.len()];
         let mut front_plane = vec![None; model.instances.len()];
         for (mi, m) in model.instances.iter().enumerate() {
+            if !m.mesh.facets.is_empty() {
+                if let Some(host) = s.add_profiled(model, mi, camera, cos_crease, options) {
+                    front_surface[mi] = host;
+                    front_plane[mi] = Some([0.0; 3]);
+                }
+                continue;
+            }
             let lit = s.highlight[mi];
             let color = |tone| {
                 let c = model.color(m, tone);
@@ -430,7 +443,7 @@ impl Scene {
                 let surf = match tag.kind {
                     FaceKind::Front => fs,
                     FaceKind::Back => bs,
-                    FaceKind::Wall => wall0 + tag.wall,
+                    FaceKind::Wall | FaceKind::Band => wall0 + tag.wall,
                 };
                 if faces_camera(surf) {
                     let p = t.map(|i| {
@@ -481,6 +494,13 @@ impl Scene {
                 }
             }
         }
+        // Surfaces of prisms host shading parts on themselves.
+        s.host_of.resize(s.surfaces.len(), u32::MAX);
+        for (k, h) in s.host_of.iter_mut().enumerate() {
+            if *h == u32::MAX {
+                *h = k as u32;
+            }
+        }
         if camera.input && options.outlines {
             for stroke in &style.strokes {
                 let shapes: Vec<Vec<Contour>> = stroke
@@ -522,7 +542,14 @@ impl Scene {
                             r.points()
                                 .iter()
                                 .map(|&p: &Point| {
-                                    let q = frame.to_world(Frame::svg_to_view(p, m.front));
+                                    // On the part's front surface: its cap, or its
+                                    // profile's height there.
+                                    let w = if m.levels.0.is_empty() {
+                                        m.front
+                                    } else {
+                                        m.front_at(p)
+                                    };
+                                    let q = frame.to_world(Frame::svg_to_view(p, w));
                                     let (x, y, _) = camera.project(&q);
                                     [x, y]
                                 })
@@ -543,6 +570,157 @@ impl Scene {
             }
         }
         s
+    }
+
+    /// The faces and outline edges of a profiled instance (its mesh has facets): one
+    /// surface per facet and per wall, each in its own tone; edges where a facing facet
+    /// meets one turned away (silhouettes) or meets another at more than the crease
+    /// angle. The first facet in the fill tone that faces the camera, if any: the host
+    /// of the shading parts laid on the part (every such facet maps to it in `host_of`).
+    fn add_profiled(
+        &mut self,
+        model: &Model,
+        mi: usize,
+        camera: &Camera,
+        cos_crease: f64,
+        options: &RenderOptions,
+    ) -> Option<u32> {
+        let m = &model.instances[mi];
+        let lit = self.highlight[mi];
+        let pos = &m.mesh.positions;
+        let proj = |i: u32| {
+            let (x, y, d) = camera.project(&pos[i as usize]);
+            [x, y, d]
+        };
+        // Polygons (vertex rings), tones and normals of the facets, then of the walls.
+        let mut polys: Vec<(&[Vec<u32>], Tone)> = Vec::new();
+        for f in &m.mesh.facets {
+            polys.push((&f.rings, f.tone));
+        }
+        let wall_rings: Vec<Vec<Vec<u32>>> =
+            m.mesh.walls.iter().map(|q| vec![q.to_vec()]).collect();
+        let wall_tones: Vec<Tone> = {
+            let mut t = vec![Tone::Mid; m.mesh.walls.len()];
+            for tag in &m.mesh.tags {
+                if tag.kind == FaceKind::Wall {
+                    t[tag.wall as usize] = tag.tone;
+                }
+            }
+            t
+        };
+        for (k, r) in wall_rings.iter().enumerate() {
+            polys.push((r, wall_tones[k]));
+        }
+        let first = self.surfaces.len() as u32;
+        let mut facing = Vec::with_capacity(polys.len());
+        let mut normals = Vec::with_capacity(polys.len());
+        let mut host: Option<u32> = None;
+        for (rings, tone) in &polys {
+            let outer = &rings[0];
+            let mut n = V3::zeros();
+            for i in 0..outer.len() {
+                let (a, b) = (
+                    pos[outer[i] as usize],
+                    pos[outer[(i + 1) % outer.len()] as usize],
+                );
+                n += V3::new(
+                    (a.y - b.y) * (a.z + b.z),
+                    (a.z - b.z) * (a.x + b.x),
+                    (a.x - b.x) * (a.y + b.y),
+                );
+            }
+            let c = model.color(m, *tone);
+            self.surfaces.push(Surface {
+                instance: mi,
+                tone: *tone,
+                color: if lit { tint(c) } else { c },
+                prio: m.part,
+            });
+            let surface = self.surfaces.len() as u32 - 1;
+            self.host_of.resize(self.surfaces.len(), u32::MAX);
+            let plane = if n.norm() > 0.0 {
+                plane_of(camera, n, &pos[outer[0] as usize])
+            } else {
+                None
+            };
+            facing.push(plane.is_some());
+            normals.push(if n.norm() > 0.0 { n.normalize() } else { n });
+            if let Some(plane) = plane {
+                if *tone == Tone::Fill {
+                    host.get_or_insert(surface);
+                }
+                let contours = orient(
+                    rings
+                        .iter()
+                        .map(|r| {
+                            r.iter()
+                                .map(|&i| {
+                                    let p = proj(i);
+                                    [p[0], p[1]]
+                                })
+                                .collect()
+                        })
+                        .collect(),
+                );
+                let bbox = bbox(&contours);
+                self.faces.push(Face {
+                    surface,
+                    contours,
+                    plane,
+                    bbox,
+                });
+            }
+        }
+        if options.raster == Raster::ZBuffer {
+            for (t, tag) in m.mesh.triangles.iter().zip(&m.mesh.tags) {
+                let k = match tag.kind {
+                    FaceKind::Wall => m.mesh.facets.len() + tag.wall as usize,
+                    _ => tag.wall as usize,
+                };
+                if facing.get(k) == Some(&true) {
+                    self.tris.push(Tri {
+                        p: t.map(proj),
+                        surface: first + k as u32,
+                    });
+                }
+            }
+        }
+        // Edges shared by two polygons: silhouettes and creases.
+        let mut owner: HashMap<(u32, u32), usize> = HashMap::new();
+        for (k, (rings, _)) in polys.iter().enumerate() {
+            for r in rings.iter() {
+                for i in 0..r.len() {
+                    owner.insert((r[i], r[(i + 1) % r.len()]), k);
+                }
+            }
+        }
+        let mut keys: Vec<&(u32, u32)> = owner.keys().filter(|(a, b)| a < b).collect();
+        keys.sort_unstable();
+        for &(a, b) in keys {
+            let (Some(&k1), Some(&k2)) = (owner.get(&(a, b)), owner.get(&(b, a))) else {
+                continue;
+            };
+            let (f1, f2) = (facing[k1], facing[k2]);
+            let crease = normals[k1].dot(&normals[k2]) < cos_crease;
+            if f1 != f2 || (f1 && f2 && crease) {
+                self.edges.push(Edge {
+                    a: proj(a),
+                    b: proj(b),
+                    adj: [first + k1 as u32, first + k2 as u32],
+                    instance: mi,
+                });
+            }
+        }
+        let key = host.unwrap_or(u32::MAX);
+        for (k, (_, tone)) in polys.iter().enumerate() {
+            let sidx = (first as usize) + k;
+            self.host_of[sidx] = if *tone == Tone::Fill {
+                key
+            } else {
+                sidx as u32
+            };
+        }
+        host
     }
 
     /// The viewport that frames `model` for `camera`: the clipart's own for the input

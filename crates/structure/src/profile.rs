@@ -175,7 +175,9 @@ mod tests {
             (r#"{"round": 1}"#, "unknown profile key `round`"),
             ("3", "expected"),
         ] {
-            let e = serde_json::from_str::<Profile>(text).unwrap_err().to_string();
+            let e = serde_json::from_str::<Profile>(text)
+                .unwrap_err()
+                .to_string();
             assert!(e.contains(want), "{text}: {e}");
         }
         assert!("bevel:x".parse::<Profile>().is_err());

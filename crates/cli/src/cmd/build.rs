@@ -1,7 +1,8 @@
 //! `clipflip build FILE.svg [-a A.json] [--guide learned|rules|FILE|DIR] [--model M.json]
 //! [--no-suggestions] [--guide-frame fit|world]
 //! [--solver exact|greedy] [--attribution attributed|paper] [--views right,top,upper45]
-//! [--size 512] [--steps] [--save-guide g.ply] [--report] -o OUT/`
+//! [--size 512] [--steps] [--profiles suggested|annotated|flat] [--save-guide g.ply]
+//! [--report] -o OUT/`
 //!
 //! Everything into one folder: `model.glb`, `model.obj`, `model.mtl`, `model.ply`,
 //! `layout.json`, and `scaffold-<view>.svg` + `.png` for the input view and each target
@@ -16,7 +17,7 @@ use anyhow::{bail, Context, Result};
 use clipflip_pipeline::files::Durability;
 use clipflip_pipeline::{
     files, output_set, Attribution, BuildOptions, Error as BuildError, GuideFrame, GuideInput,
-    Input, Project, Raster, Solver,
+    Input, Profiles, Project, Raster, Solver,
 };
 
 #[derive(clap::Args)]
@@ -70,6 +71,12 @@ pub struct Args {
     /// adaptively supersampled z-buffer, independently of the vector visibility.
     #[arg(long, default_value = "vector", value_parser = ["vector", "zbuffer"])]
     pub raster: String,
+    /// Parts' shapes across their slabs: `suggested` (the annotation's `profile`, else
+    /// the guide's suggestion: rods and blobs round, thick rectangles bevelled, the rest
+    /// flat), `annotated` (the annotation's, else flat) or `flat` (straight extrusions
+    /// only, the annotations' profiles ignored).
+    #[arg(long, default_value = "suggested", value_parser = ["suggested", "annotated", "flat"])]
+    pub profiles: String,
     /// Lay shading parts onto their caps (`--shading false` to leave them out).
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
     pub shading: bool,
@@ -200,6 +207,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
         Raster::Vector
     };
     options.steps = args.steps;
+    options.profiles = match args.profiles.as_str() {
+        "flat" => Profiles::Flat,
+        "annotated" => Profiles::Annotated,
+        _ => Profiles::Suggested,
+    };
     options.views = args.views.as_deref().map(split_views);
     options.learned.suggestions = !args.no_suggestions;
     if let Some(path) = &args.model {
