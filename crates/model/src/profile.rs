@@ -316,7 +316,30 @@ pub(crate) fn profiled(
     let half = 0.5 * (front - back);
     let mid = 0.5 * (front + back);
     let r = inscribed_radius(region);
-    let mut lv = levels(profile, r, half, tol)?;
+    let lv = levels(profile, r, half, tol)?;
+    // Where an inset changes topology (a hole's level meets the outline's, a lobe
+    // vanishes) two levels' rings can pass too close for earcut, which then leaves a gap
+    // and the solid does not close: the levels are tried again a little further out,
+    // where the rings meet elsewhere.
+    [1.0, 0.93, 0.85].into_iter().find_map(|scale| {
+        let mut l = lv.clone();
+        for s in &mut l.0 {
+            s[0] *= scale;
+        }
+        build_levels(region, &base, mid, half, frame, l, tol)
+    })
+}
+
+/// [`profiled`] at the given levels.
+fn build_levels(
+    region: &Region,
+    base: &[Vec<[f64; 2]>],
+    mid: f64,
+    half: f64,
+    frame: &Frame,
+    mut lv: Levels,
+    tol: f64,
+) -> Option<(Mesh, Levels)> {
     let k = lv.0.len() - 1;
 
     // Level rings; level 0 is the region's own. The top level must leave something: it
@@ -339,12 +362,12 @@ pub(crate) fn profiled(
             f64::INFINITY
         });
         let level_tol = tol.min(0.3 * gap);
-        let mut level = inset(&base, lv.0[j][0], level_tol);
+        let mut level = inset(base, lv.0[j][0], level_tol);
         if level.is_empty() && j == k {
             // Shrink the top level until it has area.
             for _ in 0..6 {
                 lv.0[j][0] = 0.5 * (lv.0[j][0] + lv.0[j - 1][0]);
-                level = inset(&base, lv.0[j][0], level_tol);
+                level = inset(base, lv.0[j][0], level_tol);
                 if !level.is_empty() {
                     break;
                 }

@@ -5,7 +5,17 @@
 #[path = "../../render/tests/common/mod.rs"]
 mod common;
 
-use clipflip_pipeline::{BuildOptions, GuideFrame, GuideInput, Project};
+use clipflip_pipeline::{BuildOptions, GuideFrame, GuideInput, Profiles, Project};
+
+/// The benchmark's truths are extrusions (boxes and prisms): the solver and the guides are
+/// scored with flat parts, as the truth was built. What the suggested profiles do to these
+/// scores is measured in BENCHMARKS.md ("Profiles").
+fn flat() -> BuildOptions {
+    BuildOptions {
+        profiles: Profiles::Flat,
+        ..BuildOptions::default()
+    }
+}
 
 fn score(name: &str, project: &Project, view: &str) -> clipflip_eval::Scores {
     let dir = common::root().join("fixtures/benchmark").join(name);
@@ -46,8 +56,7 @@ fn the_model_of_the_true_layout_is_the_truth() {
         let truth = std::fs::read_to_string(dir.join("truth.obj")).unwrap();
         let layout = common::truth_layout(&case.clipart, &case.structure, &truth);
         let ann = std::fs::read_to_string(dir.join("annotations.json")).unwrap();
-        let p =
-            Project::with_layout(&case.svg, Some(&ann), layout, &BuildOptions::default()).unwrap();
+        let p = Project::with_layout(&case.svg, Some(&ann), layout, &flat()).unwrap();
         let s = score(&name, &p, &view);
         println!(
             "{name} (true layout): novel {:.4}, volume {:.4}",
@@ -69,11 +78,29 @@ fn the_exact_guide_in_the_world_frame_scores_on_the_benchmark() {
             bytes: std::fs::read(dir.join("guide_exact.obj")).unwrap(),
             frame: GuideFrame::World,
         };
-        let p = Project::open(&svg, Some(&ann), guide, &BuildOptions::default()).unwrap();
+        let p = Project::open(&svg, Some(&ann), guide.clone(), &flat()).unwrap();
         let s = score(&name, &p, &view);
         println!(
             "{name} (exact guide): novel {:.4}, volume {:.4}",
             s.novel_mean, s.volume
+        );
+        // With the suggested profiles (rounder than these box-built truths), the same
+        // layout: the input view unchanged, the solids inside their slabs.
+        let q = Project::open(&svg, Some(&ann), guide, &BuildOptions::default()).unwrap();
+        assert_eq!(
+            q.layout(),
+            p.layout(),
+            "{name}: profiles changed the layout"
+        );
+        let r = score(&name, &q, &view);
+        println!(
+            "{name} (exact guide, suggested profiles): input {:.4}, novel {:.4}, volume {:.4}",
+            r.input_view.iou, r.novel_mean, r.volume
+        );
+        assert!(r.input_view.iou >= 0.99, "{name}: {r:?}");
+        assert!(
+            r.volume >= 0.75 && r.volume <= s.volume + 1e-9,
+            "{name}: {r:?}"
         );
         report.push((name, s));
     }
@@ -148,12 +175,12 @@ fn point_cloud_guides_are_denoised() {
             bytes: std::fs::read(dir.join("guide_noisy.ply")).unwrap(),
             frame: GuideFrame::World,
         };
-        let mut raw = BuildOptions::default();
+        let mut raw = flat();
         raw.solve.denoise = Some(clipflip_extrude::denoise::DenoiseOptions {
             passes: 0,
             ..Default::default()
         });
-        for (k, o) in [BuildOptions::default(), raw].iter().enumerate() {
+        for (k, o) in [flat(), raw].iter().enumerate() {
             let p = Project::open(&svg, Some(&ann), guide.clone(), o).unwrap();
             let s = score(name, &p, view);
             println!(

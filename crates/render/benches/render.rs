@@ -53,9 +53,33 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
+/// A new view of cliparts with round and bevelled parts (the profiles the guide
+/// suggests) next to the same cliparts all flat: the target is at most 2×.
+fn profiles(c: &mut Criterion) {
+    let opts = RenderOptions::default();
+    for rel in [
+        "twemoji/1fa91.svg",
+        "twemoji/1f4a1.svg",
+        "twemoji/1f6b2.svg",
+    ] {
+        let flat = common::load_corpus(rel);
+        let shaped = common::with_suggested_profiles(&flat, &common::corpus_layout(&flat));
+        let mut g = c.benchmark_group(format!("profiles_{}", flat.name));
+        for view in ["upper45", "right"] {
+            let cam = Camera::named(view).unwrap();
+            for (label, case) in [("flat", &flat), ("suggested", &shaped)] {
+                g.bench_function(format!("{view}_{label}"), |b| {
+                    b.iter(|| render(&case.model, &case.style, &cam, &opts).unwrap())
+                });
+            }
+        }
+        g.finish();
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(20);
-    targets = bench
+    targets = bench, profiles
 }
 criterion_main!(benches);

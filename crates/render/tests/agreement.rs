@@ -87,3 +87,35 @@ fn svg_and_png_agree_with_outlines() {
     }
     assert!(failures.is_empty(), "{failures:#?}");
 }
+
+/// The same with round and bevelled parts (the profiles the guide suggests): curved
+/// surfaces of many facets, silhouettes through them and shading parts on them.
+#[test]
+fn svg_and_png_agree_with_profiled_parts() {
+    let mut failures = Vec::new();
+    for rel in [
+        "twemoji/1fa91.svg",
+        "twemoji/1f4a1.svg",
+        "twemoji/1f6b2.svg",
+        "openmoji/1F697.svg",
+    ] {
+        let flat = common::load_corpus(rel);
+        let case = common::with_suggested_profiles(&flat, &common::corpus_layout(&flat));
+        let curved = case
+            .model
+            .instances
+            .iter()
+            .filter(|m| !m.mesh.facets.is_empty())
+            .count();
+        assert!(curved > 0, "{rel}: no part was profiled");
+        for v in ["input", "upper45", "right", "top", "az-30,el20"] {
+            let cam = if v == "input" {
+                Camera::input(&case.model.frame)
+            } else {
+                Camera::named(v).unwrap()
+            };
+            check(&case, &format!("{rel} profiled {v}"), &cam, &mut failures);
+        }
+    }
+    assert!(failures.is_empty(), "{failures:#?}");
+}

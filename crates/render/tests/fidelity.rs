@@ -46,6 +46,43 @@ fn the_input_view_overlays_the_clipart_pixel_for_pixel() {
     }
 }
 
+/// With round and bevelled parts, the input view still paints like the clipart: each
+/// profiled part's silhouette from the input view is its region, and every facet facing
+/// the input viewer keeps the fill.
+#[test]
+fn profiled_parts_keep_the_input_view() {
+    for rel in [
+        "twemoji/1fa91.svg",
+        "twemoji/1f4a1.svg",
+        "twemoji/1f6b2.svg",
+    ] {
+        let flat = common::load_corpus(rel);
+        let case = common::with_suggested_profiles(&flat, &common::corpus_layout(&flat));
+        let cam = Camera::input(&case.model.frame);
+        for raster in [Raster::Vector, Raster::ZBuffer] {
+            let options = RenderOptions {
+                raster,
+                ..RenderOptions::default()
+            };
+            let s = render(&case.model, &case.style, &cam, &options).unwrap();
+            let png = tiny_skia::Pixmap::decode_png(&s.png).unwrap();
+            let clip = common::resvg_render(&case.svg, png.width(), png.height());
+            let (agree, covered) = common::agreement(&png, &clip, 40);
+            println!("{rel} profiled {raster:?}: {agree:.4} of {covered} agree");
+            if agree < 0.99 {
+                let dir = common::artefacts();
+                common::diff_image(&png, &clip, 40)
+                    .save_png(dir.join(format!(
+                        "fidelity-profiled-{}-{raster:?}-diff.png",
+                        case.name
+                    )))
+                    .unwrap();
+            }
+            assert!(agree >= 0.99, "{rel} {raster:?}: {agree:.4}");
+        }
+    }
+}
+
 /// A translucent part (the scientist's goggles, 40% white) hides nothing: the eyes behind
 /// it stay in the scaffold and show through it as in the clipart.
 #[test]

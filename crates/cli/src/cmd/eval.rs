@@ -1,5 +1,5 @@
 //! `clipflip eval DIR [--guide learned|rules|exact|noisy] [--only-view] [--model FILE]
-//! [--solver exact|greedy] [--json]`: builds every case of a benchmark folder (the format
+//! [--solver exact|greedy] [--profiles suggested|annotated|flat] [--json]`: builds every case of a benchmark folder (the format
 //! of `shared/benchmark`) and scores it against its truth as the benchmark's README
 //! defines, beside the flat baseline. `--only-view` builds each case from its view alone
 //! (every other annotation dropped), as a user who gives nothing else would.
@@ -19,7 +19,9 @@ use clipflip_eval::{
     CaseReport, ScoreOptions, Scores, Summary, BASELINE_DEPTHS,
 };
 use clipflip_geom::View;
-use clipflip_pipeline::{Attribution, BuildOptions, GuideFrame, GuideInput, Project, Solver};
+use clipflip_pipeline::{
+    Attribution, BuildOptions, GuideFrame, GuideInput, Profiles, Project, Solver,
+};
 use clipflip_structure::{Annotations, Structure};
 use rayon::prelude::*;
 
@@ -73,6 +75,10 @@ pub struct Args {
     /// Which guide samples count for which part.
     #[arg(long, value_enum, default_value = "attributed")]
     pub attribution: AttributionChoice,
+    /// Parts' profiles, as `clipflip build --profiles`: `suggested`, `annotated` or
+    /// `flat` (straight extrusions, the paper's).
+    #[arg(long, default_value = "suggested", value_parser = ["suggested", "annotated", "flat"])]
+    pub profiles: String,
     /// Print JSON instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -96,6 +102,11 @@ pub fn run(args: Args) -> Result<ExitCode> {
     options.solve.attribution = match args.attribution {
         AttributionChoice::Attributed => Attribution::Attributed,
         AttributionChoice::Paper => Attribution::Paper,
+    };
+    options.profiles = match args.profiles.as_str() {
+        "flat" => Profiles::Flat,
+        "annotated" => Profiles::Annotated,
+        _ => Profiles::Suggested,
     };
     if let Some(path) = &args.model {
         let m = clipflip_guide::learned::Model::from_json(&io::read_text(path)?)
@@ -131,17 +142,19 @@ pub fn run(args: Args) -> Result<ExitCode> {
             "only_view": only_view,
             "solver": format!("{:?}", args.solver).to_lowercase(),
             "attribution": format!("{:?}", args.attribution).to_lowercase(),
+            "profiles": args.profiles,
             "cases": reports,
             "summary": summary,
         });
         println!("{}", serde_json::to_string_pretty(&doc)?);
     } else {
         println!(
-            "{}: guide {:?}, solver {:?}, attribution {:?}{}",
+            "{}: guide {:?}, solver {:?}, attribution {:?}, profiles {}{}",
             args.dir.display(),
             args.guide,
             args.solver,
             args.attribution,
+            args.profiles,
             if only_view {
                 ", only the view given"
             } else {

@@ -117,6 +117,60 @@ pub fn load_corpus(rel: &str) -> Case {
     }
 }
 
+/// The case rebuilt with every part in the profile the guide suggests for its outline
+/// and its slab (`clipflip_guide::suggest_profile`), as `clipflip build` does by default.
+pub fn with_suggested_profiles(case: &Case, layout: &Layout) -> Case {
+    let profiles: Vec<clipflip_structure::Profile> = case
+        .clipart
+        .parts
+        .iter()
+        .enumerate()
+        .map(|(pi, p)| {
+            let s = &case.structure.parts[pi];
+            let d = layout.instances.get(s.first_instance).map_or(0.0, |l| l.d);
+            if s.copies == 0 {
+                clipflip_structure::Profile::Flat
+            } else {
+                clipflip_guide::suggest_profile(&p.region, d).0
+            }
+        })
+        .collect();
+    let model = Model::build_profiled(
+        &case.clipart,
+        &case.structure,
+        layout,
+        &profiles,
+        &BuildOptions::default(),
+    )
+    .unwrap();
+    let style = Style::from_clipart(&case.clipart, &case.structure, &model);
+    Case {
+        name: format!("{}_profiled", case.name),
+        svg: case.svg.clone(),
+        clipart: case.clipart.clone(),
+        structure: case.structure.clone(),
+        model,
+        style,
+    }
+}
+
+/// The corpus case's slab layout (see [`load_corpus`]).
+pub fn corpus_layout(case: &Case) -> Layout {
+    let size = case
+        .clipart
+        .view_box
+        .width()
+        .max(case.clipart.view_box.height());
+    let n = case.structure.instances.len().max(1) as f64;
+    Layout::placed(
+        &case.clipart,
+        &case.structure,
+        "slabs",
+        LayoutSource::Shape,
+        |k| (0.2 * size * (k as f64 / n - 0.5), 0.1 * size),
+    )
+}
+
 /// Rasterises SVG text with resvg at `w × h` pixels (the SVG's own viewBox fitted).
 pub fn resvg_render(svg: &[u8], w: u32, h: u32) -> tiny_skia::Pixmap {
     let tree = usvg::Tree::from_data(svg, &usvg::Options::default()).unwrap();
