@@ -24,6 +24,9 @@ pub struct SyntheticCase {
     pub annotations_json: String,
     pub truth_obj: String,
     pub instances: usize,
+    /// The truth's objects (OBJ names) whose part is round across the view axis (a
+    /// cylinder seen from the side, a ball): the profile truth.
+    pub round: Vec<String>,
 }
 
 /// What to generate.
@@ -83,6 +86,23 @@ pub fn synthetic_cases(opts: &SyntheticOptions) -> Vec<SyntheticCase> {
                 clipart_svg: d.svg.clone(),
                 annotations_json: format!("{{\n  \"version\": 1,\n  \"view\": \"{view}\"\n}}\n"),
                 instances: object.parts.len(),
+                round: d
+                    .truth
+                    .elements
+                    .iter()
+                    .filter(|e| e.round)
+                    .flat_map(|e| {
+                        let id = e.id.clone().unwrap_or_else(|| format!("path{}", e.index));
+                        let n = e.instances.len();
+                        (0..n).map(move |k| {
+                            if n > 1 {
+                                format!("{id}@{k}")
+                            } else {
+                                id.clone()
+                            }
+                        })
+                    })
+                    .collect(),
                 truth_obj,
             });
         }

@@ -43,7 +43,7 @@ pub mod sketch;
 pub use error::Error;
 pub use format::Format;
 pub use mesh::{Mesh, PointCloud, Shape};
-pub use profile::{suggest_profile, ProfileReason};
+pub use profile::{suggest_profile, suggest_profile_with, ProfileReason};
 pub use report::{part_counts, PartCount};
 pub use rules::RulesOptions;
 pub use sample::{Guide, GuideSample};

@@ -41,6 +41,10 @@ pub enum ProfileReason {
     Other,
     /// Much deeper than wide: a bar seen end-on.
     Deep,
+    /// The learned guide reads it as round across the view axis.
+    LearnedRound,
+    /// The learned guide reads it as not round; the rule's other shapes apply.
+    LearnedNotRound,
 }
 
 impl ProfileReason {
@@ -52,7 +56,30 @@ impl ProfileReason {
             ProfileReason::Cushion => "a thick rounded rectangle",
             ProfileReason::Other => "thick, with its edges as drawn",
             ProfileReason::Deep => "much deeper than wide",
+            ProfileReason::LearnedRound => "the learned guide reads it as round",
+            ProfileReason::LearnedNotRound => "the learned guide reads it as not round",
         }
+    }
+}
+
+/// The profile suggested for a region extruded `depth` deep, given the learned guide's
+/// probability that the part is round across the view axis where it has one: round at
+/// one half or more, else the rule's bevel for a thick rounded rectangle, else flat.
+/// Without a probability, [`suggest_profile`].
+pub fn suggest_profile_with(
+    region: &Region,
+    depth: f64,
+    round: Option<f64>,
+) -> (Profile, ProfileReason) {
+    let Some(p) = round.filter(|p| p.is_finite()) else {
+        return suggest_profile(region, depth);
+    };
+    if p >= 0.5 {
+        return (Profile::Round, ProfileReason::LearnedRound);
+    }
+    match suggest_profile(region, depth) {
+        (Profile::Round, _) => (Profile::Flat, ProfileReason::LearnedNotRound),
+        other => other,
     }
 }
 

@@ -55,6 +55,7 @@ fn main() {
                     front: if f.is_finite() { f } else { 0.5 },
                     back: if b.is_finite() { b } else { -0.5 },
                     thickness: t,
+                    round: None,
                 }
             })
             .collect();

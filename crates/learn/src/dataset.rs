@@ -18,6 +18,9 @@ pub struct GeometryTarget {
     pub copies: usize,
     /// For a part drawn on a geometry host: its front minus the host's, over the depth.
     pub above: Option<f64>,
+    /// Round across the view axis (a cylinder seen from the side, a ball): the profile
+    /// truth.
+    pub round: bool,
 }
 
 /// One drawing's rows and truth.
@@ -130,6 +133,7 @@ fn sample(cat: &Category, object: u64, d: &clipflip_synth::Drawing) -> Option<Sa
                     / depth,
                 copies: t.copies(),
                 above,
+                round: t.round,
             }
         });
         geometry.push(g);

@@ -17,7 +17,7 @@ use std::collections::BTreeMap;
 
 use clipflip_guide::learned::{
     features, predict_with, view_probabilities, Ensemble, Link, Model, TrainingInfo, ViewClass,
-    FACE, FORMAT, FORMAT_VERSION, HEADS,
+    FACE, FORMAT, FORMAT_VERSION, HEADS, OPTIONAL_HEADS,
 };
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -130,6 +130,7 @@ pub fn fit_model(samples: &[Sample], p: &TreeParams) -> Result<Model, Error> {
         (Vec::new(), Vec::new(), Vec::new(), Vec::new());
     let (mut middle, mut centre, mut span) = (Vec::new(), Vec::new(), Vec::new());
     let (mut hosted, mut above) = (Vec::new(), Vec::new());
+    let mut round = Vec::new();
     let mut objects = Vec::new();
     let mut depth_y = Vec::new();
     let mut views = Vec::new();
@@ -142,6 +143,7 @@ pub fn fit_model(samples: &[Sample], p: &TreeParams) -> Result<Model, Error> {
                 geo.push(RowOf::Part(si, pi));
                 c2.push(f64::from(u8::from(g.copies >= 2)));
                 c3.push(f64::from(u8::from(g.copies >= 3)));
+                round.push(f64::from(u8::from(g.round)));
                 let sp = (g.front - g.back).max(1e-3);
                 let (at_f, at_b) = (g.front >= 1.0 - FACE, g.back <= FACE);
                 af.push(f64::from(u8::from(at_f)));
@@ -201,8 +203,9 @@ pub fn fit_model(samples: &[Sample], p: &TreeParams) -> Result<Model, Error> {
         ("view_front", &views, view_cols, &view_y[0], Link::Logistic),
         ("view_side", &views, view_cols, &view_y[1], Link::Logistic),
         ("view_top", &views, view_cols, &view_y[2], Link::Logistic),
+        ("round", &geo, part_cols, &round, Link::Logistic),
     ];
-    debug_assert_eq!(jobs.len(), HEADS.len());
+    debug_assert_eq!(jobs.len(), HEADS.len() + OPTIONAL_HEADS.len());
     let fitted: Vec<Result<(String, Ensemble), FitError>> = jobs
         .par_iter()
         .map(|(name, rows, cols, y, link)| {
@@ -256,6 +259,12 @@ pub struct Scores {
     pub depth_log_error: f64,
     /// Share of drawings whose view class is right.
     pub view_accuracy: f64,
+    /// Round profiles (probability ≥ 0.5, geometry parts): precision and recall against
+    /// the generator's profile truth; NaN for a model without the `round` head.
+    #[serde(default)]
+    pub round_precision: f64,
+    #[serde(default)]
+    pub round_recall: f64,
 }
 
 /// Scores of `model` on `samples`, overall and per group and per category.
@@ -293,6 +302,7 @@ fn scores(model: &Model, samples: Vec<&Sample>) -> Scores {
     let mut depth_err = Vec::new();
     let mut view_ok = 0usize;
     let mut parts = 0usize;
+    let (mut r_tp, mut r_fp, mut r_fn) = (0usize, 0usize, 0usize);
     for s in &samples {
         let probs = view_probabilities(model, &s.features);
         let best = (0..3)
@@ -331,6 +341,14 @@ fn scores(model: &Model, samples: Vec<&Sample>) -> Scores {
                 let inter = (pp.front.min(tf) - pp.back.max(tb)).max(0.0);
                 let union = (pp.front.max(tf) - pp.back.min(tb)).max(1e-9);
                 iou += inter / union;
+                if let Some(r) = pp.round {
+                    match (r >= 0.5, g.round) {
+                        (true, true) => r_tp += 1,
+                        (true, false) => r_fp += 1,
+                        (false, true) => r_fn += 1,
+                        _ => {}
+                    }
+                }
                 face += 0.5 * ((pp.front - tf).abs() + (pp.back - tb).abs()) / depth;
                 geo += 1;
             }
@@ -363,5 +381,7 @@ fn scores(model: &Model, samples: Vec<&Sample>) -> Scores {
             .copied()
             .unwrap_or(f64::NAN),
         view_accuracy: ratio(view_ok, samples.len()),
+        round_precision: ratio(r_tp, r_tp + r_fp),
+        round_recall: ratio(r_tp, r_tp + r_fn),
     }
 }

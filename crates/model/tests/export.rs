@@ -9,7 +9,7 @@ use slabs::slabs;
 
 use clipflip_clipart::{Clipart, ParseOptions};
 use clipflip_model::{to_glb, to_mtl, to_obj, to_ply, BuildOptions, FaceKind, Model};
-use clipflip_structure::{Annotations, Structure};
+use clipflip_structure::{Annotations, Profile, Structure};
 
 fn root() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../..")
@@ -17,6 +17,17 @@ fn root() -> PathBuf {
 
 /// Every fixture clipart: the benchmark's (with their annotations) and the corpus.
 fn models() -> Vec<(String, Model)> {
+    models_with(None)
+}
+
+/// Every fixture clipart with every part in one profile, then the other: round, bevel.
+fn profiled_models() -> Vec<(String, Model)> {
+    let mut out = models_with(Some(Profile::Round));
+    out.extend(models_with(Some(Profile::Bevel { radius: 0.3 })));
+    out
+}
+
+fn models_with(profile: Option<Profile>) -> Vec<(String, Model)> {
     let mut out = Vec::new();
     let bench = root().join("fixtures/benchmark");
     let mut files: Vec<(PathBuf, Option<PathBuf>)> = Vec::new();
@@ -44,8 +55,19 @@ fn models() -> Vec<(String, Model)> {
         };
         let structure = Structure::resolve(&a, &clipart).unwrap();
         let layout = slabs(&clipart, &structure);
-        let model = Model::build(&clipart, &structure, &layout, &BuildOptions::default()).unwrap();
-        out.push((svg.display().to_string(), model));
+        let model = match profile {
+            None => Model::build(&clipart, &structure, &layout, &BuildOptions::default()),
+            Some(p) => Model::build_profiled(
+                &clipart,
+                &structure,
+                &layout,
+                &vec![p; clipart.parts.len()],
+                &BuildOptions::default(),
+            ),
+        }
+        .unwrap();
+        let label = profile.map_or(String::new(), |p| format!(" ({p})"));
+        out.push((format!("{}{label}", svg.display()), model));
     }
     out
 }
@@ -77,9 +99,61 @@ fn every_instance_of_every_fixture_is_a_closed_solid_of_the_right_volume() {
     assert!(instances > 100, "{instances}");
 }
 
+/// Every fixture with every part round, then bevelled: each instance a closed solid inside
+/// its slab, touching both faces, smaller than its prism; the input view's outline kept.
+#[test]
+fn every_profiled_instance_is_a_closed_solid_inside_its_slab() {
+    let (mut shaped, mut all) = (0, 0);
+    for (name, model) in profiled_models() {
+        for m in &model.instances {
+            all += 1;
+            let open = m.mesh.open_edges();
+            assert!(
+                open.is_empty(),
+                "{name} {}: {} open edges",
+                m.id,
+                open.len()
+            );
+            let prism = m.region.area() * (m.front - m.back);
+            let got = m.mesh.volume();
+            assert!(
+                got > 0.0 && got <= prism * (1.0 + 1e-9),
+                "{name} {}: {got} > {prism}",
+                m.id
+            );
+            if m.mesh.facets.is_empty() {
+                continue;
+            }
+            shaped += 1;
+            let w: Vec<f64> = m
+                .mesh
+                .positions
+                .iter()
+                .map(|p| model.frame.to_view(*p).z)
+                .collect();
+            let lo = w.iter().copied().fold(f64::INFINITY, f64::min);
+            let hi = w.iter().copied().fold(f64::NEG_INFINITY, f64::max);
+            let tol = 1e-9 * (1.0 + m.front.abs() + m.back.abs());
+            assert!(
+                (hi - m.front).abs() < tol && (lo - m.back).abs() < tol,
+                "{name} {}",
+                m.id
+            );
+        }
+        let left_flat = model.warnings.len();
+        assert!(
+            left_flat * 20 <= model.instances.len().max(20),
+            "{name}: {:?}",
+            model.warnings
+        );
+    }
+    // Most parts are big enough to shape (the rest are smaller than the tolerance).
+    assert!(shaped * 10 >= all * 7, "{shaped} of {all} shaped");
+}
+
 #[test]
 fn obj_has_one_closed_object_per_instance_named_by_its_id() {
-    for (name, model) in models() {
+    for (name, model) in models().into_iter().chain(profiled_models()) {
         let obj = to_obj(&model, "model.mtl");
         let mtl = to_mtl(&model);
         let (objs, mats) = tobj::load_obj_buf(
@@ -118,7 +192,7 @@ fn obj_has_one_closed_object_per_instance_named_by_its_id() {
 
 #[test]
 fn glb_reads_back_with_a_named_node_per_instance() {
-    for (name, model) in models() {
+    for (name, model) in models().into_iter().chain(profiled_models()) {
         let glb = to_glb(&model);
         let (doc, buffers, _) = gltf::import_slice(&glb).unwrap();
         let nodes: Vec<String> = doc.nodes().map(|n| n.name().unwrap().to_string()).collect();
@@ -165,7 +239,7 @@ fn glb_passes_the_khronos_validator() {
     let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR")).join("glb");
     std::fs::create_dir_all(&dir).unwrap();
     let mut files = Vec::new();
-    for (k, (_, model)) in models().into_iter().enumerate() {
+    for (k, (_, model)) in models().into_iter().chain(profiled_models()).enumerate() {
         let p = dir.join(format!("model{k}.glb"));
         std::fs::write(&p, to_glb(&model)).unwrap();
         files.push(p);

@@ -75,6 +75,30 @@ pub enum Profiles {
     Flat,
 }
 
+impl std::str::FromStr for Profiles {
+    type Err = String;
+
+    /// `suggested`, `annotated` or `flat`.
+    fn from_str(s: &str) -> Result<Profiles, String> {
+        match s {
+            "suggested" => Ok(Profiles::Suggested),
+            "annotated" => Ok(Profiles::Annotated),
+            "flat" => Ok(Profiles::Flat),
+            _ => Err(format!("`{s}`: expected suggested, annotated or flat")),
+        }
+    }
+}
+
+impl std::fmt::Display for Profiles {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(match self {
+            Profiles::Suggested => "suggested",
+            Profiles::Annotated => "annotated",
+            Profiles::Flat => "flat",
+        })
+    }
+}
+
 /// The learned guide's options.
 #[derive(Clone, Debug, PartialEq)]
 pub struct LearnedOptions {

@@ -156,6 +156,9 @@ pub struct PartProfile {
     /// Why the guide suggested it (`source` = `suggested`).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub reason: Option<&'static str>,
+    /// The learned guide's probability that the part is round, where it gave one.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub round_probability: Option<f64>,
 }
 
 /// The model, each part in its profile (see [`crate::Profiles`]).
@@ -164,6 +167,7 @@ fn build_model(
     structure: &Structure,
     layout: &Layout,
     options: &BuildOptions,
+    prediction: Option<&Prediction>,
 ) -> Result<(Model, Vec<PartProfile>), Error> {
     let mut profiles = Vec::with_capacity(clipart.parts.len());
     for (pi, part) in clipart.parts.iter().enumerate() {
@@ -175,15 +179,20 @@ fn build_model(
                 profile: p,
                 source: "annotation",
                 reason: None,
+                round_probability: None,
             },
             None if options.profiles == Profiles::Suggested && ps.copies > 0 => {
                 let d = layout.instances.get(ps.first_instance).map_or(0.0, |l| l.d);
-                let (p, why) = clipflip_guide::suggest_profile(&part.region, d);
+                let round = prediction
+                    .and_then(|pr| pr.parts.get(pi))
+                    .and_then(|pp| pp.round);
+                let (p, why) = clipflip_guide::suggest_profile_with(&part.region, d, round);
                 PartProfile {
                     part: part.id.to_string(),
                     profile: p,
                     source: "suggested",
                     reason: Some(why.describe()),
+                    round_probability: round,
                 }
             }
             None => PartProfile {
@@ -191,6 +200,7 @@ fn build_model(
                 profile: Profile::Flat,
                 source: "flat",
                 reason: None,
+                round_probability: None,
             },
         };
         profiles.push(entry);
@@ -284,7 +294,7 @@ impl Project {
     ) -> Result<Project, Error> {
         let clipart = Clipart::from_svg(svg, &ParseOptions::default())?;
         let structure = resolve(annotations, &clipart)?;
-        let (model, profiles) = build_model(&clipart, &structure, &layout, options)?;
+        let (model, profiles) = build_model(&clipart, &structure, &layout, options, None)?;
         let style = Style::from_clipart(&clipart, &structure, &model);
         Ok(Project {
             options: options.clone(),
@@ -329,8 +339,13 @@ impl Project {
 
     /// Replaces the layout (the user set `z`/`d` by hand) and rebuilds the model.
     pub fn set_layout(&mut self, layout: Layout) -> Result<(), Error> {
-        let (model, profiles) =
-            build_model(&self.clipart, &self.structure, &layout, &self.options)?;
+        let (model, profiles) = build_model(
+            &self.clipart,
+            &self.structure,
+            &layout,
+            &self.options,
+            self.prediction(),
+        )?;
         self.style = Style::from_clipart(&self.clipart, &self.structure, &model);
         self.model = model;
         self.profiles = profiles;
@@ -387,8 +402,13 @@ impl Project {
             self.layout = layout;
         }
         let t = Instant::now();
-        (self.model, self.profiles) =
-            build_model(&self.clipart, &self.structure, &self.layout, &self.options)?;
+        (self.model, self.profiles) = build_model(
+            &self.clipart,
+            &self.structure,
+            &self.layout,
+            &self.options,
+            self.prediction(),
+        )?;
         self.style = Style::from_clipart(&self.clipart, &self.structure, &self.model);
         self.timings.model = t.elapsed();
         Ok(())

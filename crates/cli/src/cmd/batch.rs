@@ -16,7 +16,7 @@ use std::time::Instant;
 
 use anyhow::{bail, Context, Result};
 use clipflip_pipeline::files::Durability;
-use clipflip_pipeline::{BuildOptions, Error as BuildError, GuideInput, Project};
+use clipflip_pipeline::{BuildOptions, Error as BuildError, GuideInput, Profiles, Project};
 use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use serde::Serialize;
@@ -38,6 +38,9 @@ pub struct Args {
     /// Files built at once.
     #[arg(short, long, default_value_t = 2)]
     pub jobs: usize,
+    /// Parts' profiles, as `clipflip build --profiles`: `suggested`, `annotated` or `flat`.
+    #[arg(long, default_value = "suggested")]
+    pub profiles: Profiles,
 }
 
 /// What became of one SVG.
@@ -74,6 +77,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         .with_context(|| format!("cannot create {}", args.out_dir.display()))?;
     let options = BuildOptions {
         views: args.views.as_deref().map(split_views),
+        profiles: args.profiles,
         ..BuildOptions::default()
     };
 

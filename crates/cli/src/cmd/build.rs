@@ -75,8 +75,8 @@ pub struct Args {
     /// the guide's suggestion: rods and blobs round, thick rectangles bevelled, the rest
     /// flat), `annotated` (the annotation's, else flat) or `flat` (straight extrusions
     /// only, the annotations' profiles ignored).
-    #[arg(long, default_value = "suggested", value_parser = ["suggested", "annotated", "flat"])]
-    pub profiles: String,
+    #[arg(long, default_value = "suggested")]
+    pub profiles: Profiles,
     /// Lay shading parts onto their caps (`--shading false` to leave them out).
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]
     pub shading: bool,
@@ -207,11 +207,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         Raster::Vector
     };
     options.steps = args.steps;
-    options.profiles = match args.profiles.as_str() {
-        "flat" => Profiles::Flat,
-        "annotated" => Profiles::Annotated,
-        _ => Profiles::Suggested,
-    };
+    options.profiles = args.profiles;
     options.views = args.views.as_deref().map(split_views);
     options.learned.suggestions = !args.no_suggestions;
     if let Some(path) = &args.model {

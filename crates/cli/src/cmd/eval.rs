@@ -77,8 +77,8 @@ pub struct Args {
     pub attribution: AttributionChoice,
     /// Parts' profiles, as `clipflip build --profiles`: `suggested`, `annotated` or
     /// `flat` (straight extrusions, the paper's).
-    #[arg(long, default_value = "suggested", value_parser = ["suggested", "annotated", "flat"])]
-    pub profiles: String,
+    #[arg(long, default_value = "suggested")]
+    pub profiles: Profiles,
     /// Print JSON instead of the table.
     #[arg(long)]
     pub json: bool,
@@ -103,11 +103,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
         AttributionChoice::Attributed => Attribution::Attributed,
         AttributionChoice::Paper => Attribution::Paper,
     };
-    options.profiles = match args.profiles.as_str() {
-        "flat" => Profiles::Flat,
-        "annotated" => Profiles::Annotated,
-        _ => Profiles::Suggested,
-    };
+    options.profiles = args.profiles;
     if let Some(path) = &args.model {
         let m = clipflip_guide::learned::Model::from_json(&io::read_text(path)?)
             .with_context(|| path.display().to_string())?;
@@ -142,7 +138,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
             "only_view": only_view,
             "solver": format!("{:?}", args.solver).to_lowercase(),
             "attribution": format!("{:?}", args.attribution).to_lowercase(),
-            "profiles": args.profiles,
+            "profiles": args.profiles.to_string(),
             "cases": reports,
             "summary": summary,
         });

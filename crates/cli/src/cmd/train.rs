@@ -126,7 +126,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
 fn print_table(scores: &std::collections::BTreeMap<String, Scores>, held: &[String]) {
     println!(
-        "{:<32} {:>6} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7}",
+        "{:<32} {:>6} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7} {:>7}",
         "drawings of",
         "n",
         "shade P",
@@ -136,7 +136,9 @@ fn print_table(scores: &std::collections::BTreeMap<String, Scores>, held: &[Stri
         "cop P",
         "slab",
         "D err",
-        "view"
+        "view",
+        "round P",
+        "round R"
     );
     for (k, v) in scores {
         let unseen = held.iter().any(|g| k == &format!("group {g}"))
@@ -144,7 +146,7 @@ fn print_table(scores: &std::collections::BTreeMap<String, Scores>, held: &[Stri
                 clipflip_synth::category(c).is_some_and(|c| held.iter().any(|g| g == c.group))
             });
         println!(
-            "{:<32} {:>6} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3}",
+            "{:<32} {:>6} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3} {:>7.3}",
             format!("{k}{}", if unseen { " (unseen)" } else { "" }),
             v.drawings,
             v.shading_precision,
@@ -154,7 +156,9 @@ fn print_table(scores: &std::collections::BTreeMap<String, Scores>, held: &[Stri
             v.copies_precision,
             v.slab_iou,
             v.depth_log_error,
-            v.view_accuracy
+            v.view_accuracy,
+            v.round_precision,
+            v.round_recall
         );
     }
 }

@@ -60,6 +60,9 @@ fn build_with_the_exact_guide_writes_everything_and_scores_on_the_benchmark() {
             &case(name, "guide_exact.obj"),
             "--guide-frame",
             "world",
+            // The benchmark's truths are boxes and prisms, built flat.
+            "--profiles",
+            "flat",
             "-o",
             out.to_str().unwrap(),
         ]);
@@ -282,4 +285,98 @@ fn raster_zbuffer_draws_the_same_scaffold_by_another_method() {
     ]);
     assert_eq!(o.status.code(), Some(2));
     assert!(stderr(&o).contains("'--raster"), "{}", stderr(&o));
+}
+
+/// Profiles: the annotation's `profile` wins over the suggestion and is recorded with its
+/// source; suggested round and bevelled parts stay closed meshes inside their slabs with
+/// the same layout; `--profiles flat` builds straight extrusions; a bad profile names its
+/// key.
+#[test]
+fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
+    let svg = fixture("corpus/twemoji/1fa91.svg");
+    let svg = svg.to_str().unwrap();
+    let dir = temp_dir("profiles");
+    let ann = dir.join("a.json");
+    std::fs::write(
+        &ann,
+        r#"{"version": 1, "parts": {"path1": {"profile": {"bevel": 0.4}}, "path0/0": {"profile": "flat"}}}"#,
+    )
+    .unwrap();
+    let build = |extra: &[&str], out: &str| {
+        let out = dir.join(out);
+        let mut args = vec!["build", svg, "--size", "96", "-o", out.to_str().unwrap()];
+        args.extend_from_slice(extra);
+        let o = clipflip(&args);
+        assert!(o.status.success(), "{}", stderr(&o));
+        out
+    };
+    let a = ann.to_str().unwrap();
+    let shaped = build(&["-a", a], "shaped");
+    let flat = build(&["-a", a, "--profiles", "flat"], "flat");
+    let (ls, lf) = (read_layout(&shaped), read_layout(&flat));
+    assert_eq!(
+        ls["instances"], lf["instances"],
+        "profiles never move a slab"
+    );
+    let profiles = ls["profiles"].as_array().expect("profiles listed");
+    let of = |id: &str| profiles.iter().find(|p| p["part"] == id);
+    let p2 = of("path1").expect("path1 listed");
+    assert_eq!(p2["source"], "annotation");
+    assert_eq!(p2["profile"]["bevel"], 0.4);
+    assert!(of("path0/0").is_none(), "path0/0 was annotated flat");
+    assert!(
+        profiles
+            .iter()
+            .any(|p| p["source"] == "suggested" && p["profile"] == "round"),
+        "the chair's legs are suggested round: {profiles:?}"
+    );
+    assert!(lf.get("profiles").is_none(), "{lf}");
+    let obj_s = std::fs::read_to_string(shaped.join("model.obj")).unwrap();
+    let obj_f = std::fs::read_to_string(flat.join("model.obj")).unwrap();
+    assert_eq!(assert_obj_closed(&obj_s), assert_obj_closed(&obj_f));
+    assert!(
+        obj_s.len() > obj_f.len(),
+        "curved parts have more triangles"
+    );
+    // The profiled model fits inside the flat one's box: the slabs bound it.
+    let bounds = |obj: &str| {
+        let mut b = [f64::INFINITY, f64::NEG_INFINITY].repeat(3);
+        for l in obj.lines().filter(|l| l.starts_with("v ")) {
+            for (k, v) in l[2..].split_whitespace().enumerate() {
+                let v: f64 = v.parse().unwrap();
+                b[2 * k] = b[2 * k].min(v);
+                b[2 * k + 1] = b[2 * k + 1].max(v);
+            }
+        }
+        b
+    };
+    let (bs, bf) = (bounds(&obj_s), bounds(&obj_f));
+    for k in 0..3 {
+        assert!(bs[2 * k] >= bf[2 * k] - 1e-6 && bs[2 * k + 1] <= bf[2 * k + 1] + 1e-6);
+    }
+
+    std::fs::write(
+        &ann,
+        r#"{"version": 1, "parts": {"path1": {"profile": "puffy"}}}"#,
+    )
+    .unwrap();
+    let o = clipflip(&[
+        "build",
+        svg,
+        "-a",
+        a,
+        "-o",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_bad_input(&o, "parts.path1.profile");
+    let o = clipflip(&[
+        "build",
+        svg,
+        "--profiles",
+        "round",
+        "-o",
+        dir.join("bad").to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    let _ = std::fs::remove_dir_all(&dir);
 }

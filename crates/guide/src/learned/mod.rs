@@ -95,6 +95,10 @@ pub const HEADS: &[&str] = &[
     "view_top",
 ];
 
+/// Heads a weights file may lack (an older file reads as before): `round`, the
+/// probability that a geometry part is round across the view axis (its profile).
+pub const OPTIONAL_HEADS: &[&str] = &["round"];
+
 /// How the model was trained, as recorded in its file.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct TrainingInfo {
@@ -187,11 +191,13 @@ impl Model {
                 "its object features are not this build's (retrain it)".into()
             ));
         }
-        for &h in HEADS {
-            let e = m
-                .heads
-                .get(h)
-                .ok_or_else(|| bad(format!("head `{h}` is missing")))?;
+        for &h in HEADS.iter().chain(OPTIONAL_HEADS) {
+            let Some(e) = m.heads.get(h) else {
+                if OPTIONAL_HEADS.contains(&h) {
+                    continue;
+                }
+                return Err(bad(format!("head `{h}` is missing")));
+            };
             let want = match h {
                 "depth" => object.len(),
                 "view_front" | "view_side" | "view_top" => features::OBJECT_FEATURES.len(),
@@ -232,6 +238,11 @@ pub struct PartPrediction {
     pub back: f64,
     /// One copy's thickness when it has copies (else the span), user units.
     pub thickness: f64,
+    /// Probability that the part is round across the view axis (a rod or a tube seen
+    /// from the side, a ball): the suggested profile. `None` for a weights file without
+    /// the `round` head.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub round: Option<f64>,
 }
 
 /// The model's reading of a clipart.
@@ -371,6 +382,24 @@ pub fn predict_with(
             r[k] = y;
         }
     }
+    // Round, averaged over look-alikes like the rest.
+    let round: Option<Vec<f64>> = model.heads.get("round").map(|h| {
+        let y = h.predict_rows(&rows);
+        let mut sums: std::collections::BTreeMap<usize, (f64, usize)> = Default::default();
+        for (i, v) in y.iter().enumerate() {
+            let e = sums
+                .entry(f.alike.get(i).copied().unwrap_or(i))
+                .or_default();
+            e.0 += v;
+            e.1 += 1;
+        }
+        (0..n)
+            .map(|i| {
+                let (s, c) = sums[&f.alike.get(i).copied().unwrap_or(i)];
+                s / c as f64
+            })
+            .collect()
+    });
     let mut sums: std::collections::BTreeMap<usize, ([f64; PART_HEADS], usize)> =
         Default::default();
     for (i, r) in raw.iter().enumerate() {
@@ -455,6 +484,7 @@ pub fn predict_with(
             } else {
                 span * depth
             },
+            round: round.as_ref().map(|r| r[i]),
         });
     }
     Prediction {
