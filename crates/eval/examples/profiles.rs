@@ -128,15 +128,15 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut by: BTreeMap<String, (usize, [f64; 4])> = BTreeMap::new();
     let mut confusion = [0usize; 4];
     for (_, _, c) in &rows {
-        for i in 0..4 {
-            confusion[i] += c[i];
+        for (acc, x) in confusion.iter_mut().zip(c) {
+            *acc += x;
         }
     }
     for (cat, v, _) in &rows {
         let e = by.entry(cat.clone()).or_default();
         e.0 += 1;
-        for i in 0..4 {
-            e.1[i] += v[i];
+        for (acc, x) in e.1.iter_mut().zip(v) {
+            *acc += x;
         }
     }
     println!("| category | cases | round parts: flat | suggested | whole: flat | suggested |");
@@ -148,8 +148,8 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "| {cat} | {n} | {:.3} | {:.3} | {:.3} | {:.3} |",
             m[0], m[1], m[2], m[3]
         );
-        for i in 0..4 {
-            all[i] += s[i];
+        for (acc, x) in all.iter_mut().zip(s) {
+            *acc += x;
         }
     }
     let n = rows.len().max(1) as f64;
