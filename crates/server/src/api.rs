@@ -4,7 +4,7 @@
 //! |---|---|---|
 //! | `GET /api/project` | | the folder, its SVG files, the open clipart, its parts, annotations and structure |
 //! | `POST /api/open?file=NAME.svg` | | opens another SVG of the folder; answers like `/api/project` |
-//! | `POST /api/upload?name=NAME.svg` | SVG bytes | saves it as a new file (never over one) and opens it (201) |
+//! | `POST /api/upload?name=NAME.svg[&exists=ask\|rename]` | SVG bytes | saves it as a new file (never over one: `NAME-1.svg` when NAME is taken) and opens it (201); with `exists=ask` a taken name is a 409 `{error, existing, suggested}` and nothing is written |
 //! | `GET /api/clipart.svg` | | the open SVG, unchanged |
 //! | `GET /api/parts` | | size, palette and parts (id, fill, bbox, outline path `d`, role …) |
 //! | `GET /api/annotations` | | `{annotations, structure}` |
@@ -112,7 +112,23 @@ pub async fn upload(
     params: Params,
     body: Body,
 ) -> Result<Response, ApiError> {
-    let name = param(params, "name")?;
+    let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
+    let name = q
+        .get("name")
+        .cloned()
+        .ok_or_else(|| ApiError::bad_request("the query parameter `name` is missing"))?;
+    // What to do when the folder already has a file of that name: `rename` (the default)
+    // writes `NAME-1.svg`; `ask` answers 409 with the name it would use, so the app can
+    // ask the user before a second copy appears in the folder.
+    let ask = match q.get("exists").map(String::as_str) {
+        None | Some("rename") => false,
+        Some("ask") => true,
+        Some(other) => {
+            return Err(ApiError::bad_request(format!(
+                "`exists` must be `ask` or `rename`, got `{other}`"
+            )))
+        }
+    };
     let body = body.map_err(body_rejection)?;
     blocking(move || {
         folder::check_name(&name)?;
@@ -123,6 +139,16 @@ pub async fn upload(
         }
         // Refuse what cannot be opened before anything is written.
         parse_clipart(&name, &body)?;
+        if ask && state.folder.exists(&name)? {
+            let suggested = state.folder.free_name(&name)?;
+            let mut r = json(json!({
+                "error": format!("`{name}` is already in the project folder; the upload would be saved as `{suggested}`"),
+                "existing": name,
+                "suggested": suggested,
+            }));
+            *r.status_mut() = StatusCode::CONFLICT;
+            return Ok(r);
+        }
         let saved = state.folder.create_new(&name, &body)?;
         let session = Session::open(&state.folder, &saved)?;
         let mut s = state.session();

@@ -140,6 +140,33 @@ impl ProjectFolder {
         result
     }
 
+    /// Whether the folder has an entry named `name` (a broken symlink counts: a write
+    /// there would fail).
+    pub fn exists(&self, name: &str) -> Result<bool, ApiError> {
+        Ok(fs::symlink_metadata(self.path(name)?).is_ok())
+    }
+
+    /// The name [`ProjectFolder::create_new`] would use now: `name`, else the first free
+    /// `stem-K.ext`. Another writer may take it first; `create_new` never overwrites, so
+    /// the worst case is a higher number.
+    pub fn free_name(&self, name: &str) -> Result<String, ApiError> {
+        check_name(name)?;
+        let (stem, ext) = split_ext(name);
+        for k in 0..1000 {
+            let candidate = if k == 0 {
+                name.to_string()
+            } else {
+                format!("{stem}-{k}{ext}")
+            };
+            if check_name(&candidate).is_ok() && !self.exists(&candidate)? {
+                return Ok(candidate);
+            }
+        }
+        Err(ApiError::internal(format!(
+            "no free name for `{name}` in the project folder"
+        )))
+    }
+
     /// The SVG files of the folder, sorted by name.
     pub fn svg_files(&self) -> Vec<String> {
         let mut names: Vec<String> = fs::read_dir(&self.root)

@@ -371,6 +371,40 @@ async fn upload_writes_a_new_file_and_never_overwrites() {
     );
 }
 
+#[tokio::test]
+async fn upload_with_exists_ask_reports_a_taken_name_and_writes_nothing() {
+    let p = project("upload-ask");
+    let bulb = std::fs::read(fixture("corpus/twemoji/1f4a1.svg")).unwrap();
+    // A free name goes straight through, like without `exists`.
+    let r = post(&p.app, "/api/upload?name=bulb.svg&exists=ask", bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::CREATED, "{}", r.text());
+    assert_eq!(r.json()["file"], "bulb.svg");
+    // The same name again: a 409 that names the file there and the name it would use.
+    let before = files(&p.dir);
+    let r = post(&p.app, "/api/upload?name=bulb.svg&exists=ask", bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::CONFLICT, "{}", r.text());
+    let v = r.json();
+    assert_eq!(v["existing"], "bulb.svg");
+    assert_eq!(v["suggested"], "bulb-1.svg");
+    assert!(r.error().contains("already in the project folder"), "{}", r.error());
+    assert_eq!(files(&p.dir), before, "nothing written on a 409");
+    // The open clipart did not change either.
+    assert_eq!(get(&p.app, "/api/project").await.json()["file"], "bulb.svg");
+    // The user says yes: `rename` writes the suggested name.
+    let r = post(&p.app, "/api/upload?name=bulb.svg&exists=rename", bulb.clone()).await;
+    assert_eq!(r.status, StatusCode::CREATED, "{}", r.text());
+    assert_eq!(r.json()["file"], "bulb-1.svg");
+    // The next suggestion skips both.
+    let r = post(&p.app, "/api/upload?name=bulb.svg&exists=ask", bulb.clone()).await;
+    assert_eq!(r.json()["suggested"], "bulb-2.svg");
+    // A file that is not a clipart is refused before the name is looked at.
+    let r = post(&p.app, "/api/upload?name=bulb.svg&exists=ask", "not svg").await;
+    assert_eq!(r.status, StatusCode::UNPROCESSABLE_ENTITY, "{}", r.text());
+    let r = post(&p.app, "/api/upload?name=x.svg&exists=overwrite", bulb).await;
+    assert_eq!(r.status, StatusCode::BAD_REQUEST);
+    assert!(r.error().contains("`exists` must be"), "{}", r.error());
+}
+
 // ----- annotations --------------------------------------------------------------------------
 
 #[tokio::test]

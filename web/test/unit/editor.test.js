@@ -284,7 +284,13 @@ test('layers: hidden layers are not hit nor exported; the sketch layer is never 
   assert.equal(ed.hitTest([250, 250]), null);
   svg = ed.exportSvg();
   assert.doesNotMatch(svg, /<rect/);
+  // Hiding a layer is a way of looking, not an edit: undo takes back the rectangle and
+  // leaves the layer hidden; redo brings the rectangle back.
   ed.undo();
+  assert.equal(ed.store.get(second).visible, false);
+  assert.equal(ed.shapes().filter((s) => s.layer === second).length, 0);
+  ed.redo();
+  ed.setLayerVisible(second, true);
   assert.ok(ed.hitTest([250, 250]));
   // Layer order: moving the new layer below Layer 1 changes the paint order.
   ed.moveLayer(second, -1);

@@ -8,6 +8,8 @@
 import { Store } from './store.js';
 import { History } from './history.js';
 import { bounds, hitTest, moveShape, validateShape } from './shapes.js';
+import { PointTool } from './tools/point-tool.js';
+import { SNAP_PIXELS, buildSnapIndex } from './snap.js';
 import { unionBox } from './geometry.js';
 import { SelectTool } from './tools/select-tool.js';
 import { DragShapeTool, FreehandTool } from './tools/shape-tools.js';
@@ -33,7 +35,18 @@ export const TOOLS = /** @type {const} */ ({
   rect: 'r',
   ellipse: 'e',
   roundrect: 'u',
+  points: 'n',
 });
+
+/** Document pixels (at zoom 1) a paste or a duplicate lands away from its original. */
+export const PASTE_OFFSET = 10;
+
+/**
+ * Where a change to the store comes from when it is a way of looking at the document,
+ * not an edit of it (a layer shown or hidden, layers reordered): saved with the
+ * drawing, but not an undo step, so Ctrl+Z undoes the last drawing change.
+ */
+export const VIEW_SOURCE = 'view';
 
 let counter = 0;
 /** @param {string} prefix */
@@ -67,9 +80,28 @@ export class Editor {
       rect: new DragShapeTool(this, 'rect'),
       ellipse: new DragShapeTool(this, 'ellipse'),
       roundrect: new DragShapeTool(this, 'roundrect'),
+      points: new PointTool(this),
     };
+    /** Whether drawing and point editing snap (the UI's toggle; Ctrl held suspends it). */
+    this.snapping = true;
+    /** @type {import('./snap.js').Polyline[]} the scaffold's outlines in document units (the UI sets them) */
+    this.scaffoldLines = [];
+    /** @type {import('./snap.js').SnapHit | null} the last snap, for the UI's marker */
+    this.snapHit = null;
+    /** @type {{key: string, index: import('./snap.js').SnapIndex} | null} */
+    this.snapCache = null;
+    this.snapVersion = 0;
+    /** @type {{shapes: Rec[], pastes: number} | null} what Ctrl+C copied */
+    this.clipboard = null;
+    /**
+     * @type {{x: number, y: number, w: number, h: number, width: number, height: number} | null}
+     * the clipart's viewBox and size: the export is written in its units, so that the
+     * drawing lays over the input like the scaffold does
+     */
+    this.frame = null;
     this.tool = this.tools.select;
     this.store.listen(() => {
+      this.snapVersion++;
       // Removed shapes leave the selection (undo of a creation, say).
       const kept = this.selection.filter((id) => this.store.get(id));
       if (kept.length !== this.selection.length) this.selection = kept;
@@ -269,7 +301,7 @@ export class Editor {
 
   /** @param {string} id @param {boolean} visible */
   setLayerVisible(id, visible) {
-    this.act(visible ? 'show-layer' : 'hide-layer', () => this.store.update([id], (l) => ({ ...l, visible })));
+    this.store.update([id], (l) => ({ ...l, visible }), VIEW_SOURCE);
     if (!visible) this.select(this.selection.filter((s) => this.store.get(s)?.layer !== id));
   }
 
@@ -279,10 +311,8 @@ export class Editor {
     const i = layers.findIndex((l) => l.id === id);
     const j = i + dir;
     if (i < 0 || j < 0 || j >= layers.length) return;
-    this.act('move-layer', () => {
-      const a = layers[i], b = layers[j];
-      this.store.put([{ ...a, index: b.index }, { ...b, index: a.index }]);
-    });
+    const a = layers[i], b = layers[j];
+    this.store.put([{ ...a, index: b.index }, { ...b, index: a.index }], VIEW_SOURCE);
   }
 
   /** @param {string} id @param {string} name */
@@ -351,19 +381,114 @@ export class Editor {
 
   /** @param {Pt} p @param {Mods} [mods] */
   pointerDown(p, mods = {}) {
-    this.tool.down(p, mods);
+    this.tool.down(this.snapFor(p, mods), mods, p);
     this.emit();
   }
 
   /** @param {Pt} p @param {Mods} [mods] */
   pointerMove(p, mods = {}) {
-    this.tool.move(p, mods);
+    const had = this.snapHit;
+    this.tool.move(this.snapFor(p, mods), mods, p);
+    // The marker follows the pointer when idle too (where a line would start).
+    if (this.tool.state === 'idle' && (had || this.snapHit)) this.emit();
   }
 
   /** @param {Pt} p @param {Mods} [mods] */
   pointerUp(p, mods = {}) {
-    this.tool.up(p, mods);
+    this.tool.up(this.snapFor(p, mods), mods, p);
+    this.snapHit = null;
     this.emit();
+  }
+
+  // ----- snapping -----------------------------------------------------------------------
+
+  /** The scaffold's outlines (document units) to snap to. @param {import('./snap.js').Polyline[]} lines */
+  setScaffoldLines(lines) {
+    this.scaffoldLines = lines;
+    this.snapVersion++;
+  }
+
+  /** @param {boolean} on */
+  setSnapping(on) {
+    this.snapping = on;
+    if (!on) this.snapHit = null;
+    this.emit();
+  }
+
+  /** The snap index for the current scaffold, shapes and zoom (rebuilt when one changes). */
+  snapIndex() {
+    const tol = SNAP_PIXELS * this.pixelSize;
+    const key = `${this.snapVersion}@${tol}`;
+    if (this.snapCache?.key !== key) {
+      this.snapCache = { key, index: buildSnapIndex(this.scaffoldLines, this.visibleShapes(), tol) };
+    }
+    return this.snapCache.index;
+  }
+
+  /**
+   * The point a tool gets for the pointer at `p`: snapped to the scaffold or a shape
+   * when the tool snaps, snapping is on and Ctrl is not held. Sets `snapHit`.
+   * @param {Pt} p @param {Mods} mods @returns {Pt}
+   */
+  snapFor(p, mods) {
+    this.snapHit = null;
+    if (!this.snapping || !this.tool.snaps || mods.ctrl) return p;
+    const hit = this.snapIndex().snap(p, SNAP_PIXELS * this.pixelSize, { exclude: new Set(this.tool.snapExclude()) });
+    if (!hit) return p;
+    this.snapHit = hit;
+    return hit.point;
+  }
+
+  // ----- clipboard ------------------------------------------------------------------------
+
+  /** Copies the selected shapes (in paint order). @returns {number} how many */
+  copy() {
+    const ids = new Set(this.selection);
+    const shapes = this.shapes().filter((s) => ids.has(s.id));
+    if (!shapes.length) return 0;
+    this.clipboard = { shapes: structuredClone(shapes), pastes: 0 };
+    return shapes.length;
+  }
+
+  cut() {
+    if (!this.copy()) return 0;
+    const n = this.selection.length;
+    this.act('cut', () => this.store.remove(this.selection.slice()));
+    return n;
+  }
+
+  /**
+   * Pastes what was copied onto the active layer, on top, each paste a step further
+   * away from the original (so pasted copies do not hide each other), and selects it.
+   * @returns {string[]} the new shapes' ids
+   */
+  paste() {
+    const clip = this.clipboard;
+    if (!clip) return [];
+    clip.pastes += 1;
+    const ids = this.placeCopies(clip.shapes, clip.pastes * PASTE_OFFSET * this.pixelSize, 'paste');
+    return ids;
+  }
+
+  /** Duplicates the selection beside itself (the clipboard is left alone). @returns {string[]} */
+  duplicate() {
+    const ids = new Set(this.selection);
+    const shapes = this.shapes().filter((s) => ids.has(s.id));
+    if (!shapes.length) return [];
+    return this.placeCopies(shapes, PASTE_OFFSET * this.pixelSize, 'duplicate');
+  }
+
+  /** @param {Rec[]} shapes @param {number} offset @param {string} name @returns {string[]} */
+  placeCopies(shapes, offset, name) {
+    const layer = this.store.get(this.activeLayer) ? this.activeLayer : SKETCH_LAYER;
+    const out = this.act(name, () => {
+      let index = Math.max(0, ...this.store.all('shape').filter((s) => s.layer === layer).map((s) => s.index + 1));
+      const recs = shapes.map((s) => ({ ...moveShape(s, offset, offset), id: newId('shape'), layer, index: index++ }));
+      this.store.put(recs);
+      return recs.map((r) => r.id);
+    });
+    this.select(out);
+    return out;
   }
 
   /**
@@ -384,6 +509,16 @@ export class Editor {
     if (mods.ctrl && k === 'a') {
       this.selectAll();
       return true;
+    }
+    if (mods.ctrl && !mods.shift && this.tool.state === 'idle') {
+      if (k === 'c') return this.copy() > 0;
+      if (k === 'x') return this.cut() > 0;
+      if (k === 'v') return this.paste().length > 0;
+      if (k === 'd') {
+        // Ctrl+D is the browser's bookmark key: taken even with nothing to duplicate.
+        this.duplicate();
+        return true;
+      }
     }
     if (this.tool.key(key, mods)) {
       this.emit();

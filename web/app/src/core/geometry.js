@@ -147,8 +147,9 @@ export function smoothStroke(raw, tolerance) {
   return { start: s[0], curves };
 }
 
-/** A number for SVG output: at most 2 decimals, no trailing zeros. @param {number} v */
-export function fmt(v) {
-  const r = Math.round(v * 100) / 100;
+/** A number for SVG output: at most `digits` decimals (2), no trailing zeros. @param {number} v @param {number} [digits] */
+export function fmt(v, digits = 2) {
+  const f = 10 ** digits;
+  const r = Math.round(v * f) / f;
   return Object.is(r, -0) ? '0' : String(r);
 }

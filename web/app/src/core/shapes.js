@@ -11,7 +11,7 @@
  * Every shape has `layer`, `index` (paint order inside its layer) and `style`
  * `{fill, stroke, strokeWidth}` with colours as `#rrggbb` or `none`.
  */
-import { boundsOf, flattenCubic, fmt, pointInPolygon, polylineDistance } from './geometry.js';
+import { boundsOf, flattenCubic, fmt, fmt as fmtDigits, pointInPolygon, polylineDistance } from './geometry.js';
 
 /** @typedef {import('./geometry.js').Pt} Pt */
 /** @typedef {import('./geometry.js').Box} Box */
@@ -163,10 +163,11 @@ export function moveShape(s, dx, dy) {
   return transformShape(s, { ax: dx, ay: dy, sx: 1, sy: 1 });
 }
 
-/** SVG path data of a freehand curve. @param {Shape} s */
-export function pathData(s) {
-  let d = `M${fmt(s.start[0])} ${fmt(s.start[1])}`;
-  for (const c of s.curves) d += `C${c.map(fmt).join(' ')}`;
+/** SVG path data of a freehand curve. @param {Shape} s @param {number} [digits] */
+export function pathData(s, digits = 2) {
+  const f = (/** @type {number} */ v) => fmt(v, digits);
+  let d = `M${f(s.start[0])} ${f(s.start[1])}`;
+  for (const c of s.curves) d += `C${c.map(f).join(' ')}`;
   if (s.closed) d += 'Z';
   return d;
 }
@@ -174,9 +175,11 @@ export function pathData(s) {
 /**
  * The SVG element that draws the shape: `{tag, attrs}` with string attribute values. The
  * canvas and the export both use it, so what is exported is what was seen.
- * @param {Shape} s @returns {{tag: string, attrs: Record<string, string>}}
+ * `digits`: decimals written (the export in small clipart units writes more).
+ * @param {Shape} s @param {number} [digits] @returns {{tag: string, attrs: Record<string, string>}}
  */
-export function toSvgElement(s) {
+export function toSvgElement(s, digits = 2) {
+  const fmt = (/** @type {number} */ v) => fmtDigits(v, digits);
   const st = s.style ?? {};
   /** @type {Record<string, string>} */
   const style = {
@@ -208,7 +211,7 @@ export function toSvgElement(s) {
         attrs: { cx: fmt(s.x + s.w / 2), cy: fmt(s.y + s.h / 2), rx: fmt(s.w / 2), ry: fmt(s.h / 2), ...style },
       };
     case 'path':
-      return { tag: 'path', attrs: { d: pathData(s), ...style } };
+      return { tag: 'path', attrs: { d: pathData(s, digits), ...style } };
     default:
       throw new Error(`unknown shape kind ${s.kind}`);
   }

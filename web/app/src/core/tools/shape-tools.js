@@ -23,6 +23,11 @@ export class DragShapeTool extends Tool {
     /** @type {string | null} */
     this.shapeId = null;
     this.flip = false;
+    this.snaps = true;
+  }
+
+  snapExclude() {
+    return this.shapeId ? [this.shapeId] : [];
   }
 
   onDragStart(/** @type {Pt} */ p, /** @type {Mods} */ mods) {

@@ -23,23 +23,35 @@ export class Tool {
     this.origin = [0, 0];
     /** @type {Pt} */
     this.last = [0, 0];
+    /** @type {Pt | null} where the press was, before snapping (what was pressed on) */
+    this.rawOrigin = null;
+    /** Whether the editor snaps this tool's points (drawing and point editing do). */
+    this.snaps = false;
   }
 
-  /** @param {Pt} p @param {Mods} mods */
-  down(p, mods) {
+  /** The shapes snapping must ignore during this gesture (the one being drawn). @returns {string[]} */
+  snapExclude() {
+    return [];
+  }
+
+  /** `p` is the point the tool uses (snapped), `raw` the pointer's. @param {Pt} p @param {Mods} mods @param {Pt} [raw] */
+  down(p, mods, raw = p) {
     if (this.state !== 'idle') this.cancel();
     this.state = 'pointing';
     this.origin = p;
+    this.rawOrigin = raw;
     this.last = p;
     this.editor.mark(`${this.name}`);
     this.onPointing(p, mods);
   }
 
-  /** @param {Pt} p @param {Mods} mods */
-  move(p, mods) {
+  /** @param {Pt} p @param {Mods} mods @param {Pt} [raw] */
+  move(p, mods, raw = p) {
     this.last = p;
     if (this.state === 'pointing') {
-      const moved = Math.hypot(p[0] - this.origin[0], p[1] - this.origin[1]);
+      // The hand's travel decides a drag, not the snapped point's (which may stay put).
+      const o = this.rawOrigin ?? this.origin;
+      const moved = Math.hypot(raw[0] - o[0], raw[1] - o[1]);
       if (moved < DRAG_PIXELS * this.editor.pixelSize) return;
       this.state = 'dragging';
       this.onDragStart(p, mods);
