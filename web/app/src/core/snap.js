@@ -263,8 +263,9 @@ export class SnapIndex {
     const k = this.key(p.point[0], p.point[1]);
     let list = this.points.get(k);
     if (!list) this.points.set(k, (list = []));
-    // The scaffold repeats a vertex in every face that meets there: keep one.
-    if (list.some((q) => q.kind === p.kind && Math.abs(q.point[0] - p.point[0]) < 1e-9 && Math.abs(q.point[1] - p.point[1]) < 1e-9)) return;
+    // The scaffold repeats a vertex in every face that meets there: keep one. (Per
+    // shape: a shape's point is excluded while that shape is dragged, another's is not.)
+    if (list.some((q) => q.kind === p.kind && q.shape === p.shape && Math.abs(q.point[0] - p.point[0]) < 1e-9 && Math.abs(q.point[1] - p.point[1]) < 1e-9)) return;
     list.push(p);
     this.size++;
   }
