@@ -142,16 +142,19 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     const label = await page.locator('#step-label').textContent();
     const n = Number(label.split('/')[1]);
     assert.ok(n >= 10, `${n} steps`);
-    assert.match(await page.locator('#scaffold').getAttribute('href'), /step=0/);
+    // Steps skip what the view hides: each names the server's step that highlights it.
+    const server = await page.evaluate(() => window.clipflip.stepServer);
+    assert.equal(server.length, n);
+    assert.match(await page.locator('#scaffold').getAttribute('href'), new RegExp(`step=${server[0]}\\b`));
     await page.locator('#step-next').click();
     assert.equal(await page.locator('#step-label').textContent(), `2 / ${n}`);
-    assert.match(await page.locator('#scaffold').getAttribute('href'), /step=1/);
+    assert.match(await page.locator('#scaffold').getAttribute('href'), new RegExp(`step=${server[1]}\\b`));
     // The step's scaffold has the red highlight.
     const svg = await page.evaluate(async () => (await fetch(document.getElementById('scaffold').getAttribute('href'))).text());
     assert.match(svg, /#e61e1e/i, 'the step is highlighted in red');
     await page.locator('#step-next').click();
     await page.locator('#step-next').click();
-    await page.waitForFunction(() => document.getElementById('scaffold').getAttribute('href').includes('step=3'));
+    await page.waitForFunction((k) => document.getElementById('scaffold').getAttribute('href').includes(`step=${k}`), server[3]);
     await page.waitForTimeout(600);
     await page.screenshot({ path: screenshotPath('steps.png') });
     await page.locator('#steps').uncheck();
@@ -298,7 +301,8 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     assert.equal(d.suggestedFilename(), 'chair-drawing.svg');
     exported = readFileSync(await d.path(), 'utf8');
     assert.match(exported, /^<\?xml/);
-    assert.match(exported, /viewBox="0 0 512 512"/);
+    // In the clipart's own units: the chair's viewBox, not the 512-unit canvas.
+    assert.match(exported, /viewBox="0 0 36 36"/);
     assert.equal((exported.match(/<line /g) || []).length, 1, 'the sketch line is left out');
     assert.equal((exported.match(/<ellipse [^>]*fill="#d99e82"/g) || []).length, 1);
     assert.equal((exported.match(/<rect /g) || []).length, 2);

@@ -31,9 +31,9 @@ export function exportMap(editor) {
   return { ax: f.x, ay: f.y, sx, sy, stroke: Math.sqrt(sx * sy) };
 }
 
-/** Decimals that keep a thousandth of the document's size (0.01 units of a 512 drawing, 0.001 of a 36-unit emoji). @param {number} size */
+/** Decimals that keep about a ten-thousandth of the document's size (0.01 units of a 512 drawing, 0.001 of a 36-unit emoji). @param {number} size */
 function digitsFor(size) {
-  return Math.max(2, Math.min(6, Math.ceil(Math.log10(1000 / Math.max(size, 1e-9)))));
+  return Math.max(2, Math.min(6, Math.ceil(Math.log10(10000 / Math.max(size, 1e-9)))));
 }
 
 /** @param {import('./editor.js').Editor} editor @param {{title?: string}} opts */

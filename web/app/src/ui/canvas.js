@@ -1,11 +1,27 @@
 // @ts-check
 /**
  * The canvas area: the scaffold image under the drawing, the drawing's layers, and the
- * selection overlay. Pointer events go to the editor in document units.
+ * overlay (selection, snap marker, the point tool's anchors and handles, the strips of
+ * the current drawing step). Pointer events go to the editor in document units.
+ *
+ * The view zooms about the pointer with the wheel (a trackpad pinch arrives as a wheel
+ * with Ctrl), pans with Space+drag or the middle button, and fits the page with the Fit
+ * button or Shift+1. The scaffold's SVG is also read as geometry (core/snap.js), so that
+ * drawing snaps to its vertices, midpoints and edges.
  */
-import { s, svgPoint, unitsPerPixel, frameThrottle } from './dom.js';
+import { s, h, svgPoint, unitsPerPixel, frameThrottle } from './dom.js';
 import { toSvgElement } from '../core/shapes.js';
 import { HANDLES, handlePoint } from '../core/tools/select-tool.js';
+import { editPoints, POINT_KINDS } from '../core/points.js';
+import { parseScaffold, placeScaffold } from '../core/snap.js';
+import { fitView, zoomAbout, panBy, wheelFactor, zoomOf } from '../core/viewport.js';
+
+/** Whether a key event belongs to a text field. @param {KeyboardEvent} e */
+function typing(e) {
+  const t = /** @type {HTMLElement} */ (e.target);
+  return !!t && (t.tagName === 'TEXTAREA' || t.tagName === 'SELECT' ||
+    (t.tagName === 'INPUT' && !['checkbox', 'radio', 'range', 'button', 'color', 'file'].includes(/** @type {HTMLInputElement} */ (t).type)));
+}
 
 export class CanvasArea {
   /** @param {import('./main.js').App} app */
@@ -13,37 +29,176 @@ export class CanvasArea {
     this.app = app;
     const ed = app.editor;
     this.svg = /** @type {SVGSVGElement} */ (/** @type {unknown} */ (document.getElementById('canvas')));
-    const W = ed.width, H = ed.height, m = Math.max(W, H) * 0.03;
-    this.svg.setAttribute('viewBox', `${-m} ${-m} ${W + 2 * m} ${H + 2 * m}`);
+    const W = ed.width, H = ed.height;
+    this.fit = fitView(W, H);
+    this.view = { ...this.fit };
     this.svg.setAttribute('preserveAspectRatio', 'xMidYMid meet');
     this.page = s('rect', { class: 'page', x: 0, y: 0, width: W, height: H });
     this.scaffold = s('image', { id: 'scaffold', x: 0, y: 0, width: W, height: H, preserveAspectRatio: 'xMidYMid meet' });
     this.layersG = s('g', { id: 'drawing' });
+    this.stepG = s('g', { class: 'step-strips' });
     this.overlay = s('g', { class: 'overlay' });
-    this.svg.append(this.page, this.scaffold, this.layersG, this.overlay);
+    this.svg.append(this.page, this.scaffold, this.stepG, this.layersG, this.overlay);
     this.render = frameThrottle(() => this.draw());
     ed.listen(this.render);
+    /** @type {{url: string, geometry: Promise<import('../core/snap.js').ScaffoldGeometry | null>} | null} */
+    this.geometry = null;
+    /** @type {string[]} instances of the current step drawn with their host (outlined here) */
+    this.stepExtras = [];
+    /** @type {import('../core/snap.js').ScaffoldGeometry | null} */
+    this.shownGeometry = null;
+    /** @type {{pointer: number, last: [number, number]} | null} a pan under way (screen pixels) */
+    this.pan = null;
+    this.space = false;
+    this.applyView();
+    this.buildControls();
 
-    const mods = (/** @type {PointerEvent} */ e) => ({ shift: e.shiftKey, alt: e.altKey, ctrl: e.ctrlKey || e.metaKey });
+    const mods = (/** @type {PointerEvent | MouseEvent} */ e) => ({ shift: e.shiftKey, alt: e.altKey, ctrl: e.ctrlKey || e.metaKey });
     this.svg.addEventListener('pointerdown', (e) => {
-      if (e.button !== 0) return;
       this.svg.focus();
+      if (e.button === 1 || (e.button === 0 && this.space)) {
+        this.pan = { pointer: e.pointerId, last: [e.clientX, e.clientY] };
+        this.svg.setPointerCapture(e.pointerId);
+        this.svg.classList.add('panning');
+        e.preventDefault();
+        return;
+      }
+      if (e.button !== 0) return;
       this.svg.setPointerCapture(e.pointerId);
       ed.pixelSize = unitsPerPixel(this.svg);
       ed.pointerDown(svgPoint(this.svg, e), mods(e));
       e.preventDefault();
     });
     this.svg.addEventListener('pointermove', (e) => {
+      if (this.pan) {
+        const k = unitsPerPixel(this.svg);
+        this.view = panBy(this.view, (e.clientX - this.pan.last[0]) * k, (e.clientY - this.pan.last[1]) * k);
+        this.pan.last = [e.clientX, e.clientY];
+        this.applyView();
+        return;
+      }
       ed.pointerMove(svgPoint(this.svg, e), mods(e));
       if (ed.tool.state !== 'idle') this.render();
     });
     this.svg.addEventListener('pointerup', (e) => {
+      if (this.pan) {
+        this.pan = null;
+        this.svg.classList.remove('panning');
+        return;
+      }
       if (e.button !== 0) return;
       ed.pointerUp(svgPoint(this.svg, e), mods(e));
     });
-    this.svg.addEventListener('pointercancel', () => ed.tool.cancel());
-    new ResizeObserver(() => (ed.pixelSize = unitsPerPixel(this.svg))).observe(this.svg);
+    this.svg.addEventListener('pointercancel', () => {
+      this.pan = null;
+      ed.tool.cancel();
+    });
+    this.svg.addEventListener('pointerleave', () => {
+      if (ed.tool.state === 'idle' && ed.snapHit) {
+        ed.snapHit = null;
+        this.render();
+      }
+    });
+    // Double-click a line, arc or curve: edit its points.
+    this.svg.addEventListener('dblclick', (e) => {
+      if (ed.tool.name !== 'select') return;
+      const id = ed.hitTest(svgPoint(this.svg, e));
+      const shape = id ? ed.store.get(id) : null;
+      if (shape && POINT_KINDS.has(shape.kind)) {
+        ed.setTool('points');
+        ed.select([shape.id]);
+      }
+    });
+    this.svg.addEventListener('wheel', (e) => {
+      e.preventDefault();
+      if (e.shiftKey && !e.ctrlKey) {
+        const k = unitsPerPixel(this.svg);
+        this.view = panBy(this.view, -e.deltaX * k || -e.deltaY * k, 0);
+        this.applyView();
+        return;
+      }
+      // Pixel deltas; a pinch (ctrlKey) comes in small steps, so it counts more.
+      const dy = e.deltaMode === 1 ? e.deltaY * 33 : e.deltaY;
+      this.zoomAt(svgPoint(this.svg, e), wheelFactor(e.ctrlKey ? dy * 4 : dy));
+    }, { passive: false });
+    window.addEventListener('keydown', (e) => {
+      if (typing(e)) return;
+      if (e.key === ' ' && !e.repeat) {
+        this.space = true;
+        this.svg.classList.add('pan-ready');
+        if (document.activeElement === this.svg) e.preventDefault();
+      } else if (e.key === '!' || (e.shiftKey && e.code === 'Digit1')) {
+        this.zoomToFit();
+      } else if ((e.key === '+' || e.key === '=') && !e.ctrlKey) {
+        this.zoomAt(this.centre(), 1.25);
+      } else if (e.key === '-' && !e.ctrlKey) {
+        this.zoomAt(this.centre(), 0.8);
+      }
+    });
+    window.addEventListener('keyup', (e) => {
+      if (e.key === ' ') {
+        this.space = false;
+        this.svg.classList.remove('pan-ready');
+      }
+    });
+    window.addEventListener('blur', () => {
+      this.space = false;
+      this.svg.classList.remove('pan-ready');
+    });
+    new ResizeObserver(() => {
+      ed.pixelSize = unitsPerPixel(this.svg);
+      this.render();
+    }).observe(this.svg);
     this.draw();
+  }
+
+  /** The zoom buttons and the snap toggle, floating over the canvas's corner. */
+  buildControls() {
+    const ed = this.app.editor;
+    const box = /** @type {HTMLElement} */ (document.getElementById('canvas-box'));
+    const snapping = this.app.settings.snap !== false;
+    ed.snapping = snapping;
+    this.zoomLabel = h('span', { class: 'zoom-label', id: 'zoom-label', title: 'Zoom (wheel or pinch; Space+drag pans)', text: '100%' });
+    const snap = h('input', { type: 'checkbox', id: 'snap', checked: snapping });
+    snap.addEventListener('change', () => {
+      const on = /** @type {HTMLInputElement} */ (snap).checked;
+      ed.setSnapping(on);
+      this.app.settings.snap = on;
+      this.app.scheduleSave();
+    });
+    const bar = h('div', { class: 'canvas-tools', role: 'toolbar', 'aria-label': 'View' }, [
+      h('label', { class: 'snap-toggle', title: 'Snap to the scaffold’s corners, midpoints and edges and to your shapes (hold Ctrl to draw free)' }, [snap, ' Snap']),
+      h('button', { id: 'zoom-out', class: 'small', title: 'Zoom out (-)', text: '−', onclick: () => this.zoomAt(this.centre(), 0.8) }),
+      this.zoomLabel,
+      h('button', { id: 'zoom-in', class: 'small', title: 'Zoom in (+)', text: '+', onclick: () => this.zoomAt(this.centre(), 1.25) }),
+      h('button', { id: 'zoom-fit', class: 'small', title: 'Zoom to fit (Shift+1)', text: 'Fit', onclick: () => this.zoomToFit() }),
+    ]);
+    box.append(bar);
+  }
+
+  /** The centre of the view, document units. @returns {[number, number]} */
+  centre() {
+    const r = this.svg.getBoundingClientRect();
+    return svgPoint(this.svg, { clientX: r.left + r.width / 2, clientY: r.top + r.height / 2 });
+  }
+
+  /** @param {[number, number]} p @param {number} factor */
+  zoomAt(p, factor) {
+    this.view = zoomAbout(this.view, p, factor, this.fit);
+    this.applyView();
+  }
+
+  zoomToFit() {
+    this.view = { ...this.fit };
+    this.applyView();
+  }
+
+  applyView() {
+    const v = this.view;
+    this.svg.setAttribute('viewBox', `${v.x} ${v.y} ${v.w} ${v.h}`);
+    this.app.editor.pixelSize = unitsPerPixel(this.svg);
+    if (this.zoomLabel) this.zoomLabel.textContent = `${Math.round(zoomOf(v, this.fit) * 100)}%`;
+    this.render();
   }
 
   /** Shows the scaffold at `url` (null: none) with the opacity. @param {string | null} url @param {number} opacity */
@@ -51,15 +206,65 @@ export class CanvasArea {
     if (url) {
       if (this.scaffold.getAttribute('href') !== url) this.scaffold.setAttribute('href', url);
       this.scaffold.removeAttribute('display');
+      this.loadGeometry(url);
     } else {
       this.scaffold.setAttribute('display', 'none');
+      this.app.editor.setScaffoldLines([]);
+      this.shownGeometry = null;
     }
     this.scaffold.setAttribute('opacity', String(opacity));
   }
 
+  /**
+   * The geometry of the scaffold at `url` (its plain render: a step's highlight is the
+   * same geometry), fetched once per address.
+   * @param {string} url
+   */
+  geometryFor(url) {
+    const u = new URL(url, location.href);
+    u.searchParams.delete('step');
+    const plain = `${u.pathname}?${u.searchParams}`;
+    if (this.geometry?.url !== plain) {
+      const geometry = fetch(plain, { cache: 'no-store' })
+        .then((r) => (r.ok ? r.text() : null))
+        .then((text) => (text ? parseScaffold(text) : null))
+        .catch(() => null);
+      this.geometry = { url: plain, geometry };
+    }
+    return this.geometry.geometry;
+  }
+
+  /** Makes the scaffold at `url` the one snapped to. @param {string} url */
+  async loadGeometry(url) {
+    const pending = this.geometryFor(url);
+    const g = await pending;
+    if (this.geometry?.geometry !== pending) return; // a newer scaffold came meanwhile
+    this.shownGeometry = g;
+    const ed = this.app.editor;
+    ed.setScaffoldLines(g ? placeScaffold(g, { x: 0, y: 0, w: ed.width, h: ed.height }) : []);
+    this.drawStep();
+  }
+
+  /** Outlines the step's strips (the host is highlighted in the scaffold itself). @param {string[]} ids */
+  setStepExtras(ids) {
+    this.stepExtras = ids;
+    this.drawStep();
+  }
+
+  drawStep() {
+    const ed = this.app.editor;
+    this.stepG.replaceChildren();
+    const g = this.shownGeometry;
+    if (!g || !this.stepExtras.length) return;
+    const want = new Set(this.stepExtras);
+    for (const p of placeScaffold({ ...g, polylines: g.polylines.filter((q) => q.instance && want.has(q.instance)) }, { x: 0, y: 0, w: ed.width, h: ed.height })) {
+      this.stepG.append(s('polygon', { class: 'step-strip', 'data-instance': p.instance ?? '', points: p.points.map((q) => q.join(',')).join(' ') }));
+    }
+  }
+
   draw() {
     const ed = this.app.editor;
-    this.svg.setAttribute('class', `canvas-svg tool-${ed.tool.name}`);
+    this.svg.setAttribute('class', `canvas-svg tool-${ed.tool.name}${this.space ? ' pan-ready' : ''}${this.pan ? ' panning' : ''}`);
     const shapes = ed.shapes();
     this.layersG.replaceChildren();
     for (const layer of ed.layers()) {
@@ -83,9 +288,50 @@ export class CanvasArea {
         this.overlay.append(s('rect', { class: 'handle', 'data-handle': handle, x: x - hs, y: y - hs, width: 2 * hs, height: 2 * hs }));
       }
     }
+    if (ed.tool.name === 'points') this.drawPoints();
     const brush = /** @type {any} */ (ed.tools.select).brush;
     if (brush && ed.tool.name === 'select') {
       this.overlay.append(s('rect', { class: 'brush', x: brush.x0, y: brush.y0, width: brush.x1 - brush.x0, height: brush.y1 - brush.y0 }));
     }
+    this.drawSnap();
+  }
+
+  /** The point tool's anchors (squares) and handles (dots on their arms). */
+  drawPoints() {
+    const ed = this.app.editor;
+    const px = ed.pixelSize;
+    const tool = /** @type {import('../core/tools/point-tool.js').PointTool} */ (/** @type {unknown} */ (ed.tools.points));
+    for (const shape of tool.editable()) {
+      const g = s('g', { class: 'edit-points', 'data-shape': shape.id });
+      const pts = editPoints(shape);
+      for (const p of pts) {
+        if (p.kind === 'handle' && p.anchor) g.append(s('line', { class: 'handle-arm', x1: p.anchor[0], y1: p.anchor[1], x2: p.point[0], y2: p.point[1] }));
+      }
+      for (const p of pts) {
+        const hot = tool.hover?.id === shape.id && tool.hover?.key === p.key;
+        const attrs = { 'data-key': p.key, class: `${p.kind}${hot ? ' hot' : ''}` };
+        if (p.kind === 'anchor') {
+          const r = 3.5 * px;
+          g.append(s('rect', { ...attrs, x: p.point[0] - r, y: p.point[1] - r, width: 2 * r, height: 2 * r }));
+        } else {
+          g.append(s('circle', { ...attrs, cx: p.point[0], cy: p.point[1], r: 3 * px }));
+        }
+      }
+      this.overlay.append(g);
+    }
+  }
+
+  /** The snap marker: a square on a vertex, a triangle on a midpoint, a cross on an edge, a ring on a centre. */
+  drawSnap() {
+    const ed = this.app.editor;
+    const hit = ed.snapHit;
+    if (!hit || !ed.snapping) return;
+    const r = 5 * ed.pixelSize;
+    const [x, y] = hit.point;
+    const attrs = { class: `snap-marker snap-${hit.kind}`, 'data-kind': hit.kind, 'data-x': x, 'data-y': y };
+    if (hit.kind === 'vertex') this.overlay.append(s('rect', { ...attrs, x: x - r, y: y - r, width: 2 * r, height: 2 * r }));
+    else if (hit.kind === 'midpoint') this.overlay.append(s('polygon', { ...attrs, points: `${x},${y - r} ${x + r},${y + r * 0.8} ${x - r},${y + r * 0.8}` }));
+    else if (hit.kind === 'centre') this.overlay.append(s('circle', { ...attrs, cx: x, cy: y, r }));
+    else this.overlay.append(s('path', { ...attrs, d: `M${x - r} ${y - r}L${x + r} ${y + r}M${x - r} ${y + r}L${x + r} ${y - r}` }));
   }
 }

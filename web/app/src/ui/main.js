@@ -11,6 +11,8 @@ import { ReferenceArea } from './reference.js';
 import { SideView } from './sideview.js';
 import { CanvasArea } from './canvas.js';
 import { Panels } from './panels.js';
+import { planSteps } from '../core/steps.js';
+import { uploadFile } from './upload.js';
 
 /** Milliseconds after the last drawing change before it is saved. */
 const SAVE_DELAY = 400;
@@ -24,6 +26,8 @@ export class App {
     const c = project.clipart;
     const k = DOC_SIZE / Math.max(c.width, c.height);
     this.editor = new Editor({ width: Math.round(c.width * k), height: Math.round(c.height * k) });
+    const [fx0, fy0, fx1, fy1] = c.view_box;
+    this.editor.frame = { x: fx0, y: fy0, w: fx1 - fx0, h: fy1 - fy0, width: c.width, height: c.height };
     this.editor.loadAnnotations(project.annotations);
     this.settings = { view: 'right', az: 30, el: 20, opacity: 0.6, steps: false, step: 0 };
     if (drawing) {
@@ -40,8 +44,10 @@ export class App {
     this.error = null;
     /** @type {string | null} */
     this.hovered = null;
-    /** @type {string[][]} the steps of the current view */
+    /** @type {string[][]} the steps of the current view (core/steps.js: hidden parts skipped, strips with their part) */
     this.steps = [];
+    /** @type {number[]} each step's index in the server's steps (its highlighted scaffold) */
+    this.stepServer = [];
     this.stepsKey = '';
     this.revision = 0;
     this.dirty = false;
@@ -167,12 +173,14 @@ export class App {
     } else {
       q.set('view', st.view);
     }
-    if (st.steps) q.set('step', String(st.step));
+    if (st.steps) q.set('step', String(this.stepServer[st.step] ?? st.step));
     return `/api/render?${q}`;
   }
 
   showScaffold() {
     this.canvas.setScaffold(this.scaffoldUrl(), this.settings.opacity);
+    // The step's strips, drawn with their part, are outlined over the scaffold.
+    this.canvas.setStepExtras(this.settings.steps ? (this.steps[this.settings.step] ?? []).slice(1) : []);
     this.drawViewBar();
     if (this.settings.steps) this.loadSteps();
   }
@@ -190,8 +198,21 @@ export class App {
     this.stepsKey = key;
     try {
       const r = await call(`/api/steps?${this.cameraQuery()}`);
+      const url = this.scaffoldUrl();
+      const geometry = url ? await this.canvas.geometryFor(url) : null;
       if (this.stepsKey !== key) return;
-      this.steps = r.steps;
+      const c = this.project.clipart;
+      const plan = planSteps(r.steps, {
+        visible: geometry ? new Set(geometry.instances) : null,
+        instances: this.layout?.instances ?? [],
+        parts: c.parts,
+        size: Math.max(c.width, c.height),
+      });
+      this.steps = plan.map((p) => p.ids);
+      this.stepServer = plan.map((p) => p.server);
+      this.settings.step = Math.min(this.settings.step, Math.max(0, this.steps.length - 1));
+      this.canvas.setScaffold(this.scaffoldUrl(), this.settings.opacity);
+      this.canvas.setStepExtras(this.settings.steps ? (this.steps[this.settings.step] ?? []).slice(1) : []);
       this.drawViewBar();
     } catch (e) {
       this.status(`Steps not available: ${/** @type {Error} */ (e).message}`, true);
@@ -264,16 +285,21 @@ export class App {
       this.settings.steps = steps.checked;
       this.settings.step = 0;
       this.showScaffold();
+      this.scheduleSave();
     });
-    const n = () => this.steps.length;
-    document.getElementById('step-prev')?.addEventListener('click', () => {
-      this.settings.step = Math.max(0, this.settings.step - 1);
-      this.showScaffold();
-    });
-    document.getElementById('step-next')?.addEventListener('click', () => {
-      this.settings.step = Math.min(n() - 1, this.settings.step + 1);
-      this.showScaffold();
-    });
+    document.getElementById('step-prev')?.addEventListener('click', () => this.step(-1));
+    document.getElementById('step-next')?.addEventListener('click', () => this.step(1));
+  }
+
+  /** One step back or on in step mode (the buttons, ← and →); saved with the drawing. @param {number} dir */
+  step(dir) {
+    if (!this.settings.steps) return false;
+    const next = Math.max(0, Math.min(this.steps.length - 1, this.settings.step + dir));
+    if (next === this.settings.step) return true;
+    this.settings.step = next;
+    this.showScaffold();
+    this.scheduleSave();
+    return true;
   }
 
   drawViewBar() {
@@ -315,14 +341,8 @@ export class App {
     const upload = /** @type {HTMLInputElement} */ (document.getElementById('upload'));
     upload.addEventListener('change', async () => {
       const file = upload.files?.[0];
-      if (!file) return;
-      await this.flush();
-      try {
-        await call(`/api/upload?name=${encodeURIComponent(file.name)}`, { method: 'POST', headers: { 'content-type': 'image/svg+xml' }, body: await file.arrayBuffer() });
-        location.reload();
-      } catch (e) {
-        this.status(`Cannot upload ${file.name}: ${/** @type {Error} */ (e).message}`, true);
-      }
+      upload.value = '';
+      if (file) await uploadFile(this, file);
     });
     document.getElementById('export')?.addEventListener('click', () => this.exportSvg());
     window.addEventListener('pagehide', () => {
@@ -361,6 +381,8 @@ export class App {
       if (typing) return;
       const mods = { shift: e.shiftKey, alt: e.altKey, ctrl: e.ctrlKey || e.metaKey };
       if (this.editor.keyDown(e.key, mods)) e.preventDefault();
+      // Arrows the editor did not take (nothing selected to nudge) step in step mode.
+      else if ((e.key === 'ArrowLeft' || e.key === 'ArrowRight') && !mods.ctrl && !mods.alt && this.step(e.key === 'ArrowLeft' ? -1 : 1)) e.preventDefault();
     });
   }
 }
