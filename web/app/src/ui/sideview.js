@@ -247,6 +247,26 @@ export class SideView {
     return inst.id;
   }
 
+  /**
+   * Where a drag of `inst` writes its `field` lock: on the instance, unless a lock that
+   * already binds it is elsewhere — its part's (a thickness for every copy), or another
+   * member's of its same-depth / same-thickness group. A second lock in the group would
+   * contradict the first the moment the drag starts: dragging one front leg of a pair
+   * whose other leg holds the group's depth moves that lock, so the pair moves.
+   * @param {any} ann @param {any} inst @param {'depth' | 'thickness'} field
+   */
+  lockHolder(ann, inst, field) {
+    if (A.partOf(ann, inst.id)[field] !== undefined) return inst.id;
+    if (inst.id !== inst.part && A.partOf(ann, inst.part)[field] !== undefined) return inst.part;
+    const groups = /** @type {string[][]} */ ((field === 'depth' ? ann.same_depth : ann.same_thickness) ?? []);
+    for (const g of groups) {
+      if (!g.includes(inst.id) && !g.includes(inst.part)) continue;
+      const holder = g.find((m) => A.partOf(ann, m)[field] !== undefined);
+      if (holder) return holder;
+    }
+    return this.lockKey(inst);
+  }
+
   /** @param {PointerEvent} e */
   onDown(e) {
     if (e.button !== 0 || !this.app.layout) return;
@@ -297,11 +317,11 @@ export class SideView {
     }
     const [x] = svgPoint(this.svg, e);
     if (!d.moved && Math.abs(x - d.start[0]) < 2 * unitsPerPixel(this.svg)) return;
-    const ann = this.app.editor.annotations();
-    const key = this.lockKey(d.inst);
+    // The annotations as they were on press: each move sets the locks from there.
+    const ann = d.ann ?? (d.ann = this.app.editor.annotations());
     let next;
     if (d.field === 'depth') {
-      next = A.setLock(ann, key, 'depth', d.z - (x - d.start[0]));
+      next = A.setLock(ann, this.lockHolder(ann, d.inst, 'depth'), 'depth', d.z - (x - d.start[0]));
     } else {
       // Screen x is −w. The face not dragged stays: only the dragged one follows.
       const c = this.app.project.clipart;
@@ -309,7 +329,7 @@ export class SideView {
       let front = d.z + d.d / 2, back = d.z - d.d / 2;
       if (d.field === 'front') front = Math.max(back + min, -x);
       else back = Math.min(front - min, -x);
-      next = A.setLock(A.setLock(ann, key, 'thickness', front - back), key, 'depth', (front + back) / 2);
+      next = A.setLock(A.setLock(ann, this.lockHolder(ann, d.inst, 'thickness'), 'thickness', front - back), this.lockHolder(ann, d.inst, 'depth'), 'depth', (front + back) / 2);
     }
     d.moved = true;
     // Live: inside the mark set on press, so the whole drag is one undo step.

@@ -52,6 +52,13 @@ export class DragShapeTool extends Tool {
     this.shapeId = null;
   }
 
+  /** Escape when idle: the shape just drawn is no longer selected (a colour picked next is for the next shape). */
+  onIdleEscape() {
+    if (!this.editor.selection.length) return false;
+    this.editor.select([]);
+    return true;
+  }
+
   onKey(/** @type {string} */ key, /** @type {Mods} */ mods) {
     if (this.kind === 'arc' && this.state === 'dragging' && (key === 'f' || key === 'F')) {
       this.flip = !this.flip;
