@@ -386,12 +386,21 @@ async fn upload_with_exists_ask_reports_a_taken_name_and_writes_nothing() {
     let v = r.json();
     assert_eq!(v["existing"], "bulb.svg");
     assert_eq!(v["suggested"], "bulb-1.svg");
-    assert!(r.error().contains("already in the project folder"), "{}", r.error());
+    assert!(
+        r.error().contains("already in the project folder"),
+        "{}",
+        r.error()
+    );
     assert_eq!(files(&p.dir), before, "nothing written on a 409");
     // The open clipart did not change either.
     assert_eq!(get(&p.app, "/api/project").await.json()["file"], "bulb.svg");
     // The user says yes: `rename` writes the suggested name.
-    let r = post(&p.app, "/api/upload?name=bulb.svg&exists=rename", bulb.clone()).await;
+    let r = post(
+        &p.app,
+        "/api/upload?name=bulb.svg&exists=rename",
+        bulb.clone(),
+    )
+    .await;
     assert_eq!(r.status, StatusCode::CREATED, "{}", r.text());
     assert_eq!(r.json()["file"], "bulb-1.svg");
     // The next suggestion skips both.

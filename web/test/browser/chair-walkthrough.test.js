@@ -263,9 +263,6 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
     assert.match(svg, /fill="#d99e82"/);
     assert.match(svg, /fill="#c1694f"/);
     await page.locator('#tools button[data-tool="select"]').click();
-    await page.mouse.move(5, 5);
-    await page.waitForTimeout(300);
-    await page.screenshot({ path: screenshotPath('walkthrough-top-drawn.png') });
   });
 
   await t.test('no errors in the page', () => {

@@ -16,6 +16,9 @@ import { editPoints, POINT_KINDS } from '../core/points.js';
 import { parseScaffold, placeScaffold } from '../core/snap.js';
 import { fitView, zoomAbout, panBy, wheelFactor, zoomOf } from '../core/viewport.js';
 
+/** Milliseconds the scaffold must stay the same before it is read for snapping. */
+const GEOMETRY_DELAY = 150;
+
 /** Whether a key event belongs to a text field. @param {KeyboardEvent} e */
 function typing(e) {
   const t = /** @type {HTMLElement} */ (e.target);
@@ -50,6 +53,8 @@ export class CanvasArea {
     /** @type {{pointer: number, last: [number, number]} | null} a pan under way (screen pixels) */
     this.pan = null;
     this.space = false;
+    /** @type {ReturnType<typeof setTimeout> | undefined} */
+    this.geometryTimer = undefined;
     this.applyView();
     this.buildControls();
 
@@ -206,8 +211,12 @@ export class CanvasArea {
     if (url) {
       if (this.scaffold.getAttribute('href') !== url) this.scaffold.setAttribute('href', url);
       this.scaffold.removeAttribute('display');
-      this.loadGeometry(url);
+      // Read as geometry once the scaffold stops changing: during a depth drag a new one
+      // comes every few tens of milliseconds, and fetching each twice would halve the rate.
+      clearTimeout(this.geometryTimer);
+      this.geometryTimer = setTimeout(() => this.loadGeometry(url), GEOMETRY_DELAY);
     } else {
+      clearTimeout(this.geometryTimer);
       this.scaffold.setAttribute('display', 'none');
       this.app.editor.setScaffoldLines([]);
       this.shownGeometry = null;
