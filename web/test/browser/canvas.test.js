@@ -46,7 +46,7 @@ async function open(url) {
 async function scaffoldReady(view) {
   await page.waitForFunction((v) => {
     const app = window.clipflip;
-    return app.canvas.geometry?.url.includes(`view=${v}`) && app.canvas.shownGeometry && app.editor.scaffoldLines.length > 0;
+    return app.canvas.shownUrl?.includes(`view=${v}`) && app.canvas.shownGeometry && app.editor.scaffoldLines.length > 0;
   }, view, { timeout: 20_000 });
 }
 

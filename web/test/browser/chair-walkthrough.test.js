@@ -144,7 +144,7 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
     for (const id of strips) assert.equal(inst[id], undefined, `${id} is shading`);
     // From 45° above every part of the chair but the hidden strips is drawn.
     await page.locator('#views button[data-view="upper45"]').click();
-    await page.waitForFunction(() => window.clipflip.canvas.shownGeometry && window.clipflip.canvas.geometry.url.includes('view=upper45'), null, { timeout: 20_000 });
+    await page.waitForFunction(() => window.clipflip.canvas.shownGeometry && window.clipflip.canvas.shownUrl?.includes('view=upper45'), null, { timeout: 20_000 });
     const shown = await page.evaluate(() => window.clipflip.canvas.shownGeometry.instances);
     for (const id of [...posts, 'path1', 'path5', 'path2/3', 'path3/0']) assert.ok(shown.includes(id), `${id} seen from 45° above (${shown.join(' ')})`);
     await page.waitForTimeout(400);
@@ -210,7 +210,7 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
 
   await t.test('trace the top view: rectangles snapped onto the scaffold’s corners', async () => {
     await page.locator('#views button[data-view="top"]').click();
-    await page.waitForFunction(() => window.clipflip.canvas.shownGeometry && window.clipflip.canvas.geometry.url.includes('view=top') && window.clipflip.editor.scaffoldLines.length > 0, null, { timeout: 20_000 });
+    await page.waitForFunction(() => window.clipflip.canvas.shownGeometry && window.clipflip.canvas.shownUrl?.includes('view=top') && window.clipflip.editor.scaffoldLines.length > 0, null, { timeout: 20_000 });
     const docToScreen = (x, y) => page.evaluate(([x, y]) => {
       const m = document.getElementById('canvas').getScreenCTM();
       return [m.a * x + m.c * y + m.e, m.b * x + m.d * y + m.f];

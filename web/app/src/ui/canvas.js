@@ -19,6 +19,12 @@ import { fitView, zoomAbout, panBy, wheelFactor, zoomOf } from '../core/viewport
 /** Milliseconds the scaffold must stay the same before it is read for snapping. */
 const GEOMETRY_DELAY = 150;
 
+/** The camera of a scaffold address (`view=…` or `az=…&el=…`), without revision and step. @param {string} url */
+function camera(url) {
+  const q = new URL(url, 'http://x/').searchParams;
+  return ['view', 'az', 'el'].map((k) => `${k}=${q.get(k) ?? ''}`).join('&');
+}
+
 /** Whether a key event belongs to a text field. @param {KeyboardEvent} e */
 function typing(e) {
   const t = /** @type {HTMLElement} */ (e.target);
@@ -48,8 +54,10 @@ export class CanvasArea {
     this.geometry = null;
     /** @type {string[]} instances of the current step drawn with their host (outlined here) */
     this.stepExtras = [];
-    /** @type {import('../core/snap.js').ScaffoldGeometry | null} */
+    /** @type {import('../core/snap.js').ScaffoldGeometry | null} the geometry snapped to */
     this.shownGeometry = null;
+    /** @type {string | null} its address (without the step) */
+    this.shownUrl = null;
     /** @type {{pointer: number, last: [number, number]} | null} a pan under way (screen pixels) */
     this.pan = null;
     this.space = false;
@@ -211,15 +219,25 @@ export class CanvasArea {
     if (url) {
       if (this.scaffold.getAttribute('href') !== url) this.scaffold.setAttribute('href', url);
       this.scaffold.removeAttribute('display');
-      // Read as geometry once the scaffold stops changing: during a depth drag a new one
-      // comes every few tens of milliseconds, and fetching each twice would halve the rate.
       clearTimeout(this.geometryTimer);
-      this.geometryTimer = setTimeout(() => this.loadGeometry(url), GEOMETRY_DELAY);
+      if (camera(url) !== camera(this.shownUrl ?? '')) {
+        // Another view: the old one's outlines must not be snapped to; read the new one now.
+        this.shownGeometry = null;
+        this.shownUrl = null;
+        this.app.editor.setScaffoldLines([]);
+        this.loadGeometry(url);
+      } else {
+        // A new solve of the same view: read it once the scaffold stops changing (during
+        // a depth drag one comes every few tens of milliseconds; fetching each twice
+        // would halve the rate).
+        this.geometryTimer = setTimeout(() => this.loadGeometry(url), GEOMETRY_DELAY);
+      }
     } else {
       clearTimeout(this.geometryTimer);
       this.scaffold.setAttribute('display', 'none');
       this.app.editor.setScaffoldLines([]);
       this.shownGeometry = null;
+      this.shownUrl = null;
     }
     this.scaffold.setAttribute('opacity', String(opacity));
   }
@@ -249,6 +267,7 @@ export class CanvasArea {
     const g = await pending;
     if (this.geometry?.geometry !== pending) return; // a newer scaffold came meanwhile
     this.shownGeometry = g;
+    this.shownUrl = this.geometry.url;
     const ed = this.app.editor;
     ed.setScaffoldLines(g ? placeScaffold(g, { x: 0, y: 0, w: ed.width, h: ed.height }) : []);
     this.drawStep();
