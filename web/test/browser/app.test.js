@@ -234,6 +234,8 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
 
   await t.test('selects, moves, resizes and deletes', async () => {
     await page.locator('#tools button[data-tool="select"]').click();
+    // Exact distances below: no snapping to the scaffold under them (canvas.test.js tests it).
+    await page.locator('#snap').uncheck();
     const before = await page.evaluate(() => window.clipflip.editor.shapes().find((s) => s.kind === 'rect'));
     // Press on the rectangle's edge, drag it 40 units right.
     await drag([before.x, before.y + before.h / 2], [before.x + 40, before.y + before.h / 2]);
@@ -247,6 +249,7 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     assert.equal((await shapes()).length, kinds.length - 1);
     await page.keyboard.press('Control+z');
     assert.equal((await shapes()).length, kinds.length);
+    await page.locator('#snap').check();
   });
 
   await t.test('undo and redo', async () => {

@@ -88,6 +88,15 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     await page.locator('#zoom-fit').click();
     assert.equal(await page.locator('#canvas').getAttribute('viewBox'), vb0);
     assert.equal(await page.locator('#zoom-label').textContent(), '100%');
+    // A trackpad pinch arrives as a wheel with Ctrl: it zooms too (and not the page).
+    await page.mouse.move(before[0], before[1]);
+    await page.keyboard.down('Control');
+    await page.mouse.wheel(0, -40);
+    await page.keyboard.up('Control');
+    await page.waitForFunction(() => document.getElementById('zoom-label').textContent !== '100%');
+    assert.ok(Number((await page.locator('#zoom-label').textContent()).replace('%', '')) > 100);
+    await page.keyboard.press('Shift+Digit1');
+    assert.equal(await page.locator('#canvas').getAttribute('viewBox'), vb0, 'Shift+1 fits');
     await page.locator('#tools button[data-tool="select"]').click();
   });
 
@@ -246,8 +255,26 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     await page.mouse.wheel(0, -400);
     await page.waitForFunction((v) => document.getElementById('sideview').getAttribute('viewBox') !== v, vb0);
     const w0 = Number(vb0.split(' ')[2]);
-    const w1 = Number((await page.locator('#sideview').getAttribute('viewBox')).split(' ')[2]);
+    const vb1 = (await page.locator('#sideview').getAttribute('viewBox')).split(' ').map(Number);
+    const w1 = vb1[2];
     assert.ok(w1 < w0 / 1.5, `zoomed ${w0} → ${w1}`);
+    // A drag on the empty background pans (the top corner of the view holds no band).
+    const sv = await page.locator('#sideview').boundingBox();
+    const empty = await page.evaluate(() => {
+      const r = document.getElementById('sideview').getBoundingClientRect();
+      for (let y = r.top + 4; y < r.bottom; y += 6) for (let x = r.left + 4; x < r.right; x += 6) {
+        const el = document.elementFromPoint(x, y);
+        if (el && el.id === 'sideview') return [x, y];
+      }
+      return null;
+    });
+    assert.ok(empty && sv, 'some background to drag');
+    await page.mouse.move(empty[0], empty[1]);
+    await page.mouse.down();
+    await page.mouse.move(empty[0] + 30, empty[1], { steps: 4 });
+    await page.mouse.up();
+    const vb2 = (await page.locator('#sideview').getAttribute('viewBox')).split(' ').map(Number);
+    assert.ok(vb2[0] < vb1[0] && Math.abs(vb2[2] - vb1[2]) < 1e-9, `panned ${vb1} → ${vb2}`);
     await page.locator('#side-fit').click();
     await page.waitForFunction((v) => document.getElementById('sideview').getAttribute('viewBox') === v, vb0);
   });

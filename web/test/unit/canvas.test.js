@@ -293,3 +293,38 @@ test('drawing steps: hidden instances skipped, strips drawn with their part', ()
   // Without visibility every instance has a step (strips still merged).
   assert.equal(planSteps(server, { instances, parts, size: 36 }).length, 4);
 });
+
+test('a move snaps the selection’s point nearest to the grab onto the scaffold; Ctrl moves free', () => {
+  const ed = newEditor();
+  ed.setScaffoldLines([{ points: [[200, 200], [300, 200], [300, 300], [200, 300]], closed: true, instance: 'seat' }]);
+  ed.setSnapping(false);
+  ed.setTool('rect');
+  drag(ed, [10, 10], [60, 40]);
+  ed.setSnapping(true);
+  const id = ed.shapes()[0].id;
+  ed.setTool('select');
+  // Grab its bottom edge near the bottom-left corner (10, 40) (the corners themselves are
+  // resize handles) and move it so that corner comes within 4 units of (200, 200).
+  drag(ed, [20, 40], [207, 198]);
+  let r = ed.store.get(id);
+  assert.deepEqual([r.x, r.y + r.h], [200, 200], 'the corner is on the scaffold’s corner');
+  assert.deepEqual([r.w, r.h], [50, 30], 'moved, not resized');
+  ed.undo();
+  drag(ed, [20, 40], [207, 198], { ctrl: true });
+  r = ed.store.get(id);
+  assert.deepEqual([r.x, r.y + r.h], [197, 198]);
+});
+
+test('the scaffold index is kept while shapes change; snaps prefer points across both', () => {
+  const ed = newEditor();
+  ed.setScaffoldLines([{ points: [[0, 0], [100, 0]], closed: false, instance: 'a' }]);
+  const [scaffold] = ed.snapIndexes();
+  ed.setTool('line');
+  drag(ed, [50, 40], [52, 4], { ctrl: true });
+  assert.equal(ed.snapIndexes()[0], scaffold, 'not rebuilt for a new shape');
+  // Near the line's end (52, 4) its vertex wins over the scaffold's midpoint (50, 0);
+  // away from it, the scaffold's edge.
+  assert.equal(ed.snapHitAt([52, 3]).kind, 'vertex');
+  assert.equal(ed.snapHitAt([20, 3]).kind, 'edge');
+});
+

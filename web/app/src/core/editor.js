@@ -9,7 +9,7 @@ import { Store } from './store.js';
 import { History } from './history.js';
 import { bounds, hitTest, moveShape, validateShape } from './shapes.js';
 import { PointTool } from './tools/point-tool.js';
-import { SNAP_PIXELS, buildSnapIndex } from './snap.js';
+import { SNAP_PIXELS, buildSnapIndex, snapAcross } from './snap.js';
 import { unionBox } from './geometry.js';
 import { SelectTool } from './tools/select-tool.js';
 import { DragShapeTool, FreehandTool } from './tools/shape-tools.js';
@@ -88,8 +88,11 @@ export class Editor {
     this.scaffoldLines = [];
     /** @type {import('./snap.js').SnapHit | null} the last snap, for the UI's marker */
     this.snapHit = null;
-    /** @type {{key: string, index: import('./snap.js').SnapIndex} | null} */
-    this.snapCache = null;
+    /** @type {{key: string, index: import('./snap.js').SnapIndex} | null} the scaffold's, per scaffold and zoom */
+    this.scaffoldSnap = null;
+    /** @type {{key: string, index: import('./snap.js').SnapIndex} | null} the shapes', rebuilt as they change */
+    this.shapeSnap = null;
+    this.scaffoldVersion = 0;
     this.snapVersion = 0;
     /** @type {{shapes: Rec[], pastes: number} | null} what Ctrl+C copied */
     this.clipboard = null;
@@ -405,7 +408,7 @@ export class Editor {
   /** The scaffold's outlines (document units) to snap to. @param {import('./snap.js').Polyline[]} lines */
   setScaffoldLines(lines) {
     this.scaffoldLines = lines;
-    this.snapVersion++;
+    this.scaffoldVersion++;
   }
 
   /** @param {boolean} on */
@@ -415,14 +418,26 @@ export class Editor {
     this.emit();
   }
 
-  /** The snap index for the current scaffold, shapes and zoom (rebuilt when one changes). */
-  snapIndex() {
+  /**
+   * The snap indexes: the scaffold's (rebuilt when the scaffold or the zoom changes: a
+   * scaffold may have thousands of edges) and the shapes' (rebuilt when they change,
+   * which is every move of a drag).
+   */
+  snapIndexes() {
     const tol = SNAP_PIXELS * this.pixelSize;
-    const key = `${this.snapVersion}@${tol}`;
-    if (this.snapCache?.key !== key) {
-      this.snapCache = { key, index: buildSnapIndex(this.scaffoldLines, this.visibleShapes(), tol) };
-    }
-    return this.snapCache.index;
+    const sk = `${this.scaffoldVersion}@${tol}`;
+    if (this.scaffoldSnap?.key !== sk) this.scaffoldSnap = { key: sk, index: buildSnapIndex(this.scaffoldLines, [], tol) };
+    const k = `${this.snapVersion}@${tol}`;
+    if (this.shapeSnap?.key !== k) this.shapeSnap = { key: k, index: buildSnapIndex([], this.visibleShapes(), tol) };
+    return [this.scaffoldSnap.index, this.shapeSnap.index];
+  }
+
+  /**
+   * The snap for the point `p` (document units), ignoring the shapes `exclude`.
+   * @param {Pt} p @param {Iterable<string>} [exclude]
+   */
+  snapHitAt(p, exclude = []) {
+    return snapAcross(this.snapIndexes(), p, SNAP_PIXELS * this.pixelSize, { exclude: new Set(exclude) });
   }
 
   /**
@@ -433,7 +448,7 @@ export class Editor {
   snapFor(p, mods) {
     this.snapHit = null;
     if (!this.snapping || !this.tool.snaps || mods.ctrl) return p;
-    const hit = this.snapIndex().snap(p, SNAP_PIXELS * this.pixelSize, { exclude: new Set(this.tool.snapExclude()) });
+    const hit = this.snapHitAt(p, this.tool.snapExclude());
     if (!hit) return p;
     this.snapHit = hit;
     return hit.point;

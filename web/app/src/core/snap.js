@@ -361,6 +361,30 @@ export function closestOnSegment(p, a, b) {
 }
 
 /**
+ * The best snap over several indexes (the scaffold's, built once per scaffold, and the
+ * shapes', rebuilt as they change): the nearest point in reach in any, else the nearest
+ * edge in any.
+ * @param {SnapIndex[]} indexes @param {Pt} p @param {number} tol @param {{exclude?: Set<string>}} [opts]
+ * @returns {SnapHit | null}
+ */
+export function snapAcross(indexes, p, tol, opts = {}) {
+  /** @type {SnapHit | null} */
+  let best = null;
+  let bestD = Infinity;
+  for (const index of indexes) {
+    const hit = index.snap(p, tol, opts);
+    if (!hit) continue;
+    const d = Math.hypot(hit.point[0] - p[0], hit.point[1] - p[1]);
+    const better = !best || (best.kind === 'edge' && hit.kind !== 'edge') || ((best.kind === 'edge') === (hit.kind === 'edge') && d < bestD);
+    if (better) {
+      best = hit;
+      bestD = d;
+    }
+  }
+  return best;
+}
+
+/**
  * A snap index of the scaffold's polylines (document units) and the user's shapes.
  * @param {Polyline[]} scaffold @param {import('./store.js').Rec[]} shapes @param {number} cell
  */

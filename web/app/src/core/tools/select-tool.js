@@ -4,11 +4,14 @@
  * shape to move the selection, drag one of the eight handles of the selection box to
  * resize it (Shift keeps the proportions), drag on empty canvas to select by a box.
  * Delete or Backspace deletes the selection; arrow keys nudge it; Escape cancels a drag,
- * or else clears the selection.
+ * or else clears the selection. A move snaps: the selection's point nearest to where it
+ * was grabbed (a corner, an end, a midpoint, the centre) lands on the scaffold's or
+ * another shape's points and edges.
  */
 import { Tool } from './tool.js';
 import { boxOf, boxesIntersect } from '../geometry.js';
 import { bounds, transformShape, moveShape } from '../shapes.js';
+import { shapeSnapGeometry } from '../snap.js';
 
 /** @typedef {import('../geometry.js').Pt} Pt */
 /** @typedef {import('../geometry.js').Box} Box */
@@ -49,6 +52,28 @@ export class SelectTool extends Tool {
     this.brushBase = [];
     /** @type {string | null} the shape pressed on, when it was not selected */
     this.pressed = null;
+    /** @type {Pt | null} the selection's point that snaps during a move */
+    this.grip = null;
+  }
+
+  /** The selection's snap point nearest to `p`. @param {Pt} p @returns {Pt | null} */
+  gripNear(p) {
+    /** @type {Pt | null} */
+    let best = null;
+    let bestD = Infinity;
+    for (const s of this.snapshot.values()) {
+      const b = bounds(s);
+      /** @type {Pt[]} */
+      const pts = [...shapeSnapGeometry(s).points.map((q) => q.point), [b.x0, b.y0], [b.x1, b.y0], [b.x1, b.y1], [b.x0, b.y1]];
+      for (const q of pts) {
+        const d = Math.hypot(q[0] - p[0], q[1] - p[1]);
+        if (d < bestD) {
+          bestD = d;
+          best = q;
+        }
+      }
+    }
+    return best;
   }
 
   onPointing(/** @type {Pt} */ p, /** @type {Mods} */ mods) {
@@ -80,6 +105,7 @@ export class SelectTool extends Tool {
       if (s) this.snapshot.set(id, s);
     }
     this.startBox = ed.selectionBounds();
+    this.grip = this.mode === 'move' ? this.gripNear(this.rawOrigin ?? p) : null;
   }
 
   onDrag(/** @type {Pt} */ p, /** @type {Mods} */ mods) {
@@ -90,6 +116,13 @@ export class SelectTool extends Tool {
       if (mods.shift) {
         if (Math.abs(dx) > Math.abs(dy)) dy = 0;
         else dx = 0;
+      } else if (this.grip && ed.snapping && !mods.ctrl) {
+        const hit = ed.snapHitAt([this.grip[0] + dx, this.grip[1] + dy], this.snapshot.keys());
+        if (hit) {
+          dx = hit.point[0] - this.grip[0];
+          dy = hit.point[1] - this.grip[1];
+          ed.snapHit = hit;
+        }
       }
       ed.store.put([...this.snapshot.values()].map((s) => moveShape(s, dx, dy)));
     } else if (this.mode === 'resize' && this.startBox && this.handle) {
