@@ -276,6 +276,7 @@ test('drawing steps: hidden instances skipped, strips drawn with their part', ()
     { id: 'leg', bbox: [5, 23, 9, 36] },
     { id: 'seat', bbox: [3, 20, 32, 26] },
     { id: 'back', bbox: [3, 0, 32, 22] },
+    { id: 'knob', bbox: [10, 5, 12, 7] },
   ];
   const instances = [
     { id: 'back', part: 'back', z: -10, d: 2 },
@@ -283,15 +284,17 @@ test('drawing steps: hidden instances skipped, strips drawn with their part', ()
     { id: 'strip', part: 'strip', z: 1.9, d: 0.9 },
     { id: 'leg', part: 'leg', z: 0, d: 4.8 },
     { id: 'seat', part: 'seat', z: 0, d: 26 },
+    { id: 'knob', part: 'knob', z: -8.5, d: 1 },
   ];
-  const server = [['back'], ['leg'], ['spindle'], ['seat'], ['strip']];
-  const steps = planSteps(server, { visible: new Set(['back', 'spindle', 'strip', 'seat']), instances, parts, size: 36 });
-  assert.deepEqual(steps.map((s) => s.ids), [['back'], ['spindle', 'strip'], ['seat']]);
-  assert.deepEqual(steps.map((s) => s.server), [0, 2, 3], 'each step names its host’s scaffold');
+  const server = [['back'], ['leg'], ['spindle'], ['seat'], ['strip'], ['knob']];
+  const steps = planSteps(server, { visible: new Set(['back', 'spindle', 'strip', 'seat', 'knob']), instances, parts, size: 36 });
+  // The knob on the back does not span it: a detail with a step of its own, not a strip.
+  assert.deepEqual(steps.map((s) => s.ids), [['back'], ['spindle', 'strip'], ['seat'], ['knob']]);
+  assert.deepEqual(steps.map((s) => s.server), [0, 2, 3, 5], 'each step names its host’s scaffold');
   // The back is far behind the spindle: not a strip of it although its box holds it.
   assert.ok(!steps[0].ids.includes('spindle'));
   // Without visibility every instance has a step (strips still merged).
-  assert.equal(planSteps(server, { instances, parts, size: 36 }).length, 4);
+  assert.equal(planSteps(server, { instances, parts, size: 36 }).length, 5);
 });
 
 test('a move snaps the selection’s point nearest to the grab onto the scaffold; Ctrl moves free', () => {

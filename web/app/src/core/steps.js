@@ -5,9 +5,10 @@
  * drawable here:
  * - an instance the view does not show (no visible region in the scaffold: a leg behind
  *   the seat seen from the top) is skipped: there is nothing to draw for it;
- * - a *strip* — a small part lying on a bigger one and just in front of it (a shadow
- *   band on a leg, the darker end of a rail, a glint) — is drawn with its host, in the
- *   host's step, as a designer draws the leg and its shading together.
+ * - a *strip* — a band lying across a bigger part, just in front of it (a shadow band
+ *   across a leg, the darker end of a rail) — is drawn with its host, in the host's
+ *   step, as a designer draws the leg and its shading together. A detail that does not
+ *   span its host (a window on a fuselage, a knob on a door) keeps a step of its own.
  * Each step keeps the index of its host in the server's list, which names the scaffold
  * that highlights it (`/api/render?step=K`).
  */
@@ -18,6 +19,10 @@
 
 /** A strip is at most this share of its host's area (by boxes). */
 export const STRIP_AREA = 0.4;
+/** A strip spans at least this share of its host's box one way… */
+export const STRIP_SPAN = 0.75;
+/** …and at most this share the other way. */
+export const STRIP_THIN = 0.4;
 
 /** @param {number[]} b @returns {Box} */
 function box(b) {
@@ -34,10 +39,18 @@ function inside(a, b, tol) {
   return a.x0 >= b.x0 - tol && a.y0 >= b.y0 - tol && a.x1 <= b.x1 + tol && a.y1 <= b.y1 + tol;
 }
 
+/** Does box `a` lie across box `h` as a band (spanning it one way, thin the other)? @param {Box} a @param {Box} h */
+function isBandAcross(a, h) {
+  const aw = a.x1 - a.x0, ah = a.y1 - a.y0, hw = h.x1 - h.x0, hh = h.y1 - h.y0;
+  if (!(hw > 0 && hh > 0)) return false;
+  return (aw >= STRIP_SPAN * hw && ah <= STRIP_THIN * hh) || (ah >= STRIP_SPAN * hh && aw <= STRIP_THIN * hw);
+}
+
 /**
  * The host a strip belongs to, or null: the smallest other instance whose part's box
- * holds the strip's, at least 1/STRIP_AREA times its area, whose slab the strip touches
- * or lies just in front of (within the host's thickness).
+ * holds the strip's, at least 1/STRIP_AREA times its area, which the strip lies across
+ * as a band, and whose slab the strip touches or lies just in front of (within the
+ * host's thickness).
  * @param {Instance} inst @param {Instance[]} all @param {Map<string, Box>} boxes @param {number} tol
  * @returns {Instance | null}
  */
@@ -52,7 +65,7 @@ export function hostOf(inst, all, boxes, tol) {
     const hb = boxes.get(h.part);
     if (!hb || !inside(b, hb, tol)) continue;
     const ha = area(hb);
-    if (area(b) > STRIP_AREA * ha) continue;
+    if (area(b) > STRIP_AREA * ha || !isBandAcross(b, hb)) continue;
     const front = h.z + h.d / 2, back = h.z - h.d / 2;
     const sFront = inst.z + inst.d / 2, sBack = inst.z - inst.d / 2;
     const gap = Math.max(0, sBack - front, back - sFront);
