@@ -159,6 +159,17 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     await page.keyboard.press('Control+z');
     await page.keyboard.press('Control+z');
     assert.equal((await shapes()).length, before.length);
+    // The clipboard outlives the page (another clipart opens in a new page): paste after a reload.
+    await page.waitForFunction(() => !window.clipflip.dirty && window.clipflip.saveQueue.idle());
+    await page.reload();
+    await page.waitForSelector('body[data-ready="true"]');
+    if (pipeline) await settled();
+    await page.locator('#canvas').focus();
+    await page.keyboard.press('Control+v');
+    const pastedAgain = (await shapes()).at(-1);
+    assert.equal((await shapes()).length, before.length + 1);
+    assert.equal(pastedAgain.kind, first.kind);
+    await page.keyboard.press('Control+z');
   });
 
   await t.test('point editing: the anchors and handles of a line and a curve', async () => {
@@ -201,6 +212,12 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     assert.ok(near(c2.curves[0][3], h2[1] - 30, 0.5), 'its handle came along');
     assert.deepEqual(c2.start, c.start, 'the other anchors stayed');
     await page.screenshot({ path: screenshotPath('points.png') });
+    // Double-click a line with the select tool: the point tool, on that line.
+    await page.locator('#tools button[data-tool="select"]').click();
+    const lm = await toScreen(100, 470);
+    await page.mouse.dblclick(lm[0], lm[1]);
+    assert.equal(await page.evaluate(() => window.clipflip.editor.tool.name), 'points');
+    assert.deepEqual(await page.evaluate(() => window.clipflip.editor.selection), [line.id]);
     // One undo step per drag.
     await page.keyboard.press('Control+z');
     const back = await page.evaluate((id) => window.clipflip.editor.store.get(id), curve.id);

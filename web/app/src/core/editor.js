@@ -462,6 +462,7 @@ export class Editor {
     const shapes = this.shapes().filter((s) => ids.has(s.id));
     if (!shapes.length) return 0;
     this.clipboard = { shapes: structuredClone(shapes), pastes: 0 };
+    this.emit();
     return shapes.length;
   }
 
@@ -483,6 +484,17 @@ export class Editor {
     clip.pastes += 1;
     const ids = this.placeCopies(clip.shapes, clip.pastes * PASTE_OFFSET * this.pixelSize, 'paste');
     return ids;
+  }
+
+  /**
+   * Takes a clipboard kept elsewhere (the app keeps it across page loads, so shapes copy
+   * from one clipart's drawing to another's). Records that are not valid shapes are
+   * dropped. @param {any} shapes @returns {number} how many were taken
+   */
+  restoreClipboard(shapes) {
+    const ok = Array.isArray(shapes) ? shapes.filter((s) => !validateShape(s)) : [];
+    this.clipboard = ok.length ? { shapes: structuredClone(ok), pastes: 0 } : null;
+    return ok.length;
   }
 
   /** Duplicates the selection beside itself (the clipboard is left alone). @returns {string[]} */

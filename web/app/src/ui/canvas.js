@@ -16,6 +16,9 @@ import { editPoints, POINT_KINDS } from '../core/points.js';
 import { parseScaffold, placeScaffold } from '../core/snap.js';
 import { fitView, zoomAbout, panBy, wheelFactor, zoomOf } from '../core/viewport.js';
 
+/** Where the clipboard is kept between page loads. */
+const CLIPBOARD_KEY = 'clipflip.clipboard';
+
 /** Milliseconds the scaffold must stay the same before it is read for snapping. */
 const GEOMETRY_DELAY = 150;
 
@@ -65,6 +68,7 @@ export class CanvasArea {
     this.geometryTimer = undefined;
     this.applyView();
     this.buildControls();
+    this.keepClipboard();
 
     const mods = (/** @type {PointerEvent | MouseEvent} */ e) => ({ shift: e.shiftKey, alt: e.altKey, ctrl: e.ctrlKey || e.metaKey });
     this.svg.addEventListener('pointerdown', (e) => {
@@ -187,6 +191,30 @@ export class CanvasArea {
       h('button', { id: 'zoom-fit', class: 'small', title: 'Zoom to fit (Shift+1)', text: 'Fit', onclick: () => this.zoomToFit() }),
     ]);
     box.append(bar);
+  }
+
+  /**
+   * The clipboard survives page loads (opening another clipart reloads the page), so a
+   * shape copied in one drawing pastes into another's: it is kept in localStorage.
+   */
+  keepClipboard() {
+    const ed = this.app.editor;
+    try {
+      const saved = localStorage.getItem(CLIPBOARD_KEY);
+      if (saved) ed.restoreClipboard(JSON.parse(saved));
+    } catch {
+      // Storage off or a bad value: start with an empty clipboard.
+    }
+    let last = ed.clipboard;
+    ed.listen(() => {
+      if (ed.clipboard === last) return;
+      last = ed.clipboard;
+      try {
+        if (last) localStorage.setItem(CLIPBOARD_KEY, JSON.stringify(last.shapes));
+      } catch {
+        // Full or off: the clipboard still works within this page.
+      }
+    });
   }
 
   /** The centre of the view, document units. @returns {[number, number]} */
