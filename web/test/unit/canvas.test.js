@@ -331,3 +331,17 @@ test('the scaffold index is kept while shapes change; snaps prefer points across
   assert.equal(ed.snapHitAt([20, 3]).kind, 'edge');
 });
 
+test('a resize snaps the dragged handle onto the scaffold', () => {
+  const ed = newEditor();
+  ed.setScaffoldLines([{ points: [[200, 200], [300, 200], [300, 300], [200, 300]], closed: true, instance: 'seat' }]);
+  ed.setSnapping(false);
+  ed.setTool('rect');
+  drag(ed, [100, 100], [150, 150]);
+  ed.setSnapping(true);
+  const id = ed.shapes()[0].id;
+  ed.setTool('select');
+  drag(ed, [150, 150], [196, 203]);
+  const r = ed.store.get(id);
+  assert.deepEqual([r.x, r.y, r.x + r.w, r.y + r.h], [100, 100, 200, 200]);
+});
+

@@ -6,7 +6,7 @@
  * Delete or Backspace deletes the selection; arrow keys nudge it; Escape cancels a drag,
  * or else clears the selection. A move snaps: the selection's point nearest to where it
  * was grabbed (a corner, an end, a midpoint, the centre) lands on the scaffold's or
- * another shape's points and edges.
+ * another shape's points and edges; a resize snaps the handle dragged.
  */
 import { Tool } from './tool.js';
 import { boxOf, boxesIntersect } from '../geometry.js';
@@ -126,7 +126,16 @@ export class SelectTool extends Tool {
       }
       ed.store.put([...this.snapshot.values()].map((s) => moveShape(s, dx, dy)));
     } else if (this.mode === 'resize' && this.startBox && this.handle) {
-      ed.store.put([...this.snapshot.values()].map((s) => transformShape(s, this.resizeMap(p, mods))));
+      // The handle dragged snaps like a point being drawn (not onto the selection itself).
+      let q = p;
+      if (ed.snapping && !mods.ctrl) {
+        const hit = ed.snapHitAt(p, this.snapshot.keys());
+        if (hit) {
+          q = hit.point;
+          ed.snapHit = hit;
+        }
+      }
+      ed.store.put([...this.snapshot.values()].map((s) => transformShape(s, this.resizeMap(q, mods))));
     } else if (this.mode === 'brush') {
       this.brush = boxOf(this.origin, p);
       const inBox = ed
