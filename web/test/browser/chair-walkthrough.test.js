@@ -6,12 +6,14 @@
 // traced with snapping. Screenshots for the README:
 //   CLIPFLIP_SCREENSHOT_DIR=docs/screenshots bash web/run-browser-tests.sh
 // With CLIPFLIP_BIN pointing at a release build the latency is held to the target
-// (< 50 ms per update, median) and written to web/test-results/latency.json.
+// (< 50 ms per update, median) unless the machine is overloaded (load average above 2.5
+// per core: the figure then measures the other processes), and written to
+// web/test-results/latency-release.json.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
 import { spawn } from 'node:child_process';
 import { mkdtempSync, readFileSync, writeFileSync, mkdirSync } from 'node:fs';
-import { tmpdir } from 'node:os';
+import { tmpdir, loadavg, cpus } from 'node:os';
 import { join } from 'node:path';
 import { launchBrowser, screenshotPath, ROOT } from './harness.js';
 
@@ -187,18 +189,25 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
       if (!r) continue;
       // The annotations sent just before this build (the change it solves).
       const p = puts.filter((x) => x.end <= b.start + 1).at(-1);
-      updates.push({ solveScaffold: r.end - b.start, withSave: p ? r.end - p.start : null });
+      updates.push({ solveScaffold: r.end - b.start, withSave: p ? r.end - p.start : null, build: b.end - b.start, gap: r.start - b.end, render: r.end - r.start });
     }
     assert.ok(updates.length >= 5, `${updates.length} updates during the drag`);
     const m = median(updates.map((u) => u.solveScaffold));
     const full = median(updates.filter((u) => u.withSave !== null).map((u) => u.withSave));
     const release = /[/\\]release[/\\]/.test(process.env.CLIPFLIP_BIN ?? '');
-    const report = { binary: process.env.CLIPFLIP_BIN, release, updates: updates.length, median_solve_scaffold_ms: Math.round(m * 10) / 10, median_save_solve_scaffold_ms: Math.round(full * 10) / 10 };
+    const load = loadavg()[0] / Math.max(1, cpus().length);
+    const part = (k) => Math.round(median(updates.map((u) => u[k])) * 10) / 10;
+    const report = {
+      binary: process.env.CLIPFLIP_BIN, release, load_per_core: Math.round(load * 100) / 100, updates: updates.length,
+      median_solve_scaffold_ms: Math.round(m * 10) / 10, median_save_solve_scaffold_ms: Math.round(full * 10) / 10,
+      median_build_ms: part('build'), median_gap_ms: part('gap'), median_render_ms: part('render'),
+    };
     t.diagnostic(JSON.stringify(report));
     const out = join(ROOT, 'web/test-results');
     mkdirSync(out, { recursive: true });
     writeFileSync(join(out, `latency${release ? '-release' : ''}.json`), `${JSON.stringify({ ...report, all: updates }, null, 1)}\n`);
-    if (release) assert.ok(m < 50, `median solve + scaffold ${m} ms per update (target < 50 ms)`);
+    if (release && load <= 2.5) assert.ok(m < 50, `median solve + scaffold ${m} ms per update (target < 50 ms; load ${load.toFixed(2)} per core)`);
+    else if (release) t.diagnostic(`latency target not held: the machine is overloaded (load ${load.toFixed(2)} per core)`);
     // Back to the front legs at 9: one undo step for the whole drag.
     const put = page.waitForResponse((r) => r.url().includes('/api/annotations') && r.request().method() === 'PUT');
     await page.locator('#canvas').focus();
