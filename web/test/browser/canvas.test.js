@@ -222,6 +222,24 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     await page.keyboard.press('Control+z');
     const back = await page.evaluate((id) => window.clipflip.editor.store.get(id), curve.id);
     assert.deepEqual(back.curves, c.curves);
+    // An arc: its ends are anchors, and pulling a handle bends it into a curve.
+    await page.locator('#tools button[data-tool="arc"]').click();
+    await drag([40, 300], [120, 360]);
+    const arc = (await shapes()).at(-1);
+    assert.equal(arc.kind, 'arc');
+    await page.locator('#tools button[data-tool="points"]').click();
+    const onArc = await toScreen(40 + 80 * (1 - Math.SQRT1_2), 300 + 60 * Math.SQRT1_2);
+    await page.mouse.click(onArc[0], onArc[1]);
+    await page.waitForSelector(`#canvas .edit-points[data-shape="${arc.id}"] circle[data-key="h1"]`);
+    const h1 = await page.locator(`#canvas .edit-points[data-shape="${arc.id}"] circle[data-key="h1"]`);
+    const hx = Number(await h1.getAttribute('cx')), hy = Number(await h1.getAttribute('cy'));
+    await drag([hx, hy], [hx - 20, hy + 10]);
+    const bent = await page.evaluate((id) => window.clipflip.editor.store.get(id), arc.id);
+    assert.equal(bent.kind, 'path', 'the arc became a curve');
+    assert.deepEqual(bent.start, [arc.x1, arc.y1], 'its ends stayed');
+    assert.deepEqual(bent.curves[0].slice(4), [arc.x2, arc.y2]);
+    await page.keyboard.press('Control+z');
+    assert.equal((await page.evaluate((id) => window.clipflip.editor.store.get(id), arc.id)).kind, 'arc');
     await page.locator('#snap').check();
     await page.locator('#tools button[data-tool="select"]').click();
   });
