@@ -64,6 +64,8 @@ export class CanvasArea {
     /** @type {{pointer: number, last: [number, number]} | null} a pan under way (screen pixels) */
     this.pan = null;
     this.space = false;
+    /** Whether the pointer is over the canvas (Space is the hand there). */
+    this.over = false;
     /** @type {ReturnType<typeof setTimeout> | undefined} */
     this.geometryTimer = undefined;
     this.applyView();
@@ -110,7 +112,9 @@ export class CanvasArea {
       this.pan = null;
       ed.tool.cancel();
     });
+    this.svg.addEventListener('pointerenter', () => (this.over = true));
     this.svg.addEventListener('pointerleave', () => {
+      this.over = false;
       if (ed.tool.state === 'idle' && ed.snapHit) {
         ed.snapHit = null;
         this.render();
@@ -140,10 +144,13 @@ export class CanvasArea {
     }, { passive: false });
     window.addEventListener('keydown', (e) => {
       if (typing(e)) return;
-      if (e.key === ' ' && !e.repeat) {
-        this.space = true;
-        this.svg.classList.add('pan-ready');
-        if (document.activeElement === this.svg) e.preventDefault();
+      if (e.key === ' ' && (this.over || document.activeElement === this.svg)) {
+        // Space over the canvas is the hand (not a click of the focused button, not a scroll).
+        e.preventDefault();
+        if (!e.repeat) {
+          this.space = true;
+          this.svg.classList.add('pan-ready');
+        }
       } else if (e.key === '!' || (e.shiftKey && e.code === 'Digit1')) {
         this.zoomToFit();
       } else if ((e.key === '+' || e.key === '=') && !e.ctrlKey) {
@@ -154,6 +161,7 @@ export class CanvasArea {
     });
     window.addEventListener('keyup', (e) => {
       if (e.key === ' ') {
+        if (this.space) e.preventDefault();
         this.space = false;
         this.svg.classList.remove('pan-ready');
       }

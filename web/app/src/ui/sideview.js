@@ -278,6 +278,11 @@ export class SideView {
     if (!edge && !under.length) {
       this.drag = { field: 'pan', last: [e.clientX, e.clientY] };
       this.frozenBox = null;
+      // A press on the background: the list of the last click's bands goes.
+      if (this.stack) {
+        this.stack = null;
+        this.drawStack();
+      }
       return;
     }
     this.frozenBox = this.viewBox();
