@@ -191,7 +191,12 @@ test('the point tool: click selects a curve, dragging an anchor moves it (snappe
   ed.pointerUp([300, 350]);
   assert.deepEqual(ed.selection, []);
   assert.ok(ed.store.get(rect.id));
-  assert.ok(ed.keyDown('n') === false || ed.tool.name === 'points');
+  // Delete removes the shape being edited, as one undo step.
+  ed.select([line.id]);
+  assert.ok(ed.keyDown('Delete'));
+  assert.equal(ed.store.get(line.id), undefined);
+  ed.undo();
+  assert.ok(ed.store.get(line.id));
 });
 
 test('copy, paste, duplicate, cut: new shapes beside the originals, each one undo step', () => {

@@ -88,6 +88,13 @@ export class PointTool extends Tool {
     this.before = null;
   }
 
+  /** Delete or Backspace deletes the shapes being edited, as with the select tool. @param {string} key */
+  onKey(key) {
+    if (this.state !== 'idle' || (key !== 'Delete' && key !== 'Backspace') || !this.editor.selection.length) return false;
+    this.editor.deleteSelection();
+    return true;
+  }
+
   onIdleEscape() {
     if (!this.editor.selection.length) return false;
     this.editor.select([]);
