@@ -5,7 +5,7 @@
 // step mode's order, keys and saved state; an upload under a name already taken.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { readFileSync, readdirSync, writeFileSync } from 'node:fs';
+import { readFileSync, readdirSync, writeFileSync, mkdirSync } from 'node:fs';
 import { join } from 'node:path';
 import { tmpdir } from 'node:os';
 import { projectFolder, startServer, launchBrowser, screenshotPath, ROOT } from './harness.js';
@@ -366,9 +366,9 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     await page.evaluate(() => window.clipflip.editor.select([]));
     await page.locator('#steps').check();
     await page.waitForFunction(() => /^1 \/ \d+$/.test(document.getElementById('step-label').textContent));
-    const server = (await (await page.request.get(new URL('/api/steps?view=top', server_url()).href)).json()).steps;
+    const serverSteps = (await (await page.request.get(new URL('/api/steps?view=top', server.url).href)).json()).steps;
     const steps = await page.evaluate(() => window.clipflip.steps);
-    assert.ok(steps.length < server.length, `${steps.length} steps of ${server.length}`);
+    assert.ok(steps.length < serverSteps.length, `${steps.length} steps of ${serverSteps.length}`);
     const flat = steps.flat();
     // The front legs are under the seat seen from the top: no step for them.
     assert.ok(!flat.includes('path2/3') && !flat.includes('path3/0'), flat.join(' '));
@@ -403,7 +403,6 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
 
   await t.test('upload: a name already in the folder asks before writing name-1.svg', async () => {
     const file = join(tmpdir(), `clipflip-upload-${process.pid}`, 'chair.svg');
-    const { mkdirSync } = await import('node:fs');
     mkdirSync(join(file, '..'), { recursive: true });
     writeFileSync(file, readFileSync(join(ROOT, 'fixtures/corpus/twemoji/1fa91.svg')));
     const svgs = () => readdirSync(dir).filter((f) => f.endsWith('.svg')).sort();
@@ -437,10 +436,6 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     assert.deepEqual(errors.filter((e) => !/status of 409/.test(e)), []);
   });
 });
-
-function server_url() {
-  return server.url;
-}
 
 test.after(async () => {
   await context?.close();

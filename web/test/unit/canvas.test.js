@@ -247,6 +247,19 @@ test('showing, hiding and reordering layers are not undo steps, but are changes 
   assert.equal(ed.store.get('layer:1').visible, false);
   assert.equal(ed.undo(), 'rect');
   assert.equal(ed.shapes().length, 0);
+  // Undoing a rename of a layer hidden since does not show it again, nor move it.
+  const third = ed.addLayer();
+  ed.renameLayer(third, 'Trace');
+  ed.setLayerVisible(third, false);
+  ed.moveLayer(third, -1);
+  const index = ed.store.get(third).index;
+  assert.equal(ed.undo(), 'rename-layer');
+  assert.equal(ed.store.get(third).name, 'Layer 2');
+  assert.equal(ed.store.get(third).visible, false);
+  assert.equal(ed.store.get(third).index, index);
+  ed.redo();
+  assert.equal(ed.store.get(third).name, 'Trace');
+  assert.equal(ed.store.get(third).visible, false);
 });
 
 test('the export is in the clipart’s units: its viewBox and size, shapes and strokes scaled', () => {

@@ -137,12 +137,30 @@ export class Editor {
 
   undo() {
     this.tool.cancel();
-    return this.history.undo();
+    return this.keepingView(() => this.history.undo());
   }
 
   redo() {
     this.tool.cancel();
-    return this.history.redo();
+    return this.keepingView(() => this.history.redo());
+  }
+
+  /**
+   * Runs an undo or redo without letting it change how layers are shown: a layer record
+   * in an older entry (renamed, say) holds the visibility and order it had then, which
+   * are not edits (VIEW_SOURCE) and must stay as they are now.
+   * @template T @param {() => T} fn @returns {T}
+   */
+  keepingView(fn) {
+    const before = new Map(this.layers().map((l) => [l.id, { visible: l.visible, index: l.index }]));
+    const out = fn();
+    const fix = [];
+    for (const l of this.layers()) {
+      const b = before.get(l.id);
+      if (b && (b.visible !== l.visible || b.index !== l.index)) fix.push({ ...l, ...b });
+    }
+    if (fix.length) this.store.put(fix, VIEW_SOURCE);
+    return out;
   }
 
   // ----- the document -----------------------------------------------------------------
