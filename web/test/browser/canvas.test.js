@@ -97,6 +97,21 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     assert.ok(Number((await page.locator('#zoom-label').textContent()).replace('%', '')) > 100);
     await page.keyboard.press('Shift+Digit1');
     assert.equal(await page.locator('#canvas').getAttribute('viewBox'), vb0, 'Shift+1 fits');
+    // Two fingers on a touch screen: a pinch zooms by their spread, and draws nothing.
+    await page.locator('#tools button[data-tool="rect"]').click();
+    const box = await page.locator('#canvas').boundingBox();
+    const cx = box.x + box.width / 2, cy = box.y + box.height / 2;
+    const cdp = await context.newCDPSession(page);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: true, maxTouchPoints: 2 });
+    const touch = (type, pts) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: pts.map(([x, y], i) => ({ x, y, id: i + 1 })) });
+    await touch('touchStart', [[cx - 40, cy]]);
+    await touch('touchStart', [[cx - 40, cy], [cx + 40, cy]]);
+    for (let i = 1; i <= 5; i++) await touch('touchMove', [[cx - 40 - 12 * i, cy], [cx + 40 + 12 * i, cy]]);
+    await touch('touchEnd', []);
+    await cdp.send('Emulation.setTouchEmulationEnabled', { enabled: false });
+    await page.waitForFunction(() => document.getElementById('zoom-label').textContent === '250%');
+    assert.equal((await shapes()).length, n, 'the pinch drew nothing');
+    await page.locator('#zoom-fit').click();
     await page.locator('#tools button[data-tool="select"]').click();
   });
 

@@ -5,8 +5,8 @@
  * the current drawing step). Pointer events go to the editor in document units.
  *
  * The view zooms about the pointer with the wheel (a trackpad pinch arrives as a wheel
- * with Ctrl), pans with Space+drag or the middle button, and fits the page with the Fit
- * button or Shift+1. The scaffold's SVG is also read as geometry (core/snap.js), so that
+ * with Ctrl) or a two-finger pinch on a touch screen, pans with Space+drag, the middle
+ * button or the pinch's two fingers, and fits the page with the Fit button or Shift+1. The scaffold's SVG is also read as geometry (core/snap.js), so that
  * drawing snaps to its vertices, midpoints and edges.
  */
 import { s, h, svgPoint, unitsPerPixel, frameThrottle } from './dom.js';
@@ -66,6 +66,10 @@ export class CanvasArea {
     this.space = false;
     /** Whether the pointer is over the canvas (Space is the hand there). */
     this.over = false;
+    /** @type {Map<number, [number, number]>} the fingers on the canvas (screen pixels) */
+    this.touches = new Map();
+    /** @type {{dist: number, mid: [number, number]} | null} a two-finger pinch under way */
+    this.pinch = null;
     /** @type {ReturnType<typeof setTimeout> | undefined} */
     this.geometryTimer = undefined;
     this.applyView();
@@ -75,6 +79,17 @@ export class CanvasArea {
     const mods = (/** @type {PointerEvent | MouseEvent} */ e) => ({ shift: e.shiftKey, alt: e.altKey, ctrl: e.ctrlKey || e.metaKey });
     this.svg.addEventListener('pointerdown', (e) => {
       this.svg.focus();
+      if (e.pointerType === 'touch') {
+        this.touches.set(e.pointerId, [e.clientX, e.clientY]);
+        if (this.touches.size === 2) {
+          // A second finger: a pinch, not a drawing. The first finger's gesture is undone.
+          ed.tool.cancel();
+          this.pinch = this.pinchState();
+          e.preventDefault();
+          return;
+        }
+        if (this.touches.size > 2 || this.pinch) return;
+      }
       if (e.button === 1 || (e.button === 0 && this.space)) {
         this.pan = { pointer: e.pointerId, last: [e.clientX, e.clientY] };
         this.svg.setPointerCapture(e.pointerId);
@@ -89,6 +104,11 @@ export class CanvasArea {
       e.preventDefault();
     });
     this.svg.addEventListener('pointermove', (e) => {
+      if (e.pointerType === 'touch' && this.touches.has(e.pointerId)) this.touches.set(e.pointerId, [e.clientX, e.clientY]);
+      if (this.pinch) {
+        this.onPinch();
+        return;
+      }
       if (this.pan) {
         const k = unitsPerPixel(this.svg);
         this.view = panBy(this.view, (e.clientX - this.pan.last[0]) * k, (e.clientY - this.pan.last[1]) * k);
@@ -99,7 +119,16 @@ export class CanvasArea {
       ed.pointerMove(svgPoint(this.svg, e), mods(e));
       if (ed.tool.state !== 'idle') this.render();
     });
+    const lift = (/** @type {PointerEvent} */ e) => {
+      this.touches.delete(e.pointerId);
+      if (this.touches.size < 2 && this.pinch) {
+        this.pinch = null;
+        return true;
+      }
+      return !!this.pinch;
+    };
     this.svg.addEventListener('pointerup', (e) => {
+      if (e.pointerType === 'touch' && (lift(e) || this.touches.size > 0)) return;
       if (this.pan) {
         this.pan = null;
         this.svg.classList.remove('panning');
@@ -108,7 +137,8 @@ export class CanvasArea {
       if (e.button !== 0) return;
       ed.pointerUp(svgPoint(this.svg, e), mods(e));
     });
-    this.svg.addEventListener('pointercancel', () => {
+    this.svg.addEventListener('pointercancel', (e) => {
+      if (e.pointerType === 'touch') lift(e);
       this.pan = null;
       ed.tool.cancel();
     });
@@ -223,6 +253,25 @@ export class CanvasArea {
         // Full or off: the clipboard still works within this page.
       }
     });
+  }
+
+  /** The two fingers' distance and midpoint (screen pixels). */
+  pinchState() {
+    const [a, b] = [...this.touches.values()];
+    return { dist: Math.max(1, Math.hypot(a[0] - b[0], a[1] - b[1])), mid: /** @type {[number, number]} */ ([(a[0] + b[0]) / 2, (a[1] + b[1]) / 2]) };
+  }
+
+  /** A pinch moved: zoom by the change of the fingers' distance about their midpoint, pan with it. */
+  onPinch() {
+    if (!this.pinch || this.touches.size < 2) return;
+    const next = this.pinchState();
+    const k = unitsPerPixel(this.svg);
+    this.view = panBy(this.view, (next.mid[0] - this.pinch.mid[0]) * k, (next.mid[1] - this.pinch.mid[1]) * k);
+    this.applyView();
+    const at = svgPoint(this.svg, { clientX: next.mid[0], clientY: next.mid[1] });
+    this.view = zoomAbout(this.view, at, next.dist / this.pinch.dist, this.fit);
+    this.applyView();
+    this.pinch = next;
   }
 
   /** The centre of the view, document units. @returns {[number, number]} */
