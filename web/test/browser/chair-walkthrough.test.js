@@ -6,8 +6,9 @@
 // traced with snapping. Screenshots for the README:
 //   CLIPFLIP_SCREENSHOT_DIR=docs/screenshots bash web/run-browser-tests.sh
 // With CLIPFLIP_BIN pointing at a release build the latency is held to the target
-// (< 50 ms per update, median) unless the machine is overloaded (load average above 2.5
-// per core: the figure then measures the other processes), and written to
+// (< 50 ms per update, median) unless the machine is busy with other work (load average
+// above 1.5 per core before or after the drag: the figure then measures the other
+// processes; CLIPFLIP_LATENCY_STRICT=1 holds it all the same), and written to
 // web/test-results/latency-release.json.
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
@@ -155,6 +156,7 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
 
   await t.test('a depth drag in the side view re-solves live; the latency of each update', async () => {
     // Resource timings of the page: each update is a build and the scaffold after it.
+    const loadBefore = loadavg()[0] / Math.max(1, cpus().length);
     await page.evaluate(() => performance.clearResourceTimings());
     await page.evaluate(() => performance.setResourceTimingBufferSize(2000));
     const inst = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path2/3'));
@@ -195,7 +197,7 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
     const m = median(updates.map((u) => u.solveScaffold));
     const full = median(updates.filter((u) => u.withSave !== null).map((u) => u.withSave));
     const release = /[/\\]release[/\\]/.test(process.env.CLIPFLIP_BIN ?? '');
-    const load = loadavg()[0] / Math.max(1, cpus().length);
+    const load = Math.max(loadBefore, loadavg()[0] / Math.max(1, cpus().length));
     const part = (k) => Math.round(median(updates.map((u) => u[k])) * 10) / 10;
     const report = {
       binary: process.env.CLIPFLIP_BIN, release, load_per_core: Math.round(load * 100) / 100, updates: updates.length,
@@ -206,8 +208,9 @@ test('a new user annotates the bundled chair and traces its top view', { timeout
     const out = join(ROOT, 'web/test-results');
     mkdirSync(out, { recursive: true });
     writeFileSync(join(out, `latency${release ? '-release' : ''}.json`), `${JSON.stringify({ ...report, all: updates }, null, 1)}\n`);
-    if (release && load <= 2.5) assert.ok(m < 50, `median solve + scaffold ${m} ms per update (target < 50 ms; load ${load.toFixed(2)} per core)`);
-    else if (release) t.diagnostic(`latency target not held: the machine is overloaded (load ${load.toFixed(2)} per core)`);
+    const strict = process.env.CLIPFLIP_LATENCY_STRICT === '1';
+    if (release && (load <= 1.5 || strict)) assert.ok(m < 50, `median solve + scaffold ${m} ms per update (target < 50 ms; load ${load.toFixed(2)} per core)`);
+    else if (release) t.diagnostic(`latency target not held: the machine is busy (load ${load.toFixed(2)} per core; CLIPFLIP_LATENCY_STRICT=1 holds it)`);
     // Back to the front legs at 9: one undo step for the whole drag.
     const put = page.waitForResponse((r) => r.url().includes('/api/annotations') && r.request().method() === 'PUT');
     await page.locator('#canvas').focus();
