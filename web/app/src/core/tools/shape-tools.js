@@ -23,6 +23,11 @@ export class DragShapeTool extends Tool {
     /** @type {string | null} */
     this.shapeId = null;
     this.flip = false;
+    this.snaps = true;
+  }
+
+  snapExclude() {
+    return this.shapeId ? [this.shapeId] : [];
   }
 
   onDragStart(/** @type {Pt} */ p, /** @type {Mods} */ mods) {
@@ -45,6 +50,13 @@ export class DragShapeTool extends Tool {
 
   onCancel() {
     this.shapeId = null;
+  }
+
+  /** Escape when idle: the shape just drawn is no longer selected (a colour picked next is for the next shape). */
+  onIdleEscape() {
+    if (!this.editor.selection.length) return false;
+    this.editor.select([]);
+    return true;
   }
 
   onKey(/** @type {string} */ key, /** @type {Mods} */ mods) {
