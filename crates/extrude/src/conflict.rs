@@ -72,7 +72,7 @@ pub(crate) fn explain(p: &Problem, members: &[usize]) -> Error {
                     (zv[o.front], -1.0),
                     (dv[o.front], -0.5),
                 ],
-                -p.eps,
+                -o.margin,
             );
             le_labels.push(o.label.clone());
         }

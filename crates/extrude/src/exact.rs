@@ -218,7 +218,7 @@ fn relaxation(
                     };
                     z + 0.5 * d
                 };
-                if f(o.front) < f(o.back) + p.eps - 1e-9 {
+                if f(o.front) < f(o.back) + o.margin - 1e-9 {
                     return Ok(Err(vec![o.front, o.back]));
                 }
             }
@@ -445,7 +445,8 @@ fn nested(
         }
     };
     let (af, ab) = (alone(kf), alone(kb));
-    let (front, back) = if af.0 + 0.5 * af.1 >= ab.0 + 0.5 * ab.1 + p.eps {
+    let eps = o.margin;
+    let (front, back) = if af.0 + 0.5 * af.1 >= ab.0 + 0.5 * ab.1 + eps {
         (af, ab)
     } else {
         // The pair binds: front(front) = front(back) + ε = t + ε.
@@ -454,10 +455,10 @@ fn nested(
             inst_cost(p, members[k], f - 0.5 * d, d)
         };
         // Between where each would put it alone.
-        let (lo, hi) = span(&[af.0 + 0.5 * af.1 - p.eps, ab.0 + 0.5 * ab.1]);
-        let t = golden(lo, hi, |t| cost_at(kf, t + p.eps) + cost_at(kb, t));
-        let (df, db) = (d_of(kf, t + p.eps), d_of(kb, t));
-        ((t + p.eps - 0.5 * df, df), (t - 0.5 * db, db))
+        let (lo, hi) = span(&[af.0 + 0.5 * af.1 - eps, ab.0 + 0.5 * ab.1]);
+        let t = golden(lo, hi, |t| cost_at(kf, t + eps) + cost_at(kb, t));
+        let (df, db) = (d_of(kf, t + eps), d_of(kb, t));
+        ((t + eps - 0.5 * df, df), (t - 0.5 * db, db))
     };
     x[zf] = front.0;
     x[zb] = back.0;
@@ -618,7 +619,7 @@ fn component(
             let (tb, kb) = form(&lin(o.back));
             let mut row = tb;
             row.extend(ta.into_iter().map(|(v, co)| (v, -co)));
-            qp.le(row, -p.eps - kb + ka);
+            qp.le(row, -o.margin - kb + ka);
         }
         let sol = match qp.solve() {
             QpResult::Solved(s) => s,

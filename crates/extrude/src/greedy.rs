@@ -88,7 +88,7 @@ pub(crate) fn solve(p: &Problem) -> Result<(Vec<f64>, Vec<f64>), Error> {
     for _pass in 0..50 {
         let mut changed = false;
         for o in &p.order {
-            let gap = front(&z, &d, o.back) + p.eps - front(&z, &d, o.front);
+            let gap = front(&z, &d, o.back) + o.margin - front(&z, &d, o.front);
             if gap <= 1e-12 {
                 continue;
             }
@@ -237,7 +237,7 @@ fn project(p: &Problem, z0: &[f64], d0: &[f64]) -> Result<(Vec<f64>, Vec<f64>), 
                 (zv[o.front], -1.0),
                 (dv[o.front], -0.5),
             ],
-            -p.eps,
+            -o.margin,
         );
     }
     match qp.solve() {

@@ -377,7 +377,7 @@ impl Problem {
             .filter(|(_, o)| {
                 let fa = z[o.front] + 0.5 * d[o.front];
                 let fb = z[o.back] + 0.5 * d[o.back];
-                fa < fb + self.eps - tol
+                fa < fb + o.margin - tol
             })
             .map(|(k, _)| k)
             .collect()

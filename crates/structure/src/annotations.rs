@@ -1,4 +1,11 @@
-//! The annotation file as written (schema version 1).
+//! The annotation file as written (schema version 2; version 1 files are read as they
+//! always were).
+//!
+//! Version 2 adds, and only adds: a part's `label` (the name a designer gave it), the
+//! `unordered` pairs (default paint-order pairs the user dropped), and one rule: a depth
+//! lock on a bare part id of a part with copies is an error naming the instances to lock
+//! instead (in version 1 it put every copy's centre at that depth, as it still does for a
+//! version 1 file).
 
 use std::collections::BTreeMap;
 
@@ -7,15 +14,18 @@ use serde::{Deserialize, Serialize};
 use crate::resolve::Role;
 use crate::Error;
 
+/// The schema version this ClipFlip writes; it reads 1 and 2.
+pub const CURRENT_VERSION: u64 = 2;
+
 /// The paper's ω, the weight of the thickness term of the extrusion cost.
 pub const DEFAULT_OMEGA: f64 = 100.0;
 
-/// An annotation file, schema version 1 (DESIGN.md §2). Every field is optional; a
+/// An annotation file, schema version 1 or 2 (DESIGN.md §2). Every field is optional; a
 /// missing file is `Annotations::default()`.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Annotations {
-    /// Schema version; only 1 exists.
+    /// Schema version, 1 or 2 ([`CURRENT_VERSION`]).
     #[serde(default = "one")]
     pub version: u64,
     /// The input viewpoint (`front back left right top bottom`, `side` = `right`);
@@ -41,6 +51,10 @@ pub struct Annotations {
     /// Weight of the thickness term; default [`DEFAULT_OMEGA`].
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub omega: Option<f64>,
+    /// Version 2: pairs `[a, b]` of overlapping parts whose default paint-order pair the
+    /// user dropped: neither is kept in front of the other (unless other pairs imply it).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub unordered: Vec<[String; 2]>,
 }
 
 impl Default for Annotations {
@@ -55,6 +69,7 @@ impl Default for Annotations {
             same_depth: Vec::new(),
             in_front: Vec::new(),
             omega: None,
+            unordered: Vec::new(),
         }
     }
 }
@@ -88,10 +103,30 @@ impl Annotations {
                 }
             }
         })?;
-        if a.version != 1 {
+        if !(1..=CURRENT_VERSION).contains(&a.version) {
             return Err(Error::Version(a.version));
         }
+        a.check_version()?;
         Ok(a)
+    }
+
+    /// Keys of version 2 in a version 1 file are an error that says so: a version 1 reader
+    /// would reject them, and the file should say which rules it follows.
+    pub fn check_version(&self) -> Result<(), Error> {
+        if self.version >= 2 {
+            return Ok(());
+        }
+        let needs = |path: String| Error::Schema {
+            path,
+            message: "needs `\"version\": 2`".to_string(),
+        };
+        if !self.unordered.is_empty() {
+            return Err(needs("unordered".into()));
+        }
+        if let Some((id, _)) = self.parts.iter().find(|(_, p)| p.label.is_some()) {
+            return Err(needs(format!("parts.{id}.label")));
+        }
+        Ok(())
     }
 
     /// The file as pretty JSON, with empty fields left out.
@@ -115,6 +150,9 @@ pub struct PartAnnotation {
     /// Locked depth centre `z`, user units, along the view axis.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub depth: Option<f64>,
+    /// Version 2: the part's name in the user's words (messages and the app use it).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
 }
 
 fn one() -> u64 {

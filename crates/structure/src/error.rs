@@ -5,8 +5,8 @@ pub enum Error {
     /// key's path in the document, e.g. `parts.leg_l.copies`.
     #[error("{path}: {message}")]
     Schema { path: String, message: String },
-    /// `version` is not 1.
-    #[error("version: unsupported annotation version {0} (this ClipFlip reads version 1)")]
+    /// `version` is not 1 or 2.
+    #[error("version: unsupported annotation version {0} (this ClipFlip reads versions 1 and 2)")]
     Version(u64),
     /// An unknown `view` name.
     #[error("view: {0}")]

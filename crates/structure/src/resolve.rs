@@ -35,6 +35,9 @@ pub struct PartStructure {
     pub copies: usize,
     /// Its instances, `instances[first..first + copies]`, front to back.
     pub first_instance: InstanceIdx,
+    /// The user's name for it (`label`, schema version 2), if any.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub label: Option<String>,
 }
 
 impl PartStructure {
@@ -79,12 +82,39 @@ pub enum OrderSource {
 }
 
 /// "`front` is in front of `back`": the front face of `front` is at least ε in front of
-/// the front face of `back` (the solver's reading, DESIGN.md §4).
+/// the front face of `back` (the solver's reading, DESIGN.md §4); for a `tie`, a default
+/// pair relaxed because the user's groups or locks put both front faces on one plane, it
+/// is only "not behind" (the renderer draws coplanar faces in paint order, so the input
+/// view still paints like the clipart).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct OrderPair {
     pub front: InstanceIdx,
     pub back: InstanceIdx,
     pub source: OrderSource,
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub tie: bool,
+}
+
+/// A default paint-order pair of parts that the user's constraints make impossible, and
+/// what became of it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Relaxed {
+    /// The parts (indices into [`Structure::parts`]): `front` is painted later.
+    pub front: usize,
+    pub back: usize,
+    /// `tie` (coplanar front faces, drawn in paint order) or `dropped` (the user's locks
+    /// put `front`'s front face behind `back`'s: no order is kept).
+    pub kind: RelaxKind,
+    /// The user's constraints that make the pair impossible, as annotation keys.
+    pub because: Vec<String>,
+}
+
+/// How a default pair was relaxed.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum RelaxKind {
+    Tie,
+    Dropped,
 }
 
 /// Two geometry parts whose regions overlap (shared area above
@@ -117,7 +147,16 @@ pub struct Structure {
     /// reads to find the part a detail is drawn on; the default order pairs are a
     /// subset of these).
     pub overlaps: Vec<Overlap>,
-    /// Things that were accepted but ignored (a shading part named in a group, say).
+    /// Default pairs the user's groups and locks made impossible, relaxed (DESIGN.md §2:
+    /// what the user says outranks a default); each is also in `warnings`.
+    #[serde(default)]
+    pub relaxed: Vec<Relaxed>,
+    /// Overlapping part pairs `(lower, higher index)` whose default pair the user dropped
+    /// (`unordered`), sorted.
+    #[serde(default)]
+    pub unordered: Vec<(usize, usize)>,
+    /// Things that were accepted but ignored (a shading part named in a group, say), and
+    /// relaxed default pairs.
     pub warnings: Vec<String>,
 }
 
@@ -142,16 +181,46 @@ impl Structure {
             .filter(|p| p.source != OrderSource::Default)
             .cloned()
             .collect();
-        pairs.extend(self.default_overlaps().map(|o| OrderPair {
-            front: self.parts[o.front].first_instance,
-            back: self.parts[o.back].first_instance,
-            source: OrderSource::Default,
+        pairs.extend(self.default_overlaps().filter_map(|o| {
+            let relaxed = self
+                .relaxed
+                .iter()
+                .find(|r| r.front == o.front && r.back == o.back);
+            match relaxed.map(|r| r.kind) {
+                Some(RelaxKind::Dropped) => None,
+                tie => Some(OrderPair {
+                    front: self.parts[o.front].first_instance,
+                    back: self.parts[o.back].first_instance,
+                    source: OrderSource::Default,
+                    tie: tie == Some(RelaxKind::Tie),
+                }),
+            }
         }));
         pairs
     }
 
-    /// The overlapping pairs of parts the user did not order (with `in_front`): those
-    /// the paint order orders, directly or through a chain of default pairs.
+    /// How a designer reads instance `i`: the part's label (else its id), with the copy
+    /// counted from 1 where the part has copies (`Leg (copy 2)`).
+    pub fn name(&self, i: InstanceIdx) -> String {
+        let inst = &self.instances[i];
+        let part = &self.parts[inst.part];
+        let base = part.label.clone().unwrap_or_else(|| part.id.to_string());
+        if part.copies > 1 {
+            format!("{base} (copy {})", inst.copy + 1)
+        } else {
+            base
+        }
+    }
+
+    /// A part's label, else its id.
+    pub fn part_name(&self, part: usize) -> String {
+        let p = &self.parts[part];
+        p.label.clone().unwrap_or_else(|| p.id.to_string())
+    }
+
+    /// The overlapping pairs of parts the user did not order (with `in_front`) nor
+    /// unorder (with `unordered`): those the paint order orders, directly or through a
+    /// chain of default pairs.
     pub fn default_overlaps(&self) -> impl Iterator<Item = &Overlap> {
         let mut explicit: Vec<(usize, usize)> = self
             .order
@@ -162,6 +231,7 @@ impl Structure {
                 (f.min(b), f.max(b))
             })
             .collect();
+        explicit.extend(self.unordered.iter().copied());
         explicit.sort_unstable();
         self.overlaps
             .iter()
@@ -247,6 +317,7 @@ impl Structure {
             }
         }
 
+        let labels = part_labels(a, &part_index)?;
         let total: usize = (0..clipart.parts.len())
             .filter(|&pi| roles[pi] == Role::Geometry)
             .map(|pi| copies[pi])
@@ -281,6 +352,7 @@ impl Structure {
                 role: roles[pi],
                 copies: n,
                 first_instance: instances.len(),
+                label: labels[pi].clone(),
             });
             for k in 0..n {
                 instances.push(Instance {
@@ -319,6 +391,21 @@ impl Structure {
             }
             if let Some(z) = pa.depth {
                 finite(&format!("{at}.depth"), z)?;
+                // A lock belongs to what it was set on. In version 2 a bare part id with
+                // copies is not one thing: its copies stand one behind the other, so one
+                // depth for all of them is not what anyone set (version 1 kept it).
+                if a.version >= 2 && targets.len() > 1 && part_index.contains_key(key.as_str()) {
+                    let last = targets.len() - 1;
+                    return Err(Error::Value {
+                        key: format!("{at}.depth"),
+                        message: format!(
+                            "`{key}` has {} copies, one behind the other, so one depth cannot \
+                             hold them all; lock the copy you mean: `{key}@0` (front) … \
+                             `{key}@{last}` (back)",
+                            targets.len()
+                        ),
+                    });
+                }
                 for &i in &targets {
                     instances[i].depth = Some(z);
                 }
@@ -356,6 +443,7 @@ impl Structure {
                         front: fi,
                         back: bi,
                         source: OrderSource::Explicit { key: key.clone() },
+                        tie: false,
                     });
                     let (pf, pb) = (instances[fi].part, instances[bi].part);
                     explicit_parts.push((pf.min(pb), pf.max(pb)));
@@ -369,19 +457,65 @@ impl Structure {
                     front: i,
                     back: i + 1,
                     source: OrderSource::Copies,
+                    tie: false,
                 });
             }
         }
         let geometry: Vec<usize> = (0..parts.len()).filter(|&i| parts[i].copies > 0).collect();
         explicit_parts.sort_unstable();
         let overlaps = overlapping_pairs(clipart, &geometry);
-        for (front, back) in paint_order_pairs(&overlaps, parts.len(), &explicit_parts) {
+        let unordered = unordered_pairs(a, &resolver, &overlaps, &explicit_parts, &mut warnings)?;
+        let mut left_to_user = explicit_parts.clone();
+        left_to_user.extend(unordered.iter().copied());
+        left_to_user.sort_unstable();
+        let relaxed = relax_defaults(
+            &overlaps,
+            &left_to_user,
+            &parts,
+            &instances,
+            &same_depth,
+            &same_thickness,
+        );
+        for r in &relaxed {
+            let (f, b) = (&parts[r.front], &parts[r.back]);
+            let name = |p: &PartStructure| match &p.label {
+                Some(l) => format!("{l} ({})", p.id),
+                None => p.id.to_string(),
+            };
+            warnings.push(match r.kind {
+                RelaxKind::Tie => format!(
+                    "paint order: {} and {} share their front face ({}), so {} is drawn \
+                     over {} on that face (a tie) rather than in front of it",
+                    name(f),
+                    name(b),
+                    r.because.join(", "),
+                    name(f),
+                    name(b),
+                ),
+                RelaxKind::Dropped => format!(
+                    "paint order: {} is painted over {} but {} put it behind; the default \
+                     order of the two is dropped",
+                    name(f),
+                    name(b),
+                    r.because.join(", "),
+                ),
+            });
+        }
+        for (front, back) in paint_order_pairs(&overlaps, parts.len(), &left_to_user) {
             // For the input view only the front-most copies are visible, so the paint
             // order binds those; the copies order does the rest.
+            let kind = relaxed
+                .iter()
+                .find(|r| r.front == front && r.back == back)
+                .map(|r| r.kind);
+            if kind == Some(RelaxKind::Dropped) {
+                continue;
+            }
             order.push(OrderPair {
                 front: parts[front].first_instance,
                 back: parts[back].first_instance,
                 source: OrderSource::Default,
+                tie: kind == Some(RelaxKind::Tie),
             });
         }
         if let Some(cycle) = find_cycle(instances.len(), &order) {
@@ -412,8 +546,222 @@ impl Structure {
             same_depth,
             order,
             overlaps,
+            relaxed,
+            unordered,
             warnings,
         })
+    }
+}
+
+/// The `label` of every part (schema version 2): on a part id, not an instance, one line
+/// of at most [`MAX_LABEL`] characters once trimmed.
+fn part_labels(
+    a: &Annotations,
+    part_index: &HashMap<&str, usize>,
+) -> Result<Vec<Option<String>>, Error> {
+    let mut labels = vec![None; part_index.len()];
+    for (key, pa) in &a.parts {
+        let Some(label) = &pa.label else { continue };
+        let at = format!("parts.{key}.label");
+        let Some(&pi) = part_index.get(key.as_str()) else {
+            return Err(Error::Value {
+                key: at,
+                message: "a label names a part, not one instance".into(),
+            });
+        };
+        let label = label.trim();
+        if label.is_empty() || label.chars().count() > MAX_LABEL || label.contains(['\n', '\r']) {
+            return Err(Error::Value {
+                key: at,
+                message: format!("must be one line of 1 to {MAX_LABEL} characters"),
+            });
+        }
+        labels[pi] = Some(label.to_string());
+    }
+    Ok(labels)
+}
+
+/// The longest part label, in characters.
+pub const MAX_LABEL: usize = 80;
+
+/// The `unordered` pairs as part pairs `(lower, higher)`: each must name two different
+/// geometry parts; a pair that does not overlap, or that `in_front` orders already, has
+/// no default pair to drop and is kept with a warning.
+fn unordered_pairs(
+    a: &Annotations,
+    names: &Names<'_>,
+    overlaps: &[Overlap],
+    explicit: &[(usize, usize)],
+    warnings: &mut Vec<String>,
+) -> Result<Vec<(usize, usize)>, Error> {
+    let mut out = Vec::new();
+    for (n, [x, y]) in a.unordered.iter().enumerate() {
+        let key = format!("unordered[{n}]");
+        let part = |name: &str, warnings: &mut Vec<String>| -> Result<Option<usize>, Error> {
+            Ok(names
+                .resolve(name, &key, warnings)?
+                .first()
+                .map(|&i| names.part_of(i)))
+        };
+        let (Some(px), Some(py)) = (part(x, warnings)?, part(y, warnings)?) else {
+            continue;
+        };
+        if px == py {
+            return Err(Error::SelfOrder { key, id: x.clone() });
+        }
+        let pair = (px.min(py), px.max(py));
+        if explicit.binary_search(&pair).is_ok() {
+            warnings.push(format!(
+                "{key}: `{x}` and `{y}` are ordered by in_front, which wins; nothing to drop"
+            ));
+        } else if !overlaps.iter().any(|o| (o.back, o.front) == pair) {
+            warnings.push(format!(
+                "{key}: `{x}` and `{y}` do not overlap, so they have no paint order to drop"
+            ));
+        }
+        out.push(pair);
+    }
+    out.sort_unstable();
+    out.dedup();
+    Ok(out)
+}
+
+/// The default pairs (among `overlaps`, less the part pairs in `left`, sorted) that the
+/// user's groups and locks make impossible: a default pair asks the front face of the
+/// later-painted part's first instance to be ε in front of the earlier one's. Where the
+/// same-depth and same-thickness classes of the two are one (or locks fix both centres
+/// and thicknesses) their front faces are fixed relative to each other: at the same
+/// place, the pair is relaxed to a tie; behind, it is dropped. Pairs the constraints
+/// leave free are untouched (the solver's conflict search names what is left).
+fn relax_defaults(
+    overlaps: &[Overlap],
+    left: &[(usize, usize)],
+    parts: &[PartStructure],
+    instances: &[Instance],
+    same_depth: &[Group],
+    same_thickness: &[Group],
+) -> Vec<Relaxed> {
+    let zc = Classes::new(instances.len(), same_depth);
+    let dc = Classes::new(instances.len(), same_thickness);
+    // The lock of a class: any member's (check_locks made them agree).
+    let lock_of = |c: &Classes, i: usize, get: &dyn Fn(&Instance) -> Option<f64>| {
+        let r = c.of[i];
+        (0..instances.len())
+            .filter(|&j| c.of[j] == r)
+            .find_map(|j| get(&instances[j]))
+    };
+    let mut out = Vec::new();
+    for o in overlaps {
+        if left.binary_search(&(o.back, o.front)).is_ok() {
+            continue;
+        }
+        let (f, b) = (parts[o.front].first_instance, parts[o.back].first_instance);
+        let mut because = Vec::new();
+        // Δ of centres and of thicknesses, where the constraints fix it.
+        let dz = if zc.of[f] == zc.of[b] {
+            because.extend(zc.keys(f, b));
+            Some(0.0)
+        } else {
+            let lz = |i| lock_of(&zc, i, &|x: &Instance| x.depth);
+            match (lz(f), lz(b)) {
+                (Some(x), Some(y)) => {
+                    because.push(format!(
+                        "the depth locks of {} and {}",
+                        parts[o.front].id, parts[o.back].id
+                    ));
+                    Some(x - y)
+                }
+                _ => None,
+            }
+        };
+        let dd = if dc.of[f] == dc.of[b] {
+            because.extend(dc.keys(f, b));
+            Some(0.0)
+        } else {
+            let ld = |i| lock_of(&dc, i, &|x: &Instance| x.thickness);
+            match (ld(f), ld(b)) {
+                (Some(x), Some(y)) => {
+                    because.push(format!(
+                        "the thickness locks of {} and {}",
+                        parts[o.front].id, parts[o.back].id
+                    ));
+                    Some(x - y)
+                }
+                _ => None,
+            }
+        };
+        let (Some(dz), Some(dd)) = (dz, dd) else {
+            continue;
+        };
+        // Front faces at z ± d/2: their gap is fixed.
+        let gap = dz + 0.5 * dd;
+        let scale = instances[f]
+            .depth
+            .unwrap_or(0.0)
+            .abs()
+            .max(instances[f].thickness.unwrap_or(0.0))
+            .max(1.0);
+        let kind = if gap.abs() <= 1e-9 * scale {
+            RelaxKind::Tie
+        } else if gap < 0.0 {
+            RelaxKind::Dropped
+        } else {
+            continue; // the locks put it in front already
+        };
+        because.dedup();
+        out.push(Relaxed {
+            front: o.front,
+            back: o.back,
+            kind,
+            because,
+        });
+    }
+    out
+}
+
+/// Union-find classes of instances joined by groups, with the group keys.
+struct Classes {
+    of: Vec<usize>,
+    /// `(class root, key)` of every group.
+    keys: Vec<(usize, String)>,
+}
+
+impl Classes {
+    fn new(n: usize, groups: &[Group]) -> Classes {
+        let mut parent: Vec<usize> = (0..n).collect();
+        fn root(p: &mut [usize], mut i: usize) -> usize {
+            while p[i] != i {
+                p[i] = p[p[i]];
+                i = p[i];
+            }
+            i
+        }
+        for g in groups {
+            for w in g.members.windows(2) {
+                let (a, b) = (root(&mut parent, w[0]), root(&mut parent, w[1]));
+                if a != b {
+                    parent[a.max(b)] = a.min(b);
+                }
+            }
+        }
+        let of: Vec<usize> = (0..n).map(|i| root(&mut parent, i)).collect();
+        let keys = groups
+            .iter()
+            .map(|g| (of[g.members[0]], g.key.clone()))
+            .collect();
+        Classes { of, keys }
+    }
+
+    /// The keys of the groups that join `a` and `b` (those of their common class that
+    /// name either; all of the class's when a chain joins them).
+    fn keys(&self, a: usize, b: usize) -> Vec<String> {
+        let r = self.of[a];
+        debug_assert_eq!(r, self.of[b]);
+        self.keys
+            .iter()
+            .filter(|(c, _)| *c == r)
+            .map(|(_, k)| k.clone())
+            .collect()
     }
 }
 
@@ -448,6 +796,14 @@ struct Names<'a> {
 }
 
 impl Names<'_> {
+    /// The part instance `i` belongs to.
+    fn part_of(&self, i: InstanceIdx) -> usize {
+        self.parts
+            .iter()
+            .position(|p| p.instances().contains(&i))
+            .expect("instance indices come from the parts")
+    }
+
     /// The id of instance `i`, as [`Structure::resolve`] names it.
     fn instance_id(&self, i: InstanceIdx) -> String {
         let p = self

@@ -149,8 +149,8 @@ fn unknown_keys_are_named_with_their_path() {
         e.contains("key must be a string") || e.contains("expected"),
         "{e}"
     );
-    let e = err(r#"{"version": 2}"#);
-    assert!(e.contains("version") && e.contains('2'), "{e}");
+    let e = err(r#"{"version": 3}"#);
+    assert!(e.contains("version") && e.contains('3'), "{e}");
 }
 
 #[test]
