@@ -25,6 +25,11 @@ pub struct Layout {
     /// Attribution / solve rounds run (1 for the paper's attribution).
     #[serde(default)]
     pub rounds: usize,
+    /// Default paint-order pairs the solver relaxed because the user's constraints made
+    /// them impossible, in words naming the parts (the structure's own relaxations are in
+    /// its warnings).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub warnings: Vec<String>,
 }
 
 impl Layout {
@@ -79,6 +84,7 @@ impl Layout {
             constraints: Vec::new(),
             unattributed: 0,
             rounds: 0,
+            warnings: Vec::new(),
         }
     }
 }

@@ -33,7 +33,7 @@ mod qp;
 mod single;
 mod solve;
 
-pub use error::Error;
+pub use error::{Conflict, Error};
 pub use layout::{Constraint, Cost, InstanceLayout, Layout, LayoutSource};
 pub use options::{Attribution, SolveOptions, Solver};
 pub use problem::{drawing_size, Problem, Solution};

@@ -47,6 +47,10 @@ pub(crate) struct Class {
 #[derive(Clone, Debug)]
 pub(crate) struct Inst {
     pub id: String,
+    /// How a designer reads it (the part's label, the copy counted from 1).
+    pub name: String,
+    /// Its part's id.
+    pub part: String,
     pub depths: Depths,
     /// The samples themselves, normalised (only the greedy solver's boxes need them).
     pub points: Vec<[f64; 3]>,
@@ -64,11 +68,17 @@ pub(crate) struct Inst {
     pub lock_d: bool,
 }
 
-/// "front face of `front` ≥ front face of `back` + ε".
+/// "front face of `front` ≥ front face of `back` + `margin`" (ε, or 0 for a default pair
+/// relaxed to a tie).
 #[derive(Clone, Debug)]
 pub(crate) struct Order {
     pub front: usize,
     pub back: usize,
+    pub margin: f64,
+    /// `paint_order`, `in_front` or `copies` (a [`crate::Conflict`] kind).
+    pub kind: &'static str,
+    /// The `in_front` key of an explicit pair.
+    pub key: Option<String>,
     pub label: String,
 }
 
@@ -90,7 +100,6 @@ pub struct Problem {
     pub(crate) origin: f64,
     pub(crate) length: f64,
     pub(crate) w: Weights,
-    pub(crate) eps: f64,
     pub(crate) d_min: f64,
     pub(crate) inst: Vec<Inst>,
     pub(crate) zc: Vec<Class>,
@@ -180,6 +189,8 @@ impl Problem {
                 .collect();
             inst.push(Inst {
                 id: s.id.clone(),
+                name: structure.name(i),
+                part: clipart.parts[s.part].id.to_string(),
                 depths: Depths::new(pts.iter().map(|p| p[2]).collect()),
                 points: pts,
                 zc: i,
@@ -262,31 +273,50 @@ impl Problem {
                 d.lock = Some(v / length);
             }
         }
-        let id = |i: usize| structure.instances[i].id.as_str();
+        let name = |i: usize| structure.name(i);
         let order = structure
             .order_with_implied()
             .iter()
-            .map(|p| Order {
-                front: p.front,
-                back: p.back,
-                label: match &p.source {
-                    OrderSource::Default => {
-                        format!("paint order ({} over {})", id(p.front), id(p.back))
-                    }
-                    OrderSource::Explicit { key } => {
-                        format!("{key} ({} in front of {})", id(p.front), id(p.back))
-                    }
-                    OrderSource::Copies => {
-                        format!("copies ({} in front of {})", id(p.front), id(p.back))
-                    }
-                },
+            .map(|p| {
+                let (kind, key, label) = match &p.source {
+                    OrderSource::Default => (
+                        "paint_order",
+                        None,
+                        format!(
+                            "{} painted over {} (paint order)",
+                            name(p.front),
+                            name(p.back)
+                        ),
+                    ),
+                    OrderSource::Explicit { key } => (
+                        "in_front",
+                        Some(key.clone()),
+                        format!("{} in front of {} ({key})", name(p.front), name(p.back)),
+                    ),
+                    OrderSource::Copies => (
+                        "copies",
+                        None,
+                        format!(
+                            "{} in front of {} (copies stand one behind the other)",
+                            name(p.front),
+                            name(p.back)
+                        ),
+                    ),
+                };
+                Order {
+                    front: p.front,
+                    back: p.back,
+                    margin: if p.tie { 0.0 } else { options.order_margin },
+                    kind,
+                    key,
+                    label,
+                }
             })
             .collect();
         Ok(Problem {
             origin,
             length,
             w,
-            eps: options.order_margin,
             d_min: options.min_thickness,
             inst,
             zc,

@@ -24,7 +24,110 @@ const MIN_WALLS: usize = 8;
 /// a structure whose constraints cannot all hold ([`Error::Infeasible`], naming them), a
 /// structure of another clipart, options out of range. Parts the guide misses never make
 /// the solve fail: they get a thickness from their 2D shape and a depth from the order.
+///
+/// What the user says outranks a default (DESIGN.md §2): where the conflicting set the
+/// solver finds holds default paint-order pairs, those pairs are relaxed — to a tie
+/// first, then dropped — and the solve runs again; each relaxation is a warning of the
+/// layout ([`Layout::warnings`]). So only the user's own constraints (with the least
+/// thickness) are ever reported as a conflict.
 pub fn solve(
+    clipart: &Clipart,
+    structure: &Structure,
+    guide: &Guide,
+    options: &SolveOptions,
+) -> Result<Layout, Error> {
+    let mut relaxed: Option<Structure> = None;
+    let mut warnings: Vec<String> = Vec::new();
+    loop {
+        let s = relaxed.as_ref().unwrap_or(structure);
+        match solve_structure(clipart, s, guide, options) {
+            Ok(mut layout) => {
+                layout.warnings.extend(warnings);
+                return Ok(layout);
+            }
+            Err(Error::Infeasible {
+                conflict,
+                constraints,
+            }) => {
+                let mut next = s.clone();
+                if !relax(&mut next, &constraints, &mut warnings) {
+                    return Err(Error::Infeasible {
+                        conflict,
+                        constraints,
+                    });
+                }
+                relaxed = Some(next);
+            }
+            Err(e) => return Err(e),
+        }
+    }
+}
+
+/// Relaxes the default pairs among `conflict` in `s` one step (strict → tie → dropped),
+/// with a warning each; false when there is none to relax. Each pair relaxes at most
+/// twice, so the loop of [`solve`] ends.
+fn relax(s: &mut Structure, conflict: &[crate::Conflict], warnings: &mut Vec<String>) -> bool {
+    use clipflip_structure::{RelaxKind, Relaxed};
+    let because: Vec<String> = conflict
+        .iter()
+        .filter(|c| !c.is_default())
+        .map(|c| c.key.clone().unwrap_or_else(|| c.text.clone()))
+        .collect();
+    let mut any = false;
+    for c in conflict.iter().filter(|c| c.kind == "paint_order") {
+        let [f, b] = c.instances.as_slice() else {
+            continue;
+        };
+        let (Some(fi), Some(bi)) = (s.instance(f), s.instance(b)) else {
+            continue;
+        };
+        let (fp, bp) = (s.instances[fi].part, s.instances[bi].part);
+        let (fname, bname) = (s.part_name(fp), s.part_name(bp));
+        let kind = match s.relaxed.iter().position(|r| r.front == fp && r.back == bp) {
+            None => {
+                s.relaxed.push(Relaxed {
+                    front: fp,
+                    back: bp,
+                    kind: RelaxKind::Tie,
+                    because: because.clone(),
+                });
+                RelaxKind::Tie
+            }
+            Some(k) if s.relaxed[k].kind == RelaxKind::Tie => {
+                s.relaxed[k].kind = RelaxKind::Dropped;
+                RelaxKind::Dropped
+            }
+            Some(_) => continue,
+        };
+        // The reduced order (what the layout reports) follows.
+        match kind {
+            RelaxKind::Tie => s
+                .order
+                .iter_mut()
+                .filter(|p| p.front == fi && p.back == bi && p.source == OrderSource::Default)
+                .for_each(|p| p.tie = true),
+            RelaxKind::Dropped => s
+                .order
+                .retain(|p| !(p.front == fi && p.back == bi && p.source == OrderSource::Default)),
+        }
+        warnings.push(match kind {
+            RelaxKind::Tie => format!(
+                "paint order: {fname} cannot be in front of {bname} under {}; their front \
+                 faces may meet (a tie, drawn in paint order)",
+                because.join(", ")
+            ),
+            RelaxKind::Dropped => format!(
+                "paint order: {fname} cannot be in front of {bname} under {}; the default \
+                 order of the two is dropped",
+                because.join(", ")
+            ),
+        });
+        any = true;
+    }
+    any
+}
+
+fn solve_structure(
     clipart: &Clipart,
     structure: &Structure,
     guide: &Guide,
@@ -385,8 +488,9 @@ impl Run<'_> {
                 });
             }
         }
-        let margin = self.options.order_margin * self.length;
+        let strict = self.options.order_margin * self.length;
         for o in &s.order {
+            let margin = if o.tie { 0.0 } else { strict };
             let gap = instances[o.front].front() - instances[o.back].front();
             let (source, key) = match &o.source {
                 OrderSource::Default => ("default", None),
@@ -421,6 +525,7 @@ impl Run<'_> {
             constraints,
             unattributed,
             rounds,
+            warnings: Vec::new(),
         }
     }
 }

@@ -121,11 +121,34 @@ fn two_overlapping() -> clipflip_clipart::Clipart {
 }
 
 #[test]
-fn a_lock_that_breaks_the_paint_order_is_named_in_the_error() {
+fn locks_that_break_the_paint_order_drop_the_default_pair() {
+    // What the user says outranks a default (DESIGN.md §2): the locks put `front`
+    // behind `back`, so the paint-order pair gives way, with a warning.
     let clipart = two_overlapping();
     let ann = r#"{"version": 1, "parts": {
         "back": {"depth": 10, "thickness": 4},
         "front": {"depth": -10, "thickness": 4}}}"#;
+    let structure = synth::structure(&clipart, ann).unwrap();
+    assert!(structure.warnings.iter().any(|w| w.contains("dropped")));
+    let guide = uniform_guide((10.0, 90.0), (10.0, 90.0), (-5.0, 5.0), 2000);
+    for solver in [Solver::Exact, Solver::Greedy] {
+        let o = SolveOptions {
+            solver,
+            ..SolveOptions::default()
+        };
+        let l = solve(&clipart, &structure, &guide, &o).unwrap();
+        assert_eq!(l.instance("front").unwrap().z, -10.0);
+        assert_eq!(l.instance("back").unwrap().z, 10.0);
+    }
+}
+
+#[test]
+fn the_users_own_conflicting_constraints_are_named_in_their_words() {
+    let clipart = two_overlapping();
+    let ann = r#"{"version": 2, "parts": {
+        "back": {"depth": 10, "thickness": 4, "label": "Wall"},
+        "front": {"depth": -10, "thickness": 4, "label": "Door"}},
+        "in_front": [["front", "back"]]}"#;
     let structure = synth::structure(&clipart, ann).unwrap();
     let guide = uniform_guide((10.0, 90.0), (10.0, 90.0), (-5.0, 5.0), 2000);
     for solver in [Solver::Exact, Solver::Greedy] {
@@ -134,33 +157,79 @@ fn a_lock_that_breaks_the_paint_order_is_named_in_the_error() {
             ..SolveOptions::default()
         };
         let err = solve(&clipart, &structure, &guide, &o).unwrap_err();
-        let Error::Infeasible { conflict } = &err else {
+        let Error::Infeasible {
+            conflict,
+            constraints,
+        } = &err
+        else {
             panic!("{err}")
         };
         let text = err.to_string();
-        assert!(text.contains("paint order (front over back)"), "{text}");
-        assert!(text.contains("parts.back.depth = 10"), "{text}");
-        assert!(text.contains("parts.front.depth = -10"), "{text}");
+        assert!(
+            text.contains("Door in front of Wall (in_front[0])"),
+            "{text}"
+        );
+        assert!(text.contains("the depth of Wall locked at 10"), "{text}");
+        assert!(text.contains("the depth of Door locked at -10"), "{text}");
+        assert!(!text.contains("paint order"), "{text}");
         assert!(conflict.len() <= 5, "{conflict:?}");
+        // Structured, for a front end to mark the parts and controls.
+        let pair = constraints.iter().find(|c| c.kind == "in_front").unwrap();
+        assert_eq!(pair.key.as_deref(), Some("in_front[0]"));
+        assert_eq!(pair.parts, ["front", "back"]);
+        let lock = constraints
+            .iter()
+            .find(|c| c.kind == "depth_lock" && c.parts == ["front"])
+            .unwrap();
+        assert_eq!(lock.key.as_deref(), Some("parts.front.depth"));
     }
 }
 
 #[test]
-fn an_order_pair_inside_equal_depth_and_thickness_groups_is_infeasible() {
+fn groups_that_make_front_faces_one_surface_tie_the_default_pair() {
+    // A screen in its bezel: same depth and same thickness.
     let clipart = two_overlapping();
     let ann = r#"{"version": 1, "same_depth": [["back", "front"]],
                   "same_thickness": [["back", "front"]]}"#;
     let structure = synth::structure(&clipart, ann).unwrap();
     let guide = uniform_guide((10.0, 90.0), (10.0, 90.0), (-5.0, 5.0), 2000);
-    let err = solve(&clipart, &structure, &guide, &SolveOptions::default()).unwrap_err();
-    let text = err.to_string();
-    for want in [
-        "same_depth[0]",
-        "same_thickness[0]",
-        "paint order (front over back)",
-    ] {
-        assert!(text.contains(want), "{want} missing from: {text}");
+    for solver in [Solver::Exact, Solver::Greedy] {
+        let o = SolveOptions {
+            solver,
+            ..SolveOptions::default()
+        };
+        let l = solve(&clipart, &structure, &guide, &o).unwrap();
+        let (f, b) = (l.instance("front").unwrap(), l.instance("back").unwrap());
+        assert!((f.front() - b.front()).abs() < 1e-9, "{f:?} {b:?}");
     }
+}
+
+#[test]
+fn a_chain_of_default_pairs_gives_way_to_the_users_groups_in_the_solver() {
+    // a, b, c stacked: c over b over a. The groups put a and c on one front plane; the
+    // strict chain c > b > a cannot hold, though no single pair is impossible by itself.
+    let svg = r##"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">
+        <rect id="a" x="10" y="10" width="60" height="60"/>
+        <rect id="b" x="20" y="20" width="60" height="60"/>
+        <rect id="c" x="30" y="30" width="60" height="60"/></svg>"##;
+    let clipart = clipflip_clipart::Clipart::from_svg(svg.as_bytes(), &Default::default()).unwrap();
+    let ann = r#"{"version": 1, "same_depth": [["a", "c"]], "same_thickness": [["a", "c"]]}"#;
+    let structure = synth::structure(&clipart, ann).unwrap();
+    let guide = uniform_guide((10.0, 90.0), (10.0, 90.0), (-5.0, 5.0), 2000);
+    let l = solve(&clipart, &structure, &guide, &SolveOptions::default()).unwrap();
+    assert!(
+        !l.warnings.is_empty(),
+        "the solver must say what it relaxed"
+    );
+    assert!(
+        l.warnings.iter().all(|w| w.starts_with("paint order:")),
+        "{:?}",
+        l.warnings
+    );
+    let front = |id: &str| l.instance(id).unwrap().front();
+    assert!((front("a") - front("c")).abs() < 1e-6);
+    // b is not behind a, nor in front of c: the ties keep the paint order's direction.
+    assert!(front("b") >= front("a") - 1e-6 && front("b") <= front("c") + 1e-6);
 }
 
 #[test]

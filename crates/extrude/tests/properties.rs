@@ -4,10 +4,11 @@
 
 mod synth;
 
+use clipflip_extrude::Constraint;
 use clipflip_extrude::{
     drawing_size, solve, Attribution, Error, Layout, Problem, SolveOptions, Solver,
 };
-use clipflip_structure::Structure;
+use clipflip_structure::{OrderSource, Structure};
 use proptest::prelude::*;
 use proptest::test_runner::RngSeed;
 use synth::{Rects, Rng};
@@ -96,9 +97,32 @@ pub fn scene(seed: u64, parts: usize, constraints: usize, locks: bool, groups: b
 /// Every constraint of `s` holds in `l`.
 fn check(l: &Layout, s: &Structure, o: &SolveOptions, length: f64) -> Result<(), String> {
     let tol = 1e-6 * length;
+    // The user's and the copies' pairs hold with the full margin; default pairs hold as
+    // the layout reports them (a default pair the user's constraints made impossible is
+    // relaxed to a tie, margin 0, or dropped, with a warning).
     for p in &s.order {
         let (a, b) = (&l.instances[p.front], &l.instances[p.back]);
-        if a.front() < b.front() + o.order_margin * length - tol {
+        let margin = match l.constraints.iter().find_map(|c| match c {
+            Constraint::InFront {
+                front,
+                back,
+                margin,
+                ..
+            } if *front == a.id && *back == b.id => Some(*margin),
+            _ => None,
+        }) {
+            Some(m) => m,
+            None if p.source == OrderSource::Default && !l.warnings.is_empty() => continue,
+            None => return Err(format!("{} over {} missing from the layout", a.id, b.id)),
+        };
+        let full = o.order_margin * length;
+        if p.source != OrderSource::Default && margin < full - tol {
+            return Err(format!(
+                "the user's pair {} over {} was relaxed",
+                a.id, b.id
+            ));
+        }
+        if a.front() < b.front() + margin - tol {
             return Err(format!("{} not in front of {}", a.id, b.id));
         }
     }
@@ -191,11 +215,16 @@ proptest! {
                     }
                     results.push(true);
                 }
-                Err(Error::Infeasible { conflict }) => {
-                    // Only locks, or groups that tie an ordered pair together, conflict.
+                Err(Error::Infeasible { conflict, constraints }) => {
+                    // Only locks, or groups that tie an ordered pair together, conflict,
+                    // and never through a default pair: those give way.
                     prop_assert!(
-                        locks || conflict.iter().any(|c| c.starts_with("same_")),
+                        locks || constraints.iter().any(|c| c.kind.starts_with("same_")),
                         "infeasible without locks or groups: {conflict:?}"
+                    );
+                    prop_assert!(
+                        !constraints.iter().any(|c| c.kind == "paint_order"),
+                        "a default pair in the conflict: {conflict:?}"
                     );
                     prop_assert!(!conflict.is_empty());
                     results.push(false);

@@ -458,6 +458,10 @@ impl Project {
             guide["object_depth"] = serde_json::json!(p.depth);
         }
         v["guide"] = guide;
+        let warnings = self.warnings();
+        if !warnings.is_empty() {
+            v["warnings"] = serde_json::json!(warnings);
+        }
         serde_json::to_string_pretty(&v).expect("serialises")
     }
     /// The guide samples the layout was solved from (empty for a given layout).
@@ -466,6 +470,24 @@ impl Project {
     }
     pub fn layout(&self) -> &Layout {
         &self.layout
+    }
+    /// Every warning of the build, once each: the model's (what was left out), the
+    /// structure's (names ignored, default paint-order pairs relaxed because the user's
+    /// groups and locks made them impossible) and the solver's relaxations.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        let all = self
+            .model
+            .warnings
+            .iter()
+            .chain(&self.structure.warnings)
+            .chain(&self.layout.warnings);
+        for w in all {
+            if !out.contains(w) {
+                out.push(w.clone());
+            }
+        }
+        out
     }
     pub fn model(&self) -> &Model {
         &self.model
@@ -678,5 +700,6 @@ fn placeholder_layout() -> Layout {
         constraints: Vec::new(),
         unattributed: 0,
         rounds: 0,
+        warnings: Vec::new(),
     }
 }

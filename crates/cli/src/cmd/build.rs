@@ -211,7 +211,7 @@ pub fn run(args: Args) -> Result<ExitCode> {
 
     let project = Project::open(&svg, annotations.as_deref(), guide, &options)
         .map_err(|e| name_input(e, &args, guide_path.as_deref()))?;
-    for w in &project.model().warnings {
+    for w in &project.warnings() {
         log::warn!("{}: {w}", args.file.display());
     }
     let outputs = project
