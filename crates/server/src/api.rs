@@ -9,6 +9,9 @@
 //! | `GET /api/parts` | | size, palette and parts (id, fill, bbox, outline path `d`, role …) |
 //! | `GET /api/annotations` | | `{annotations, structure}` |
 //! | `PUT /api/annotations` | annotation JSON | saved when it resolves, else 422 `{error, key, parts}` |
+//!
+//! `/api/project` also gives `last_good`: while the saved annotations do not build, the last
+//! ones that did (kept as `NAME.last-good.json`), for the app's one-click revert.
 //! | `GET /api/drawing` | | `{drawing}` (null before the first save) |
 //! | `PUT /api/drawing` | drawing JSON | saved to `NAME.drawing.json` |
 //!
@@ -77,6 +80,9 @@ pub fn project_json(state: &AppState, s: &Session) -> Value {
         "annotations_file": folder::annotations_name(&s.file),
         "drawing_file": drawing,
         "annotations_problem": s.unusable_annotations.as_ref().map(|(_, why)| why),
+        // The last annotations that built, while the current ones do not (the way back).
+        "last_good": s.last_good,
+        "last_good_file": s.last_good.as_ref().map(|_| folder::last_good_name(&s.file)),
         "clipart": s.parts_json(),
         "annotations": s.annotations,
         "structure": s.structure_json(),

@@ -101,6 +101,20 @@ impl ProjectFolder {
         Ok(())
     }
 
+    /// Removes `name` if it is there. Refuses SVG files, like [`ProjectFolder::write`].
+    pub fn remove(&self, name: &str) -> Result<(), ApiError> {
+        if is_svg_name(name) {
+            return Err(ApiError::bad_request(format!(
+                "refusing to remove the SVG file `{name}`"
+            )));
+        }
+        match fs::remove_file(self.path(name)?) {
+            Ok(()) => Ok(()),
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Ok(()),
+            Err(e) => Err(ApiError::internal(format!("cannot remove `{name}`: {e}"))),
+        }
+    }
+
     /// Writes a new file: `name`, or `stem-1.ext`, `stem-2.ext`… when that exists. Never
     /// replaces a file (the final name is linked, which fails if it exists). Returns the
     /// name used.
@@ -224,6 +238,12 @@ pub fn annotations_name(svg: &str) -> String {
 }
 
 /// The drawing file of a clipart: `chair.svg` → `chair.drawing.json`.
+/// `chair.svg` → `chair.last-good.json`: the last annotations that built, kept while the
+/// current ones do not (shorter than the annotation file's name, so it always fits).
+pub fn last_good_name(svg: &str) -> String {
+    format!("{}.last-good.json", split_ext(svg).0)
+}
+
 pub fn drawing_name(svg: &str) -> String {
     format!("{}.drawing.json", split_ext(svg).0)
 }

@@ -3,7 +3,7 @@
 //!
 //! | method and path | answer |
 //! |---|---|
-//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings, and for the learned guide its suggested annotations (each with `part`, `key`, `value`, `confidence`, `source`, `applied`), the view it used and the structure as built (suggestions applied) |
+//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings, the build's `warnings` (default paint-order pairs relaxed, with the parts named), and for the learned guide its suggested annotations (each with `part`, `key`, `value`, `confidence`, `source`, `applied`), the view it used and the structure as built (suggestions applied); a build that fails is a 422 `{error, key, parts, conflict, last_good, last_build}`: `conflict` the constraints at fault (`kind`, `key`, `parts`, `instances`, `text`), `last_good` the last annotations that built (also kept as `NAME.last-good.json`), `last_build` that build's answer, still what renders show |
 //! | `GET /api/render?view=NAME` or `?az=A&el=E`, `&format=svg|png`, `&size=N`, `&step=K` | the scaffold |
 //! | `GET /api/steps?view=NAME` or `?az=A&el=E` | the drawing steps, back to front, as instance ids |
 //!
@@ -42,8 +42,70 @@ pub struct Built {
     pub guide: String,
 }
 
+/// A failed build as a 422. A conflict of constraints carries them one by one (kind,
+/// annotation key, parts, words) and the parts they name, so the app can mark the parts
+/// and the controls at fault.
 fn pipeline_error(e: clipflip_pipeline::Error) -> ApiError {
-    ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, e.to_string())
+    let mut err = ApiError::new(StatusCode::UNPROCESSABLE_ENTITY, e.to_string());
+    if let clipflip_pipeline::Error::Solve(clipflip_extrude::Error::Infeasible {
+        constraints,
+        ..
+    }) = &e
+    {
+        for c in constraints {
+            for p in &c.parts {
+                if !err.parts.contains(p) {
+                    err.parts.push(p.clone());
+                }
+            }
+        }
+        err.key = constraints.iter().find_map(|c| c.key.clone());
+        err.extra.insert("conflict".into(), json!(constraints));
+    }
+    err
+}
+
+/// The last good build of the open clipart: the one in memory, else (after a restart,
+/// while the annotations on disk do not build) one made from `NAME.last-good.json`,
+/// kept as the last good build. `None` when there is none to show.
+fn last_good(state: &AppState) -> Option<Arc<Built>> {
+    let file = state.session().file.clone();
+    if let Some(b) = state.pipeline().clone().filter(|b| b.file == file) {
+        return Some(b);
+    }
+    let _building = state.building();
+    if let Some(b) = state.pipeline().clone().filter(|b| b.file == file) {
+        return Some(b);
+    }
+    let (good, svg) = {
+        let s = state.session();
+        (s.last_good.as_ref()?.to_json(), s.svg.clone())
+    };
+    let (guide, name) = guide_input(state, &file).ok()?;
+    let project = Project::open(&svg, Some(&good), guide, &BuildOptions::default())
+        .map_err(|e| log::warn!("the last good annotations of {file} do not build either: {e}"))
+        .ok()?;
+    let built = Arc::new(Built {
+        file: file.clone(),
+        annotations: good,
+        project,
+        guide: name,
+    });
+    let mut slot = state.pipeline();
+    if state.session().file == file && slot.is_none() {
+        *slot = Some(built.clone());
+    }
+    Some(built)
+}
+
+/// The current build, or while the annotations do not build, the last good one (a
+/// render shows the last good scaffold rather than nothing).
+fn current_or_last_good(state: &AppState) -> Result<Arc<Built>, ApiError> {
+    match ensure(state) {
+        Ok(b) => Ok(b),
+        Err(e) if e.status == StatusCode::UNPROCESSABLE_ENTITY => last_good(state).ok_or(e),
+        Err(e) => Err(e),
+    }
 }
 
 /// The session's file and annotations (as JSON).
@@ -141,25 +203,72 @@ fn guide_input(state: &AppState, svg: &str) -> Result<(GuideInput, String), ApiE
 pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiError> {
     blocking(move || {
         let t = Instant::now();
-        let built = ensure(&state)?;
+        let built = match ensure(&state) {
+            Ok(b) => b,
+            Err(mut e) => {
+                if e.status == StatusCode::UNPROCESSABLE_ENTITY {
+                    with_last_good(&state, &mut e, t);
+                }
+                return Err(e);
+            }
+        };
+        {
+            let mut s = state.session();
+            if s.file == built.file {
+                // The annotations build: the kept way back is no longer needed. Failing
+                // to remove it loses nothing.
+                if let Err(e) = s.drop_last_good(&state.folder) {
+                    log::warn!("{}", e.message);
+                }
+            }
+        }
+        Ok(json(build_json(&built, t)))
+    })
+    .await
+}
+
+/// A failed build's 422 gets the way back: the last annotations that built (kept on
+/// disk as `NAME.last-good.json` from now on) and that build's answer.
+fn with_last_good(state: &AppState, e: &mut ApiError, t: Instant) {
+    let Some(b) = last_good(state) else { return };
+    let Ok(good) = clipflip_structure::Annotations::from_json(&b.annotations) else {
+        return;
+    };
+    {
+        let mut s = state.session();
+        if s.file != b.file {
+            return;
+        }
+        if let Err(w) = s.keep_last_good(&state.folder, &good) {
+            log::warn!("cannot keep the last good annotations: {}", w.message);
+        }
+    }
+    e.extra.insert("last_good".into(), json!(good));
+    e.extra.insert("last_build".into(), build_json(&b, t));
+}
+
+/// The answer of `/api/build` for a built project.
+fn build_json(built: &Built, t: Instant) -> serde_json::Value {
+    {
         let p = &built.project;
         let ms = |d: std::time::Duration| d.as_secs_f64() * 1e3;
         let tm = p.timings();
-        let layout = serde_json::to_value(p.layout())
-            .map_err(|e| ApiError::internal(format!("cannot write the layout: {e}")))?;
+        let layout = serde_json::to_value(p.layout()).unwrap_or_default();
         let st = p.structure();
         let built_structure = json!({
             "view": st.view,
             "parts": st.parts.iter().map(|q| json!({"id": q.id, "role": q.role, "copies": q.copies})).collect::<Vec<_>>(),
             "instances": st.instances.iter().map(|i| i.id.clone()).collect::<Vec<_>>(),
         });
-        let view = p.prediction().map(|pr| json!({
-            "used": st.view,
-            "given": pr.view_given,
-            "predicted": pr.predicted_view,
-            "confidence": pr.view_confidence,
-        }));
-        Ok(json(json!({
+        let view = p.prediction().map(|pr| {
+            json!({
+                "used": st.view,
+                "given": pr.view_given,
+                "predicted": pr.predicted_view,
+                "confidence": pr.view_confidence,
+            })
+        });
+        json!({
             "layout": layout,
             "instances": layout["instances"],
             "guide": built.guide,
@@ -167,7 +276,7 @@ pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiEr
             "view": view,
             "structure": built_structure,
             "samples": p.guide().samples.len(),
-            "warnings": p.model().warnings,
+            "warnings": p.warnings(),
             "ms": {
                 "total": ms(t.elapsed()),
                 "structure": ms(tm.structure),
@@ -175,9 +284,8 @@ pub async fn build(State(state): State<Arc<AppState>>) -> Result<Response, ApiEr
                 "solve": ms(tm.solve),
                 "model": ms(tm.model),
             },
-        })))
-    })
-    .await
+        })
+    }
 }
 
 type Params = Result<Query<HashMap<String, String>>, QueryRejection>;
@@ -248,7 +356,7 @@ pub async fn render(
                 ApiError::bad_request(format!("step must be a step number from 0, got `{v}`"))
             })?),
         };
-        let built = ensure(&state)?;
+        let built = current_or_last_good(&state)?;
         let p = &built.project;
         let cam = camera(p, &q)?;
         let mut opts: RenderOptions = p.options().render.clone();
@@ -291,7 +399,7 @@ pub async fn steps(
 ) -> Result<Response, ApiError> {
     let Query(q) = params.map_err(|e| ApiError::bad_request(e.body_text()))?;
     blocking(move || {
-        let built = ensure(&state)?;
+        let built = current_or_last_good(&state)?;
         let p = &built.project;
         let cam = camera(p, &q)?;
         let model = p.model();

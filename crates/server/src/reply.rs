@@ -13,6 +13,8 @@ pub struct ApiError {
     pub message: String,
     pub key: Option<String>,
     pub parts: Vec<String>,
+    /// More fields of the body (a failed build's `conflict` and `last_good`).
+    pub extra: serde_json::Map<String, Value>,
 }
 
 impl ApiError {
@@ -22,6 +24,7 @@ impl ApiError {
             message: message.into(),
             key: None,
             parts: Vec::new(),
+            extra: serde_json::Map::new(),
         }
     }
 
@@ -44,6 +47,9 @@ impl ApiError {
         }
         if !self.parts.is_empty() {
             v["parts"] = json!(self.parts);
+        }
+        for (k, x) in &self.extra {
+            v[k] = x.clone();
         }
         v
     }

@@ -1,6 +1,11 @@
 //! The clipart open in the app: its SVG, its parts, its annotations and the structure
 //! they resolve to. Annotations are saved beside the SVG (`chair.annotations.json`) only
 //! when they resolve, so the file on disk is always one `clipflip build` accepts.
+//!
+//! Annotations can resolve and still not build (locks the solver cannot meet). Then the
+//! last annotations that built are kept beside them (`chair.last-good.json`), so a
+//! failing change never replaces the last good annotations without a way back; the file
+//! goes once the annotations build again.
 
 use axum::http::StatusCode;
 use clipflip_clipart::{Clipart, ParseOptions};
@@ -8,7 +13,7 @@ use clipflip_geom::{Rect, Region};
 use clipflip_structure::{Annotations, OrderSource, Structure};
 use serde_json::{json, Value};
 
-use crate::folder::{annotations_name, ProjectFolder};
+use crate::folder::{annotations_name, last_good_name, ProjectFolder};
 use crate::reply::ApiError;
 
 pub struct Session {
@@ -22,6 +27,9 @@ pub struct Session {
     /// An annotation file that was there but could not be used, with why; it is copied
     /// aside before the first save replaces it.
     pub unusable_annotations: Option<(Vec<u8>, String)>,
+    /// The last annotations that built, as written in `last_good_name()`, while the
+    /// current ones do not build (read back from that file when the clipart is opened).
+    pub last_good: Option<Annotations>,
 }
 
 impl Session {
@@ -58,6 +66,12 @@ impl Session {
                 }
             }
         }
+        // A last good file that no longer resolves (the SVG changed) is no way back.
+        let last_good = folder
+            .read_optional(&last_good_name(file))?
+            .and_then(|b| String::from_utf8(b).ok())
+            .and_then(|t| Annotations::from_json(&t).ok())
+            .filter(|a| Structure::resolve(a, &clipart).is_ok());
         Ok(Session {
             file: file.to_string(),
             svg,
@@ -65,7 +79,33 @@ impl Session {
             annotations,
             structure,
             unusable_annotations: unusable,
+            last_good,
         })
+    }
+
+    /// Keeps `good` (the last annotations that built) on disk while the current ones fail;
+    /// written once per change of `good`.
+    pub fn keep_last_good(
+        &mut self,
+        folder: &ProjectFolder,
+        good: &Annotations,
+    ) -> Result<(), ApiError> {
+        if self.last_good.as_ref() == Some(good) {
+            return Ok(());
+        }
+        let mut out = good.to_json();
+        out.push('\n');
+        folder.write(&last_good_name(&self.file), out.as_bytes())?;
+        self.last_good = Some(good.clone());
+        Ok(())
+    }
+
+    /// The annotations build again: the way back is no longer needed.
+    pub fn drop_last_good(&mut self, folder: &ProjectFolder) -> Result<(), ApiError> {
+        if self.last_good.take().is_some() {
+            folder.remove(&last_good_name(&self.file))?;
+        }
+        Ok(())
     }
 
     /// Checks annotations against the clipart and, when they resolve, saves them. The
@@ -137,6 +177,7 @@ impl Session {
             message: e.to_string(),
             key: Some(key),
             parts,
+            extra: serde_json::Map::new(),
         }
     }
 
@@ -192,7 +233,7 @@ impl Session {
             "view": s.view,
             "roll": s.roll,
             "omega": s.omega,
-            "parts": s.parts.iter().map(|p| json!({"id": p.id, "role": p.role, "copies": p.copies})).collect::<Vec<_>>(),
+            "parts": s.parts.iter().map(|p| json!({"id": p.id, "role": p.role, "copies": p.copies, "label": p.label})).collect::<Vec<_>>(),
             "instances": s.instances.iter().map(|i| json!({
                 "id": i.id,
                 "part": s.parts[i.part].id,
@@ -210,9 +251,60 @@ impl Session {
                     OrderSource::Explicit { key } => key.clone(),
                     OrderSource::Copies => "copies".to_string(),
                 },
+                "tie": p.tie,
             })).collect::<Vec<_>>(),
+            "paint_order": self.paint_order_json(),
             "warnings": s.warnings,
         })
+    }
+
+    /// Every overlapping pair of geometry parts with its default paint order and what
+    /// became of it, by part id: `state` is `default` (the later-painted part in front),
+    /// `tie` or `dropped` (relaxed because the user's constraints made it impossible,
+    /// with `because`), `unordered` (the user dropped it), or `explicit` (an `in_front`
+    /// pair orders the two, `key`). The app lists a part's pairs to flip or drop one.
+    pub fn paint_order_json(&self) -> Value {
+        let s = &self.structure;
+        let explicit: Vec<(usize, usize, String, bool)> = s
+            .order
+            .iter()
+            .filter_map(|p| match &p.source {
+                OrderSource::Explicit { key } => {
+                    let (f, b) = (s.instances[p.front].part, s.instances[p.back].part);
+                    Some((f.min(b), f.max(b), key.clone(), f > b))
+                }
+                _ => None,
+            })
+            .collect();
+        s.overlaps
+            .iter()
+            .map(|o| {
+                let mut v = json!({
+                    "front": s.parts[o.front].id,
+                    "back": s.parts[o.back].id,
+                    "area": o.area,
+                    "state": "default",
+                });
+                if let Some((_, _, key, painted)) =
+                    explicit.iter().find(|e| (e.0, e.1) == (o.back, o.front))
+                {
+                    v["state"] = json!("explicit");
+                    v["key"] = json!(key);
+                    // Whether the user's pair agrees with the paint order.
+                    v["flipped"] = json!(!painted);
+                } else if s.unordered.contains(&(o.back, o.front)) {
+                    v["state"] = json!("unordered");
+                } else if let Some(r) = s
+                    .relaxed
+                    .iter()
+                    .find(|r| r.front == o.front && r.back == o.back)
+                {
+                    v["state"] = json!(r.kind);
+                    v["because"] = json!(r.because);
+                }
+                v
+            })
+            .collect()
     }
 }
 
