@@ -460,7 +460,7 @@ async fn annotation_errors_name_the_key_and_the_parts_and_save_nothing() {
             "same_depth[0]",
             vec!["path2/0", "path2/1"],
         ),
-        (json!({"version": 2}).to_string(), "version", vec![]),
+        (json!({"version": 3}).to_string(), "version", vec![]),
         ("{not json".to_string(), "", vec![]),
     ];
     for (body, key, parts) in cases {

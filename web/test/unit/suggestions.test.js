@@ -49,7 +49,7 @@ test('highlight or shadow: the fill against the fill painted under it', () => {
 test('accepting writes the suggested value explicitly', () => {
   const a = { version: 1, parts: { path3: { thickness: 2 } } };
   const role = S.decide(a, SHADING, 'accept');
-  assert.deepEqual(role.annotations, { version: 1, parts: { path3: { thickness: 2, role: 'shading' } } });
+  assert.deepEqual(role.annotations, { version: 2, parts: { path3: { thickness: 2, role: 'shading' } } });
   assert.match(role.name, /^accept shading/);
   assert.deepEqual(S.decide(a, COPIES, 'accept').annotations.parts.path5, { copies: 2 });
   assert.equal(S.decide(a, VIEW, 'accept').annotations.view, 'right');
@@ -60,9 +60,9 @@ test('accepting writes the suggested value explicitly', () => {
 
 test('rejecting writes the opposite explicitly; a suggested front view is left', () => {
   const a = { version: 1 };
-  assert.deepEqual(S.decide(a, SHADING, 'reject').annotations, { version: 1, parts: { path3: { role: 'geometry' } } });
-  assert.deepEqual(S.decide(a, COPIES, 'reject').annotations, { version: 1, parts: { path5: { copies: 1 } } });
-  assert.deepEqual(S.decide(a, VIEW, 'reject').annotations, { version: 1, view: 'front' });
+  assert.deepEqual(S.decide(a, SHADING, 'reject').annotations, { version: 2, parts: { path3: { role: 'geometry' } } });
+  assert.deepEqual(S.decide(a, COPIES, 'reject').annotations, { version: 2, parts: { path5: { copies: 1 } } });
+  assert.deepEqual(S.decide(a, VIEW, 'reject').annotations, { version: 2, view: 'front' });
   assert.equal(S.decide(a, { ...VIEW, value: 'front' }, 'reject'), null);
   assert.equal(S.rejectable({ ...VIEW, value: 'front' }), false);
   assert.equal(S.rejectable(VIEW), true);
@@ -72,9 +72,9 @@ test('rejecting writes the opposite explicitly; a suggested front view is left',
 });
 
 test('explicit defaults are written only when asked', () => {
-  assert.deepEqual(setRole({ version: 1 }, ['a'], 'geometry'), { version: 1 });
+  assert.deepEqual(setRole({ version: 1 }, ['a'], 'geometry'), { version: 2 });
   assert.deepEqual(setRole({ version: 1 }, ['a'], 'geometry', { explicit: true }).parts, { a: { role: 'geometry' } });
-  assert.deepEqual(setCopies({ version: 1 }, ['a'], 1), { version: 1 });
+  assert.deepEqual(setCopies({ version: 1 }, ['a'], 1), { version: 2 });
   assert.deepEqual(setCopies({ version: 1 }, ['a'], 1, { explicit: true }).parts, { a: { copies: 1 } });
   assert.equal(setView({ version: 1 }, 'front').view, undefined);
   assert.equal(setView({ version: 1 }, 'front', { explicit: true }).view, 'front');

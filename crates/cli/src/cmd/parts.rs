@@ -300,10 +300,11 @@ fn print_structure(s: &Structure) {
     println!("order (front > back):");
     for p in &s.order {
         println!(
-            "  {} > {}  {}",
+            "  {} > {}  {}{}",
             s.instances[p.front].id,
             s.instances[p.back].id,
-            source_name(&p.source)
+            source_name(&p.source),
+            if p.tie { ", relaxed to a tie" } else { "" }
         );
     }
     for w in &s.warnings {
@@ -334,6 +335,14 @@ fn structure_json(s: &Structure) -> Value {
             "front": id(p.front),
             "back": id(p.back),
             "source": p.source,
+            "tie": p.tie,
+        })).collect::<Vec<_>>(),
+        "labels": s.parts.iter().filter_map(|p| p.label.as_ref().map(|l| (p.id.to_string(), json!(l)))).collect::<serde_json::Map<_, _>>(),
+        "relaxed": s.relaxed.iter().map(|r| json!({
+            "front": s.parts[r.front].id,
+            "back": s.parts[r.back].id,
+            "kind": r.kind,
+            "because": r.because,
         })).collect::<Vec<_>>(),
         "warnings": s.warnings,
     })

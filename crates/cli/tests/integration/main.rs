@@ -2,6 +2,7 @@
 
 mod util;
 
+mod annotations;
 mod batch;
 mod build;
 mod eval;

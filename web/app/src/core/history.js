@@ -8,7 +8,12 @@
  * for redo: that is how Escape cancels a drag. Changes from undo, redo and loading are not
  * recorded.
  */
-import { emptyDiff, isEmptyDiff, reverseDiff, squashDiffs } from './store.js';
+import { emptyDiff, isEmptyDiff, jsonEqual, reverseDiff, squashDiffs } from './store.js';
+
+/** The format of a saved history (`History.toJSON`). */
+export const HISTORY_FORMAT = 1;
+/** The most a saved history takes, in characters of JSON (localStorage holds ~5 MB per site, shared by every project). */
+export const MAX_SAVED_CHARS = 1_000_000;
 
 /** @typedef {import('./store.js').Diff} Diff */
 /** @typedef {{name: string, diff: Diff}} Entry */
@@ -94,6 +99,62 @@ export class History {
     this.emit();
   }
 
+  /**
+   * The history as JSON, at most `maxChars` long: the oldest undo steps go first, then the
+   * redo steps, so what is kept is what a user reaches first.
+   * @param {number} [maxChars]
+   */
+  toJSON(maxChars = MAX_SAVED_CHARS) {
+    const doc = { format: HISTORY_FORMAT, undos: [...this.undos], redos: [...this.redos], current: this.current };
+    let text = JSON.stringify(doc);
+    while (text.length > maxChars && (doc.undos.length || doc.redos.length)) {
+      // Halve what is over rather than one by one: a history is a few hundred steps.
+      const over = text.length / maxChars;
+      if (doc.undos.length) doc.undos.splice(0, Math.max(1, Math.ceil(doc.undos.length * (1 - 1 / over))));
+      else doc.redos.splice(0, Math.max(1, Math.ceil(doc.redos.length * (1 - 1 / over))));
+      text = JSON.stringify(doc);
+    }
+    if (text.length > maxChars) doc.current = { name: doc.current.name, diff: emptyDiff() };
+    return doc;
+  }
+
+  /**
+   * Takes back a history saved by `toJSON` — only if it leads to what the store holds now
+   * (its last change of every record is the record as it is; the next redo starts from
+   * it). A history of another state (the drawing saved later than the history, a file
+   * changed outside the app) could undo into nonsense, so it is refused and the history
+   * stays empty. Returns whether it was taken.
+   * @param {any} saved
+   */
+  restore(saved) {
+    if (!saved || saved.format !== HISTORY_FORMAT || !Array.isArray(saved.undos) || !Array.isArray(saved.redos) || !validEntry(saved.current)) return false;
+    if (!saved.undos.every(validEntry) || !saved.redos.every(validEntry)) return false;
+    let net = emptyDiff();
+    for (const e of [...saved.undos, saved.current]) net = squashDiffs(net, e.diff);
+    if (!this.holds(net, 'after')) return false;
+    const next = saved.redos[saved.redos.length - 1];
+    if (next && !this.holds(next.diff, 'before')) return false;
+    this.undos = saved.undos.slice(-this.limit);
+    this.redos = saved.redos;
+    this.current = saved.current;
+    this.emit();
+    return true;
+  }
+
+  /**
+   * Whether the store holds one side of a diff: `after` (the diff was the last thing done)
+   * or `before` (the diff can be applied now).
+   * @param {Diff} d @param {'before' | 'after'} side
+   */
+  holds(d, side) {
+    const has = (/** @type {string} */ id, /** @type {any} */ rec) => jsonEqual(this.store.get(id) ?? null, rec);
+    const [present, absent] = side === 'after' ? [d.added, d.removed] : [d.removed, d.added];
+    for (const [id, rec] of Object.entries(present)) if (!has(id, rec)) return false;
+    for (const id of Object.keys(absent)) if (this.store.get(id)) return false;
+    for (const [id, pair] of Object.entries(d.updated)) if (!has(id, pair[side === 'after' ? 1 : 0])) return false;
+    return true;
+  }
+
   /** @param {() => void} fn */
   listen(fn) {
     this.listeners.add(fn);
@@ -102,5 +163,78 @@ export class History {
 
   emit() {
     for (const l of [...this.listeners]) l();
+  }
+}
+
+/** @param {any} e */
+function validEntry(e) {
+  const d = e?.diff;
+  return !!e && typeof e.name === 'string' && !!d && typeof d === 'object' &&
+    ['added', 'updated', 'removed'].every((k) => d[k] && typeof d[k] === 'object' && !Array.isArray(d[k]));
+}
+
+/**
+ * The storage key of a clipart's history: one per project folder and clipart, so that
+ * two projects (or two cliparts of one) never undo into each other.
+ * @param {string} folder @param {string} file
+ */
+export function historyKey(folder, file) {
+  return `clipflip.history:${folder}:${file}`;
+}
+
+/**
+ * Keeps `history` in `storage` under `key` (a moment after each change, and at `save()`),
+ * so undo and redo survive a reload. A storage that is full or refuses gets a smaller
+ * history, then none; the app works on without.
+ * @param {History} history @param {Pick<Storage, 'getItem' | 'setItem' | 'removeItem'>} storage @param {string} key
+ * @param {{delay?: number, maxChars?: number}} [opts]
+ */
+export function persistHistory(history, storage, key, opts = {}) {
+  const delay = opts.delay ?? 300;
+  let max = opts.maxChars ?? MAX_SAVED_CHARS;
+  /** @type {ReturnType<typeof setTimeout> | undefined} */
+  let timer;
+  const save = () => {
+    clearTimeout(timer);
+    timer = undefined;
+    for (;;) {
+      try {
+        storage.setItem(key, JSON.stringify(history.toJSON(max)));
+        return true;
+      } catch {
+        // Over the quota: keep less, down to nothing.
+        if (max < 1000) {
+          try { storage.removeItem(key); } catch { /* nothing to do */ }
+          return false;
+        }
+        max = Math.floor(max / 4);
+      }
+    }
+  };
+  const stop = history.listen(() => {
+    clearTimeout(timer);
+    timer = setTimeout(save, delay);
+  });
+  return {
+    save,
+    /** Whether a change waits to be saved. */
+    pending: () => timer !== undefined,
+    dispose() {
+      clearTimeout(timer);
+      stop();
+    },
+  };
+}
+
+/**
+ * Takes back the history saved under `key`, if it leads to what the store holds now.
+ * @param {History} history @param {Pick<Storage, 'getItem'>} storage @param {string} key
+ */
+export function restoreHistory(history, storage, key) {
+  try {
+    const text = storage.getItem(key);
+    return text ? history.restore(JSON.parse(text)) : false;
+  } catch {
+    return false;
   }
 }
