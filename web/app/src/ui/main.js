@@ -7,7 +7,8 @@
  */
 import { Editor, ANNOTATIONS_ID } from '../core/editor.js';
 import { call, sendJson, LatestQueue, ApiError } from './api.js';
-import { ReferenceArea } from './reference.js';
+import { ReferenceArea, highlightEverywhere } from './reference.js';
+import { historyKey, persistHistory, restoreHistory } from '../core/history.js';
 import { SideView } from './sideview.js';
 import { CanvasArea } from './canvas.js';
 import { Panels } from './panels.js';
@@ -36,8 +37,12 @@ export class App {
     }
     /** @type {any} the solved layout, from /api/build, with the learned guide's `suggestions`, `view` and `structure` */
     this.layout = null;
-    /** @type {any} the structure error, {error, key, parts} */
+    /** @type {any} the structure or build error, {error, key, parts, conflict?, build?} */
     this.error = null;
+    /** @type {any} the last annotations that built: what "Revert" goes back to */
+    this.lastGood = project.last_good ?? null;
+    /** @type {any} the annotations the server last accepted */
+    this.sentAnnotations = project.annotations;
     /** @type {string | null} */
     this.hovered = null;
     /** @type {string[][]} the steps of the current view */
@@ -48,6 +53,7 @@ export class App {
     /** @type {ReturnType<typeof setTimeout> | undefined} */
     this.saveTimer = undefined;
 
+    this.keepHistory(project);
     this.reference = new ReferenceArea(this);
     this.side = new SideView(this);
     this.canvas = new CanvasArea(this);
@@ -83,6 +89,28 @@ export class App {
     this.hovered = id;
     this.reference.updateHover();
     this.panels.updateHover();
+    highlightEverywhere(id, (inst) => this.layout?.instances?.find((/** @type {any} */ i) => i.id === inst)?.part);
+  }
+
+  /**
+   * Undo and redo survive a reload: the history is kept in localStorage, one per project
+   * folder and clipart, and taken back only if it leads to what was loaded.
+   * @param {any} project
+   */
+  keepHistory(project) {
+    try {
+      const key = historyKey(project.folder, project.file);
+      restoreHistory(this.editor.history, localStorage, key);
+      this.historySaver = persistHistory(this.editor.history, localStorage, key);
+      window.addEventListener('pagehide', () => this.historySaver?.save());
+    } catch (e) {
+      console.warn('undo history not kept across reloads:', e);
+    }
+  }
+
+  /** One click back to the last annotations that built (one undo step: undo brings the change back). */
+  revertToLastGood() {
+    if (this.lastGood) this.setAnnotations(this.lastGood, 'revert to last good');
   }
 
   /**
@@ -127,13 +155,16 @@ export class App {
     try {
       const r = await sendJson('/api/annotations', 'PUT', a);
       this.project.structure = r.structure;
+      this.sentAnnotations = r.annotations;
       this.error = null;
       this.status('Annotations saved');
       if (this.project.pipeline) this.buildQueue.push(null);
     } catch (e) {
       if (e instanceof ApiError && e.status === 422) {
         this.error = e.body;
-        this.status('Structure error: not saved', true);
+        // Not saved: the server keeps what it had, the way back unless a build says otherwise.
+        this.lastGood ??= this.sentAnnotations;
+        this.status('Not valid: not saved', true);
       } else {
         this.status(`Annotations not saved: ${/** @type {Error} */ (e).message}`, true);
       }
@@ -146,14 +177,40 @@ export class App {
       const t0 = performance.now();
       this.layout = await call('/api/build', { method: 'POST' });
       this.revision += 1;
+      this.lastGood = this.sentAnnotations;
+      if (this.error?.build) this.error = null;
       this.status(`Solved in ${Math.round(performance.now() - t0)} ms`);
       this.showScaffold();
       this.side.update();
       this.reference.update();
       this.panels.suggestions();
     } catch (e) {
-      this.status(`Build failed: ${/** @type {Error} */ (e).message}`, true);
+      this.buildFailed(e);
     }
+  }
+
+  /**
+   * A build that failed keeps the last good scaffold on screen (the server renders it;
+   * after a reload its layout comes with the error), marks the parts and controls at
+   * fault and offers the way back.
+   * @param {any} e
+   */
+  buildFailed(e) {
+    if (!(e instanceof ApiError) || e.status !== 422) {
+      this.status(`Build failed: ${/** @type {Error} */ (e).message}`, true);
+      return;
+    }
+    this.error = { ...e.body, build: true };
+    if (e.body.last_good) this.lastGood = e.body.last_good;
+    if (!this.layout && e.body.last_build) {
+      this.layout = e.body.last_build;
+      this.revision += 1;
+      this.showScaffold();
+    }
+    this.status('Cannot be built: the scaffold shows the last good build', true);
+    this.side.update();
+    this.reference.update();
+    this.panels.suggestions();
   }
 
   /** The scaffold's address for the current view, step and revision. */

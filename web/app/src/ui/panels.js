@@ -2,6 +2,7 @@
 /** The tool bar, the suggested annotations, colours, arrange buttons and the layers list. */
 import { h, s } from './dom.js';
 import * as S from '../core/suggestions.js';
+import * as A from '../core/annotations.js';
 
 /** @param {boolean} open */
 function eyeIcon(open) {
@@ -113,6 +114,7 @@ export class Panels {
         class: `sugg${conflicted ? ' conflicted' : ''}`,
         'data-key': S.keyOf(sg),
         'data-part': sg.part ?? '',
+        'data-hover-part': sg.part ?? '',
         'data-suggestion': sg.key,
         title: `${S.explain(sg)}${conflicted ? ' (not used: it conflicted with the annotations)' : ''}`,
         onpointerenter: () => app.hoverPart(sg.part ?? null),
@@ -121,7 +123,7 @@ export class Panels {
         sg.key === 'view'
           ? h('span', { class: 'swatch-dot view', 'aria-hidden': 'true', text: '◐' })
           : h('span', { class: 'swatch-dot', style: { background: part?.fill && part.fill !== 'none' ? part.fill : 'transparent' } }),
-        h('span', { class: 'sugg-part', text: sg.part ?? 'view' }),
+        h('span', { class: 'sugg-part', title: sg.part ?? '', text: sg.part ? A.labelOf(ann, sg.part) : 'view' }),
         h('span', { class: 'sugg-conf', title: 'The model’s confidence', text: S.percent(sg.confidence) }),
         h('span', { class: 'sugg-what', text: what }),
         conflicted ? h('span', { class: 'sugg-note', text: 'conflicted: not used in the build' }) : null,

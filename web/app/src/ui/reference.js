@@ -4,6 +4,11 @@
  * adds; parts the model suggests as shading are hatched, suggested copies carry a badge),
  * the inspector that annotates the selected parts, and the structure errors shown next to
  * the parts at fault.
+ *
+ * Parts are named by their labels (the user's names, saved with the annotations) with
+ * their colour; hovering a part anywhere (here, the side view, a chip, a message, a
+ * suggestion) highlights it everywhere. A change that does not build marks the parts and
+ * the controls at fault in words and offers one click back to the last good annotations.
  */
 import { h, s, frameThrottle } from './dom.js';
 import * as A from '../core/annotations.js';
@@ -52,6 +57,7 @@ export class ReferenceArea {
         this.pick(p.id, /** @type {MouseEvent} */ (e).shiftKey || /** @type {MouseEvent} */ (e).ctrlKey || /** @type {MouseEvent} */ (e).metaKey);
       });
       el.addEventListener('pointerenter', () => app.hoverPart(p.id));
+      el.dataset.hoverPart = p.id;
       el.addEventListener('pointerleave', () => app.hoverPart(null));
       parts.append(el);
       this.paths.set(p.id, el);
@@ -162,8 +168,9 @@ export class ReferenceArea {
   drawFaults(fault) {
     for (const l of this.box.querySelectorAll('.fault-label')) l.remove();
     const err = this.app.error;
-    this.errors.textContent = err ? `Structure error: ${err.error}` : '';
+    this.drawErrorBox(err);
     if (!err) return;
+    const ann = this.app.editor.annotations();
     const outer = this.box.getBoundingClientRect();
     let k = 0;
     for (const id of fault) {
@@ -171,12 +178,110 @@ export class ReferenceArea {
       if (!el) continue;
       const r = el.getBoundingClientRect();
       // A tag at the part's top-right corner; the message itself is in the error box.
-      const label = h('div', { class: 'fault-label', 'data-part': id, title: shortError(err), text: `⚠ ${id}` });
+      const label = h('div', {
+        class: 'fault-label', 'data-part': id, 'data-hover-part': id, title: shortError(err), text: `⚠ ${A.labelOf(ann, id)}`,
+        onpointerenter: () => this.app.hoverPart(id), onpointerleave: () => this.app.hoverPart(null),
+      });
       label.style.left = `${Math.max(0, Math.min(outer.width - 90, r.right - outer.left + 2))}px`;
       label.style.top = `${Math.max(0, r.top - outer.top - 18 + k * 20)}px`;
       this.box.append(label);
       k++;
     }
+  }
+
+  /**
+   * The message of a change that failed, in words a designer reads: what cannot hold
+   * together, one line per constraint with the parts' colours and names (hover one to see
+   * it), whether the scaffold still shows the last good build, and one click back to the
+   * last good annotations.
+   * @param {any} err
+   */
+  drawErrorBox(err) {
+    if (!err) {
+      this.errors.replaceChildren();
+      return;
+    }
+    const app = this.app;
+    const ann = app.editor.annotations();
+    const built = !!err.conflict || err.build;
+    const rows = [];
+    rows.push(h('p', { class: 'error-head', text: built
+      ? 'This change cannot be built: these of your annotations cannot all hold.'
+      : `These annotations are not valid: ${err.error}` }));
+    /** @type {{text: string, parts: string[]}[]} */
+    const items = err.conflict
+      ? err.conflict.map((/** @type {any} */ c) => ({ text: sentence(c.text), parts: c.parts ?? [] }))
+      : built ? [{ text: err.error, parts: err.parts ?? [] }] : [];
+    if (items.length) {
+      rows.push(h('ul', { class: 'conflict-list' }, items.map((c) => h('li', {
+        class: 'conflict', 'data-hover-part': c.parts[0] ?? '',
+        onpointerenter: () => app.hoverPart(c.parts[0] ?? null), onpointerleave: () => app.hoverPart(null),
+      }, [...c.parts.map((id) => this.swatch(id)), h('span', { text: c.text })]))));
+    } else if ((err.parts ?? []).length) {
+      rows.push(h('p', { class: 'fault-parts' }, err.parts.map((/** @type {string} */ id) => this.partChip(ann, id))));
+    }
+    const back = app.lastGood;
+    const acts = [];
+    if (back && JSON.stringify(back) !== JSON.stringify(ann)) {
+      acts.push(h('button', { id: 'revert', class: 'small', title: 'Undo can bring this change back', text: 'Revert to the last good annotations', onclick: () => app.revertToLastGood() }));
+    }
+    acts.push(h('span', { class: 'hint', text: app.layout ? 'The scaffold shows the last good build.' : '' }));
+    rows.push(h('div', { class: 'row error-acts' }, acts));
+    this.errors.replaceChildren(...rows);
+  }
+
+  /** A part's colour. @param {string} id a part or instance id */
+  swatch(id) {
+    const part = this.app.project.clipart.parts.find((/** @type {any} */ p) => p.id === id.replace(/@\d+$/, '')) ?? this.app.project.clipart.parts.find((/** @type {any} */ p) => p.id === id);
+    return h('span', { class: 'swatch-dot', 'aria-hidden': 'true', style: { background: part?.fill && part.fill !== 'none' ? part.fill : 'transparent' } });
+  }
+
+  /** A part's colour and name, highlighting it on hover. @param {any} ann @param {string} id */
+  partChip(ann, id) {
+    return h('span', {
+      class: 'part-name', 'data-hover-part': id.replace(/@\d+$/, ''),
+      onpointerenter: () => this.app.hoverPart(id.replace(/@\d+$/, '')), onpointerleave: () => this.app.hoverPart(null),
+    }, [this.swatch(id), h('span', { text: A.displayName(ann, id) })]);
+  }
+
+  /**
+   * The default paint-order pairs of `id`: each overlapping part, which one the paint
+   * order puts in front and what became of it, with Flip (the other in front, an
+   * `in_front` pair), Drop (no order, `unordered`) and Restore (back to the paint order).
+   * @param {any} ann @param {string} id
+   */
+  paintOrderRows(ann, id) {
+    const app = this.app;
+    const pairs = (app.project.structure?.paint_order ?? []).filter((/** @type {any} */ p) => p.front === id || p.back === id);
+    if (!pairs.length) return null;
+    const set = (/** @type {any} */ next, /** @type {string} */ name) => app.setAnnotations(next, name);
+    const what = (/** @type {any} */ p) => {
+      switch (p.state) {
+        case 'tie': return 'one surface: drawn over it, not in front (your same-depth and same-thickness groups)';
+        case 'dropped': return 'no order: your locks put it behind';
+        case 'unordered': return 'no order: you dropped it';
+        case 'explicit': return p.flipped ? 'flipped by you' : 'set by you';
+        default: return 'paint order';
+      }
+    };
+    const rows = pairs.map((/** @type {any} */ p) => {
+      const [front, back] = p.state === 'explicit' && p.flipped ? [p.back, p.front] : [p.front, p.back];
+      const other = p.front === id ? p.back : p.front;
+      const user = p.state === 'explicit' || p.state === 'unordered';
+      return h('li', {
+        class: `pair state-${p.state}`, 'data-front': p.front, 'data-back': p.back, 'data-state': p.state, 'data-hover-part': other,
+        onpointerenter: () => app.hoverPart(other), onpointerleave: () => app.hoverPart(null),
+      }, [
+        this.partChip(ann, front), h('span', { class: 'pair-rel', text: p.state === 'unordered' || p.state === 'dropped' ? '·' : 'over' }), this.partChip(ann, back),
+        h('span', { class: 'hint', text: what(p) }),
+        h('span', { class: 'pair-acts' }, [
+          h('button', { class: 'small flip', title: `${A.labelOf(ann, back)} in front of ${A.labelOf(ann, front)}`, text: 'Flip', onclick: () => set(A.addInFront(ann, back, front), 'flip order') }),
+          p.state === 'unordered' ? null : h('button', { class: 'small drop', title: 'Keep neither in front of the other', text: 'Drop', onclick: () => set(A.setUnordered(ann, p.front, p.back), 'drop order') }),
+          user ? h('button', { class: 'small restore', title: 'Back to the paint order', text: 'Restore', onclick: () => set(A.restorePaintOrder(ann, p.front, p.back), 'restore order') }) : null,
+        ]),
+      ]);
+    });
+    return h('div', { class: 'paint-order' }, [h('span', { class: 'lbl', text: 'Depth order' }), h('ul', { class: 'pairs' }, rows)]);
   }
 
   /**
@@ -216,7 +321,10 @@ export class ReferenceArea {
     const note = given && info && info.predicted && info.predicted !== (ann.view === 'side' ? 'right' : ann.view)
       ? h('span', { class: 'hint', text: `the model thinks ${info.predicted}` })
       : null;
-    return h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Drawn from' }), view, note]);
+    const source = !given && predicted
+      ? h('span', { class: 'hint', id: 'view-source', text: 'suggested from the clipart by the learned guide' })
+      : !given && !app.layout ? h('span', { class: 'hint', id: 'view-source', text: 'front until the guide has looked' }) : null;
+    return h('div', { class: 'row', id: 'drawn-from' }, [h('span', { class: 'lbl', text: 'Drawn from' }), view, note ?? source]);
   }
 
   /** @param {any} ann */
@@ -227,19 +335,27 @@ export class ReferenceArea {
     const rows = [];
     const set = (/** @type {any} */ next, /** @type {string} */ name) => app.setAnnotations(next, name);
     const suggestions = app.layout?.suggestions ?? [];
+    // Controls at fault: the keys the error names.
+    const faultKeys = new Set([app.error?.key, ...(app.error?.conflict ?? []).map((/** @type {any} */ c) => c.key)].filter(Boolean));
+    // The view is the whole clipart's: always there, whatever is selected.
+    rows.push(this.viewRow(ann));
     if (sel.length === 0) {
       rows.push(h('h3', { text: 'Annotations' }));
       rows.push(h('p', { class: 'hint', text: 'Click a part to set its role, copies and locks; Shift+click several for groups and depth order.' }));
-      rows.push(this.viewRow(ann));
       const strokes = strokeSummary(app.project.clipart.strokes ?? []);
       if (strokes) rows.push(h('p', { class: 'hint', id: 'strokes-summary', text: strokes }));
     } else {
       const first = parts.get(sel[0]);
-      const title = sel.length === 1 ? sel[0] : `${sel.length} parts`;
+      const title = sel.length === 1 ? A.labelOf(ann, sel[0]) : `${sel.length} parts`;
       rows.push(h('h3', {}, [
         ...sel.slice(0, 6).map((id) => h('span', { class: 'swatch-dot', style: { background: parts.get(id)?.fill ?? 'transparent' } })),
-        h('span', { id: 'inspector-title', text: title }),
+        h('span', { id: 'inspector-title', title: sel.join(', '), text: title }),
       ]));
+      if (sel.length === 1) {
+        const name = h('input', { id: 'part-label', type: 'text', maxlength: 80, value: A.partOf(ann, sel[0]).label ?? '', placeholder: sel[0], 'aria-label': 'Part name' });
+        name.addEventListener('change', () => set(A.setLabel(ann, sel[0], /** @type {HTMLInputElement} */ (name).value), 'rename'));
+        rows.push(h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Name' }), name, h('span', { class: 'hint', text: sel[0] })]));
+      }
       // What the build used: the annotation, else an applied suggestion. Where a
       // suggestion is open, a default is written explicitly, or the suggestion would
       // come back on the next build.
@@ -273,22 +389,29 @@ export class ReferenceArea {
       if (sel.length === 1 && first) {
         rows.push(h('div', { class: 'row', id: 'drawn-as' }, [h('span', { class: 'lbl', text: 'Drawn as' }), h('span', { class: 'hint', text: drawnAs(first) })]));
         for (const field of /** @type {const} */ (['thickness', 'depth'])) {
-          const locked = A.partOf(ann, sel[0])[field];
+          // A depth belongs to one object: with copies, the front copy's (the side view
+          // locks each copy by dragging it).
+          const key = field === 'depth' ? A.lockKey(ann, sel[0], 0) : sel[0];
+          const locked = A.partOf(ann, key)[field];
           const solved = app.solved(sel[0], field);
           const input = h('input', { type: 'number', step: 0.1, value: locked ?? (solved !== null ? solved.toFixed(2) : ''), 'aria-label': field, 'data-lock': field });
           const box = h('input', { type: 'checkbox', checked: locked !== undefined, 'aria-label': `lock ${field}` });
           const apply = () => {
             const v = Number(/** @type {HTMLInputElement} */ (input).value);
             const on = /** @type {HTMLInputElement} */ (box).checked;
-            set(A.setLock(ann, sel[0], field, on && Number.isFinite(v) ? (field === 'thickness' ? Math.max(0.01, v) : v) : null), `lock ${field}`);
+            set(A.setLock(ann, key, field, on && Number.isFinite(v) ? (field === 'thickness' ? Math.max(0.01, v) : v) : null), `lock ${field}`);
           };
           input.addEventListener('change', () => {
             /** @type {HTMLInputElement} */ (box).checked = true;
             apply();
           });
           box.addEventListener('change', apply);
-          rows.push(h('div', { class: 'row' }, [h('span', { class: 'lbl', text: field === 'thickness' ? 'Thickness' : 'Depth' }), input, h('label', {}, [box, ' lock'])]));
+          const atFault = faultKeys.has(`parts.${key}.${field}`);
+          const lbl = field === 'thickness' ? 'Thickness' : key.includes('@') ? 'Depth (front copy)' : 'Depth';
+          rows.push(h('div', { class: `row${atFault ? ' fault' : ''}`, 'data-key': `parts.${key}.${field}`, title: atFault ? 'This lock is part of the conflict' : '' }, [h('span', { class: 'lbl', text: lbl }), input, h('label', {}, [box, ' lock'])]));
         }
+        const order = this.paintOrderRows(ann, sel[0]);
+        if (order) rows.push(order);
       }
       if (sel.length >= 2) {
         rows.push(h('div', { class: 'row' }, [
@@ -298,19 +421,49 @@ export class ReferenceArea {
       }
       if (sel.length === 2) {
         rows.push(h('div', { class: 'row' }, [
-          h('button', { id: 'in-front', text: `${sel[0]} in front of ${sel[1]}`, onclick: () => set(A.addInFront(ann, sel[0], sel[1]), 'in front') }),
+          h('button', { id: 'in-front', text: `${A.labelOf(ann, sel[0])} in front of ${A.labelOf(ann, sel[1])}`, onclick: () => set(A.addInFront(ann, sel[0], sel[1]), 'in front') }),
           h('button', { id: 'behind', text: 'the other way', onclick: () => set(A.addInFront(ann, sel[1], sel[0]), 'in front') }),
         ]));
       }
     }
     const chips = [];
-    const chip = (/** @type {string} */ label, /** @type {any} */ kind, /** @type {number} */ i) =>
-      h('span', { class: 'chip', 'data-kind': kind }, [label, h('button', { title: 'Remove', text: '×', onclick: () => set(A.removeAt(ann, kind, i), 'remove constraint') })]);
-    (ann.same_thickness ?? []).forEach((/** @type {string[]} */ g, /** @type {number} */ i) => chips.push(chip(`thickness: ${g.join(' = ')}`, 'same_thickness', i)));
-    (ann.same_depth ?? []).forEach((/** @type {string[]} */ g, /** @type {number} */ i) => chips.push(chip(`depth: ${g.join(' = ')}`, 'same_depth', i)));
-    (ann.in_front ?? []).forEach((/** @type {string[]} */ p, /** @type {number} */ i) => chips.push(chip(`${p[0]} in front of ${p[1]}`, 'in_front', i)));
+    // A constraint as a chip: its parts' colours and names (hover one to see it), × to remove.
+    const names = (/** @type {string[]} */ ids, /** @type {string} */ sep) => ids.flatMap((id, k) => [k ? h('span', { class: 'sep', text: sep }) : null, this.partChip(ann, id)]);
+    const chip = (/** @type {string} */ what, /** @type {string[]} */ ids, /** @type {string} */ sep, /** @type {any} */ kind, /** @type {number} */ i) => {
+      const key = `${kind}[${i}]`;
+      const atFault = faultKeys.has(key);
+      return h('span', { class: `chip${atFault ? ' fault' : ''}`, 'data-kind': kind, 'data-key': key, title: atFault ? 'Part of the conflict' : key }, [
+        what ? h('span', { class: 'chip-what', text: what }) : null, ...names(ids, sep),
+        h('button', { title: 'Remove', 'aria-label': `Remove ${key}`, text: '×', onclick: () => set(A.removeAt(ann, kind, i), 'remove constraint') }),
+      ]);
+    };
+    (ann.same_thickness ?? []).forEach((/** @type {string[]} */ g, /** @type {number} */ i) => chips.push(chip('thickness:', g, '=', 'same_thickness', i)));
+    (ann.same_depth ?? []).forEach((/** @type {string[]} */ g, /** @type {number} */ i) => chips.push(chip('depth:', g, '=', 'same_depth', i)));
+    (ann.in_front ?? []).forEach((/** @type {string[]} */ p, /** @type {number} */ i) => chips.push(chip('', p, 'in front of', 'in_front', i)));
+    (ann.unordered ?? []).forEach((/** @type {string[]} */ p, /** @type {number} */ i) => chips.push(chip('no order:', p, '·', 'unordered', i)));
     if (chips.length) rows.push(h('div', { class: 'row constraints' }, chips));
     this.inspector.replaceChildren(...rows);
+  }
+}
+
+/** A constraint's words as a sentence. @param {string} text */
+function sentence(text) {
+  return text ? text[0].toUpperCase() + text.slice(1) : '';
+}
+
+/**
+ * Highlights part `id` everywhere it is shown outside the reference drawing: the side
+ * view's bands of its instances and every element naming it (`data-hover-part`: chips,
+ * messages, suggestions, paint-order rows). `instancesOf` maps an instance id to its part.
+ * @param {string | null} id @param {(instance: string) => string | undefined} partOfInstance
+ */
+export function highlightEverywhere(id, partOfInstance) {
+  for (const el of document.querySelectorAll('#sideview [data-instance]')) {
+    el.classList.toggle('hover', !!id && partOfInstance(/** @type {HTMLElement} */ (el).dataset.instance ?? '') === id);
+  }
+  for (const el of document.querySelectorAll('[data-hover-part]')) {
+    if (el.closest('#reference')) continue;
+    el.classList.toggle('hover', !!id && /** @type {HTMLElement} */ (el).dataset.hoverPart === id);
   }
 }
 
