@@ -643,13 +643,19 @@ fn relax_defaults(
 ) -> Vec<Relaxed> {
     let zc = Classes::new(instances.len(), same_depth);
     let dc = Classes::new(instances.len(), same_thickness);
-    // The lock of a class: any member's (check_locks made them agree).
-    let lock_of = |c: &Classes, i: usize, get: &dyn Fn(&Instance) -> Option<f64>| {
-        let r = c.of[i];
-        (0..instances.len())
-            .filter(|&j| c.of[j] == r)
-            .find_map(|j| get(&instances[j]))
+    // The lock of each class (by root): any member's (check_locks made them agree).
+    // Computed once: the pairs below are up to the clipart stage's overlap limit.
+    let class_locks = |c: &Classes, get: fn(&Instance) -> Option<f64>| {
+        let mut lock = vec![None; instances.len()];
+        for (i, inst) in instances.iter().enumerate() {
+            if let Some(v) = get(inst) {
+                lock[c.of[i]] = Some(v);
+            }
+        }
+        lock
     };
+    let z_lock = class_locks(&zc, |x| x.depth);
+    let d_lock = class_locks(&dc, |x| x.thickness);
     let mut out = Vec::new();
     for o in overlaps {
         if left.binary_search(&(o.back, o.front)).is_ok() {
@@ -662,8 +668,7 @@ fn relax_defaults(
             because.extend(zc.keys(f, b));
             Some(0.0)
         } else {
-            let lz = |i| lock_of(&zc, i, &|x: &Instance| x.depth);
-            match (lz(f), lz(b)) {
+            match (z_lock[zc.of[f]], z_lock[zc.of[b]]) {
                 (Some(x), Some(y)) => {
                     because.push(format!(
                         "the depth locks of {} and {}",
@@ -678,8 +683,7 @@ fn relax_defaults(
             because.extend(dc.keys(f, b));
             Some(0.0)
         } else {
-            let ld = |i| lock_of(&dc, i, &|x: &Instance| x.thickness);
-            match (ld(f), ld(b)) {
+            match (d_lock[dc.of[f]], d_lock[dc.of[b]]) {
                 (Some(x), Some(y)) => {
                     because.push(format!(
                         "the thickness locks of {} and {}",
@@ -752,8 +756,8 @@ impl Classes {
         Classes { of, keys }
     }
 
-    /// The keys of the groups that join `a` and `b` (those of their common class that
-    /// name either; all of the class's when a chain joins them).
+    /// The keys of the groups of the class that `a` and `b` share (a chain of groups may
+    /// join them, so every group of the class is named).
     fn keys(&self, a: usize, b: usize) -> Vec<String> {
         let r = self.of[a];
         debug_assert_eq!(r, self.of[b]);
