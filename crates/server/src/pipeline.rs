@@ -66,8 +66,10 @@ fn pipeline_error(e: clipflip_pipeline::Error) -> ApiError {
 }
 
 /// The last good build of the open clipart: the one in memory, else (after a restart,
-/// while the annotations on disk do not build) one made from `NAME.last-good.json`,
-/// kept as the last good build. `None` when there is none to show.
+/// while the annotations on disk do not build) one made from `NAME.last-good.json`, else
+/// — nothing of this clipart ever built — one of no annotations at all (the defaults
+/// always build), kept as the last good build, so the app always has a scaffold and a
+/// way back. `None` only when even that fails.
 fn last_good(state: &AppState) -> Option<Arc<Built>> {
     let file = state.session().file.clone();
     if let Some(b) = state.pipeline().clone().filter(|b| b.file == file) {
@@ -79,7 +81,8 @@ fn last_good(state: &AppState) -> Option<Arc<Built>> {
     }
     let (good, svg) = {
         let s = state.session();
-        (s.last_good.as_ref()?.to_json(), s.svg.clone())
+        let good = s.last_good.clone().unwrap_or_default();
+        (good.to_json(), s.svg.clone())
     };
     let (guide, name) = guide_input(state, &file).ok()?;
     let project = Project::open(&svg, Some(&good), guide, &BuildOptions::default())

@@ -301,3 +301,28 @@ async fn paint_order_pairs_can_be_flipped_or_dropped() {
     assert_eq!(s, StatusCode::OK, "{b}");
     assert!(front(&b, "base") > front(&b, "arm_r"));
 }
+
+#[tokio::test]
+async fn annotations_that_never_built_still_get_a_scaffold_and_a_way_back() {
+    // A folder whose annotations were written by hand and never built here.
+    let dir = folder("neverbuilt");
+    let bad = json!({"version": 2, "parts": {
+        "arm_l": {"depth": -10, "thickness": 4}, "base": {"depth": 10, "thickness": 4}},
+        "in_front": [["arm_l", "base"]]});
+    std::fs::write(dir.join("sofa.annotations.json"), bad.to_string()).unwrap();
+    let app = app(&dir, "sofa.svg");
+    let (s, e) = build(&app).await;
+    assert_eq!(s, StatusCode::UNPROCESSABLE_ENTITY, "{e}");
+    // The way back is no annotations at all, which always build; the app draws that.
+    assert_eq!(e["last_good"], json!({"version": 1}));
+    assert!(
+        e["last_build"]["instances"].as_array().unwrap().len() >= 5,
+        "{e}"
+    );
+    let (s, _, _) = call(&app, Method::GET, "/api/render?view=right", "").await;
+    assert_eq!(s, StatusCode::OK);
+    let saved: Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("sofa.annotations.json")).unwrap())
+            .unwrap();
+    assert_eq!(saved, bad, "the user's file is not touched");
+}
