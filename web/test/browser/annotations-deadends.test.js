@@ -186,6 +186,31 @@ test('annotations never dead-end', { timeout: 240_000 }, async (t) => {
     assert.deepEqual(onDisk().in_front, [['arm_l', 'base']]);
   });
 
+  await t.test('a change the server refused comes back after a reload, with undo', async () => {
+    // Back to annotations that build.
+    assert.deepEqual(await change(() => page.locator('#revert').click()), { put: 200, build: 200 });
+    const lockThickness = async (id, v) => {
+      await select(id);
+      return change(async () => {
+        await page.locator('#inspector input[data-lock="thickness"]').fill(String(v));
+        await page.locator('#inspector input[data-lock="thickness"]').press('Tab');
+      });
+    };
+    assert.equal((await lockThickness('arm_r', 3)).put, 200);
+    assert.equal((await lockThickness('base', 5)).put, 422, 'two locks in one same-thickness group');
+    await page.waitForSelector('#errors .error-head');
+    const before = await page.locator('#errors').textContent();
+    await page.waitForTimeout(400);
+    await page.reload();
+    await page.waitForSelector('body[data-ready="true"]');
+    await page.waitForFunction(() => document.querySelector('#errors')?.textContent.includes('locked to'), null, { timeout: 20_000 });
+    assert.equal(await page.locator('#errors').textContent(), before);
+    const undo = await change(() => page.keyboard.press('Control+z'));
+    assert.equal(undo.put, 200);
+    await page.waitForFunction(() => document.querySelector('#errors').textContent === '');
+    assert.equal(onDisk().parts.base?.thickness, undefined);
+  });
+
   await t.test('no page errors', async () => {
     assert.deepEqual(errors, []);
   });

@@ -112,3 +112,25 @@ test('changes are saved a moment after they happen', async () => {
   assert.ok(storage.getItem('k').includes('shape:2'));
   p.dispose();
 });
+
+test('annotations the server refused come back with the history after a reload', () => {
+  const { store, h } = edited();
+  const storage = memoryStorage();
+  persistHistory(h, storage, 'k').save();
+  // The last annotation change was refused, so the reload brings the ones before it.
+  const after = reloaded(store);
+  const refused = store.get('annotations').data;
+  after.store.put([{ id: 'annotations', type: 'annotations', data: { version: 2, parts: { leg: { depth: 8 } } } }], 'load');
+  const sources = [];
+  after.store.listen((_, source) => sources.push(source));
+  assert.equal(restoreHistory(after.h, storage, 'k', { adopt: ['annotations'] }), true);
+  assert.deepEqual(after.store.get('annotations').data, refused, 'the history\'s annotations are back');
+  assert.deepEqual(sources, ['restore'], 'not a new undo step, and sent on by the app');
+  assert.equal(after.h.undo(), 'shape');
+  assert.equal(after.h.undo(), 'copies');
+  assert.deepEqual(after.store.get('annotations').data, { version: 2, parts: { leg: { depth: 8 } } });
+  // Without `adopt` the same history is refused.
+  const strict = reloaded(store);
+  strict.store.put([{ id: 'annotations', type: 'annotations', data: { version: 2 } }], 'load');
+  assert.equal(restoreHistory(strict.h, storage, 'k'), false);
+});

@@ -124,16 +124,32 @@ export class History {
    * it). A history of another state (the drawing saved later than the history, a file
    * changed outside the app) could undo into nonsense, so it is refused and the history
    * stays empty. Returns whether it was taken.
-   * @param {any} saved
+   * @param {any} saved @param {{adopt?: string[]}} [opts] records the store may lag behind on
    */
-  restore(saved) {
+  restore(saved, opts = {}) {
     if (!saved || saved.format !== HISTORY_FORMAT || !Array.isArray(saved.undos) || !Array.isArray(saved.redos) || !validEntry(saved.current)) return false;
     if (!saved.undos.every(validEntry) || !saved.redos.every(validEntry)) return false;
     let net = emptyDiff();
     for (const e of [...saved.undos, saved.current]) net = squashDiffs(net, e.diff);
-    if (!this.holds(net, 'after')) return false;
+    // Records in `adopt` may be behind the history: the annotations of a change the
+    // server refused were never saved, so the reload brought the previous ones. The
+    // history's own are put back (source `restore`, which the app sends on).
+    const adopt = new Set(opts.adopt ?? []);
+    /** @type {import('./store.js').Rec[]} */
+    const adopted = [];
+    for (const id of adopt) {
+      const rec = net.added[id] ?? net.updated[id]?.[1];
+      if (rec && !jsonEqual(this.store.get(id) ?? null, rec)) adopted.push(rec);
+    }
+    const rest = (/** @type {Diff} */ d) => ({
+      added: Object.fromEntries(Object.entries(d.added).filter(([id]) => !adopt.has(id))),
+      updated: Object.fromEntries(Object.entries(d.updated).filter(([id]) => !adopt.has(id))),
+      removed: Object.fromEntries(Object.entries(d.removed).filter(([id]) => !adopt.has(id))),
+    });
+    if (!this.holds(adopt.size ? rest(net) : net, 'after')) return false;
     const next = saved.redos[saved.redos.length - 1];
-    if (next && !this.holds(next.diff, 'before')) return false;
+    if (next && !adopted.length && !this.holds(next.diff, 'before')) return false;
+    if (adopted.length) this.store.put(adopted, 'restore');
     this.undos = saved.undos.slice(-this.limit);
     this.redos = saved.redos;
     this.current = saved.current;
@@ -228,12 +244,12 @@ export function persistHistory(history, storage, key, opts = {}) {
 
 /**
  * Takes back the history saved under `key`, if it leads to what the store holds now.
- * @param {History} history @param {Pick<Storage, 'getItem'>} storage @param {string} key
+ * @param {History} history @param {Pick<Storage, 'getItem'>} storage @param {string} key @param {{adopt?: string[]}} [opts]
  */
-export function restoreHistory(history, storage, key) {
+export function restoreHistory(history, storage, key, opts = {}) {
   try {
     const text = storage.getItem(key);
-    return text ? history.restore(JSON.parse(text)) : false;
+    return text ? history.restore(JSON.parse(text), opts) : false;
   } catch {
     return false;
   }

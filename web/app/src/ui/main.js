@@ -9,6 +9,7 @@ import { Editor, ANNOTATIONS_ID } from '../core/editor.js';
 import { call, sendJson, LatestQueue, ApiError } from './api.js';
 import { ReferenceArea, highlightEverywhere } from './reference.js';
 import { historyKey, persistHistory, restoreHistory } from '../core/history.js';
+import { jsonEqual } from '../core/store.js';
 import { SideView } from './sideview.js';
 import { CanvasArea } from './canvas.js';
 import { Panels } from './panels.js';
@@ -73,6 +74,9 @@ export class App {
       }
       if (ids.some((id) => id !== ANNOTATIONS_ID)) this.scheduleSave();
     });
+    // Annotations the undo history took back (a change the server had refused before the
+    // reload) go to the server again, so their error shows as it did.
+    if (!jsonEqual(this.editor.annotations(), project.annotations)) this.annotationQueue.push(this.editor.annotations());
     this.wireViewBar();
     this.wireTopBar();
     this.wireKeys();
@@ -100,7 +104,8 @@ export class App {
   keepHistory(project) {
     try {
       const key = historyKey(project.folder, project.file);
-      restoreHistory(this.editor.history, localStorage, key);
+      // Annotations the server refused were never saved: the history's are taken back.
+      restoreHistory(this.editor.history, localStorage, key, { adopt: [ANNOTATIONS_ID] });
       this.historySaver = persistHistory(this.editor.history, localStorage, key);
       window.addEventListener('pagehide', () => this.historySaver?.save());
     } catch (e) {
