@@ -181,12 +181,13 @@ impl Structure {
             .filter(|p| p.source != OrderSource::Default)
             .cloned()
             .collect();
+        let kind_of: HashMap<(usize, usize), RelaxKind> = self
+            .relaxed
+            .iter()
+            .map(|r| ((r.front, r.back), r.kind))
+            .collect();
         pairs.extend(self.default_overlaps().filter_map(|o| {
-            let relaxed = self
-                .relaxed
-                .iter()
-                .find(|r| r.front == o.front && r.back == o.back);
-            match relaxed.map(|r| r.kind) {
+            match kind_of.get(&(o.front, o.back)).copied() {
                 Some(RelaxKind::Dropped) => None,
                 tie => Some(OrderPair {
                     front: self.parts[o.front].first_instance,
@@ -476,38 +477,15 @@ impl Structure {
             &same_depth,
             &same_thickness,
         );
-        for r in &relaxed {
-            let (f, b) = (&parts[r.front], &parts[r.back]);
-            let name = |p: &PartStructure| match &p.label {
-                Some(l) => format!("{l} ({})", p.id),
-                None => p.id.to_string(),
-            };
-            warnings.push(match r.kind {
-                RelaxKind::Tie => format!(
-                    "paint order: {} and {} share their front face ({}), so {} is drawn \
-                     over {} on that face (a tie) rather than in front of it",
-                    name(f),
-                    name(b),
-                    r.because.join(", "),
-                    name(f),
-                    name(b),
-                ),
-                RelaxKind::Dropped => format!(
-                    "paint order: {} is painted over {} but {} put it behind; the default \
-                     order of the two is dropped",
-                    name(f),
-                    name(b),
-                    r.because.join(", "),
-                ),
-            });
-        }
+        warnings.extend(relaxed_warnings(&relaxed, &parts));
+        let kind_of: HashMap<(usize, usize), RelaxKind> = relaxed
+            .iter()
+            .map(|r| ((r.front, r.back), r.kind))
+            .collect();
         for (front, back) in paint_order_pairs(&overlaps, parts.len(), &left_to_user) {
             // For the input view only the front-most copies are visible, so the paint
             // order binds those; the copies order does the rest.
-            let kind = relaxed
-                .iter()
-                .find(|r| r.front == front && r.back == back)
-                .map(|r| r.kind);
+            let kind = kind_of.get(&(front, back)).copied();
             if kind == Some(RelaxKind::Dropped) {
                 continue;
             }
@@ -551,6 +529,70 @@ impl Structure {
             warnings,
         })
     }
+}
+
+/// Pairs named one by one in the warnings; beyond, a group's pairs are counted (a stack of
+/// 190 shapes in one group relaxes 15,000 pairs: one line says it).
+const NAMED_PAIRS: usize = 4;
+
+/// The warnings of the relaxed pairs: one per pair, in the user's words, or where more
+/// than [`NAMED_PAIRS`] share a reason and a kind, one for them all.
+fn relaxed_warnings(relaxed: &[Relaxed], parts: &[PartStructure]) -> Vec<String> {
+    let name = |p: usize| match &parts[p].label {
+        Some(l) => format!("{l} ({})", parts[p].id),
+        None => parts[p].id.to_string(),
+    };
+    // (how, because) → the pairs relaxed so.
+    type Reason<'a> = (RelaxKind, &'a [String]);
+    let mut by_reason: Vec<(Reason, Vec<&Relaxed>)> = Vec::new();
+    for r in relaxed {
+        let key = (r.kind, r.because.as_slice());
+        match by_reason.iter_mut().find(|(k, _)| *k == key) {
+            Some((_, v)) => v.push(r),
+            None => by_reason.push((key, vec![r])),
+        }
+    }
+    let mut out = Vec::new();
+    for ((kind, because), rs) in by_reason {
+        let because = because.join(", ");
+        if rs.len() > NAMED_PAIRS {
+            let mut named: Vec<usize> = rs.iter().flat_map(|r| [r.front, r.back]).collect();
+            named.sort_unstable();
+            named.dedup();
+            let shown: Vec<String> = named.iter().take(NAMED_PAIRS).map(|&p| name(p)).collect();
+            let what = match kind {
+                RelaxKind::Tie => {
+                    "share their front faces, so each is drawn over the parts \
+                                   it is painted over on that face (ties)"
+                }
+                RelaxKind::Dropped => {
+                    "are put behind the parts they are painted over; those \
+                                       default orders are dropped"
+                }
+            };
+            out.push(format!(
+                "paint order: {} overlapping pairs of {} parts ({}, …) {what} ({because})",
+                rs.len(),
+                named.len(),
+                shown.join(", "),
+            ));
+            continue;
+        }
+        for r in rs {
+            let (f, b) = (name(r.front), name(r.back));
+            out.push(match kind {
+                RelaxKind::Tie => format!(
+                    "paint order: {f} and {b} share their front face ({because}), so {f} is \
+                     drawn over {b} on that face (a tie) rather than in front of it"
+                ),
+                RelaxKind::Dropped => format!(
+                    "paint order: {f} is painted over {b} but {because} put it behind; the \
+                     default order of the two is dropped"
+                ),
+            });
+        }
+    }
+    out
 }
 
 /// The `label` of every part (schema version 2): on a part id, not an instance, one line

@@ -196,3 +196,38 @@ fn an_unordered_pair_drops_the_default_pair() {
         "unordered[0]: unknown part or instance `nope`"
     );
 }
+
+#[test]
+fn many_relaxed_pairs_of_one_reason_are_one_warning() {
+    // A stack of 30 overlapping shapes, all one surface.
+    let mut svg = String::from(r#"<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 100 100">"#);
+    for i in 0..30 {
+        svg.push_str(&format!(
+            r#"<rect id="r{i}" x="{i}" y="{i}" width="50" height="50"/>"#
+        ));
+    }
+    svg.push_str("</svg>");
+    let c = Clipart::from_svg(svg.as_bytes(), &ParseOptions::default()).unwrap();
+    let ids: Vec<String> = (0..30).map(|i| format!("\"r{i}\"")).collect();
+    let g = format!("[{}]", ids.join(","));
+    let s = resolve(
+        &c,
+        &format!(r#"{{"same_depth": [{g}], "same_thickness": [{g}]}}"#),
+    )
+    .unwrap();
+    assert_eq!(
+        s.relaxed.len(),
+        s.overlaps.len(),
+        "every pair is one surface"
+    );
+    assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
+    assert!(s.warnings[0].contains(&format!(
+        "{} overlapping pairs of 30 parts",
+        s.overlaps.len()
+    )));
+    assert!(s
+        .order
+        .iter()
+        .filter(|p| p.source == clipflip_structure::OrderSource::Default)
+        .all(|p| p.tie));
+}
