@@ -133,4 +133,10 @@ test('annotations the server refused come back with the history after a reload',
   const strict = reloaded(store);
   strict.store.put([{ id: 'annotations', type: 'annotations', data: { version: 2 } }], 'load');
   assert.equal(restoreHistory(strict.h, storage, 'k'), false);
+  // Annotations changed elsewhere (a state the history never passed through) are not
+  // overwritten: the history is refused.
+  const edited2 = reloaded(store);
+  edited2.store.put([{ id: 'annotations', type: 'annotations', data: { version: 2, view: 'top' } }], 'load');
+  assert.equal(restoreHistory(edited2.h, storage, 'k', { adopt: ['annotations'] }), false);
+  assert.deepEqual(edited2.store.get('annotations').data, { version: 2, view: 'top' });
 });

@@ -134,12 +134,22 @@ export class History {
     // Records in `adopt` may be behind the history: the annotations of a change the
     // server refused were never saved, so the reload brought the previous ones. The
     // history's own are put back (source `restore`, which the app sends on).
+    // Only a record the history passed through: a record changed elsewhere since (a
+    // file edited by hand) is not the history's to overwrite.
     const adopt = new Set(opts.adopt ?? []);
     /** @type {import('./store.js').Rec[]} */
     const adopted = [];
+    const entries = [...saved.undos, saved.current];
     for (const id of adopt) {
       const rec = net.added[id] ?? net.updated[id]?.[1];
-      if (rec && !jsonEqual(this.store.get(id) ?? null, rec)) adopted.push(rec);
+      const now = this.store.get(id) ?? null;
+      if (!rec || jsonEqual(now, rec)) continue;
+      const passed = entries.some((/** @type {Entry} */ e) => {
+        const before = e.diff.updated[id]?.[0] ?? e.diff.removed[id] ?? (id in e.diff.added ? null : undefined);
+        return before !== undefined && jsonEqual(before, now);
+      });
+      if (!passed) return false;
+      adopted.push(rec);
     }
     const rest = (/** @type {Diff} */ d) => ({
       added: Object.fromEntries(Object.entries(d.added).filter(([id]) => !adopt.has(id))),
