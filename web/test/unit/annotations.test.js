@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { setRole, setCopies, setLock, addGroup, removeAt, addInFront, setView, lockKey, setLabel, labelOf, displayName, setUnordered, restorePaintOrder } from '../../app/src/core/annotations.js';
+import { setRole, setCopies, setLock, addGroup, removeAt, addInFront, setView, lockKey, setLabel, labelOf, displayName, setUnordered, restorePaintOrder, withLabels } from '../../app/src/core/annotations.js';
 
 test('role and copies are written only when not the default', () => {
   let a = { version: 1 };
@@ -97,4 +97,13 @@ test('a default paint-order pair is flipped, dropped and restored', () => {
   assert.equal(a.unordered, undefined);
   a = restorePaintOrder(a, 'base', 'arm');
   assert.deepEqual(a, { version: 2 });
+});
+
+test('messages name labelled parts by their labels', () => {
+  const a = setCopies(setLabel({ version: 2 }, 'path2/0', 'Seat'), ['path2/0'], 2);
+  assert.equal(
+    withLabels(a, 'same_depth[0]: `path2/0@1` is locked to 1 but `path2/1` is locked to 5, and the group makes them equal'),
+    'same_depth[0]: `Seat (copy 2)` is locked to 1 but `path2/1` is locked to 5, and the group makes them equal',
+  );
+  assert.equal(withLabels(a, 'parts.path2/0.depth: `path2/0` has 2 copies'), 'parts.path2/0.depth: `Seat` has 2 copies');
 });

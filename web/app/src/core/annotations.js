@@ -244,3 +244,15 @@ export function setView(a, view, opts = {}) {
   else out.view = view;
   return tidy(out);
 }
+
+/**
+ * A message with the parts it quotes (`` `id` ``, `` `id@k` ``) named as the user named
+ * them: the server's messages name ids, which a label replaces where there is one.
+ * @param {Annotations} a @param {string} message
+ */
+export function withLabels(a, message) {
+  return String(message ?? '').replace(/`([^`]+)`/g, (whole, id) => {
+    const base = id.replace(/@\d+$/, '');
+    return partOf(a, base).label || partOf(a, id).label ? `\`${displayName(a, id)}\`` : whole;
+  });
+}

@@ -207,7 +207,7 @@ export class ReferenceArea {
     const rows = [];
     rows.push(h('p', { class: 'error-head', text: built
       ? 'This change cannot be built: these of your annotations cannot all hold.'
-      : `These annotations are not valid: ${err.error}` }));
+      : `These annotations are not valid: ${A.withLabels(ann, err.error)}` }));
     /** @type {{text: string, parts: string[]}[]} */
     const items = err.conflict
       ? err.conflict.map((/** @type {any} */ c) => ({ text: sentence(c.text), parts: c.parts ?? [] }))
