@@ -543,6 +543,10 @@ impl Project {
         if !shaped.is_empty() {
             v["profiles"] = serde_json::to_value(&shaped).expect("serialises");
         }
+        let warnings = self.warnings();
+        if !warnings.is_empty() {
+            v["warnings"] = serde_json::json!(warnings);
+        }
         serde_json::to_string_pretty(&v).expect("serialises")
     }
     /// The guide samples the layout was solved from (empty for a given layout).
@@ -555,6 +559,24 @@ impl Project {
     /// Per clipart part, the profile it was built with and where that came from.
     pub fn profiles(&self) -> &[PartProfile] {
         &self.profiles
+    }
+    /// Every warning of the build, once each: the model's (what was left out), the
+    /// structure's (names ignored, default paint-order pairs relaxed because the user's
+    /// groups and locks made them impossible) and the solver's relaxations.
+    pub fn warnings(&self) -> Vec<String> {
+        let mut out: Vec<String> = Vec::new();
+        let all = self
+            .model
+            .warnings
+            .iter()
+            .chain(&self.structure.warnings)
+            .chain(&self.layout.warnings);
+        for w in all {
+            if !out.contains(w) {
+                out.push(w.clone());
+            }
+        }
+        out
     }
     pub fn model(&self) -> &Model {
         &self.model
@@ -767,5 +789,6 @@ fn placeholder_layout() -> Layout {
         constraints: Vec::new(),
         unattributed: 0,
         rounds: 0,
+        warnings: Vec::new(),
     }
 }
