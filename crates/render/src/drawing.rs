@@ -110,9 +110,10 @@ impl Drawing {
             tones[s.instance][slot].extend(shapes);
         }
         // A profiled part's tone is the visible parts of hundreds of facets: merged into
-        // one shape per tone and simplified to a tenth of a pixel (far below what shows;
-        // the underpaints cover the seams it may open), so that its SVG stays a few
-        // editable paths rather than one polygon per facet.
+        // one shape per tone and, but in the input view (whose regions are the clipart's
+        // exactly), simplified to a tenth of a pixel (far below what shows; the
+        // underpaints cover the seams it may open), so that its SVG stays a few editable
+        // paths rather than one polygon per facet.
         for (mi, m) in model.instances.iter().enumerate() {
             if m.mesh.facets.is_empty() {
                 continue;
@@ -120,7 +121,12 @@ impl Drawing {
             for t in &mut tones[mi] {
                 if t.len() > 1 {
                     let all: Vec<Contour> = t.iter().flatten().cloned().collect();
-                    *t = simplified(&all.simplify_shape(FillRule::NonZero), 0.1 * px);
+                    let merged = all.simplify_shape(FillRule::NonZero);
+                    *t = if scene.input {
+                        merged
+                    } else {
+                        simplified(&merged, 0.1 * px)
+                    };
                 }
             }
             let host = &mut host_visible[mi];

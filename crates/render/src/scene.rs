@@ -131,6 +131,8 @@ pub(crate) struct Scene {
     /// one: itself, except that every facet of a profiled part in its fill tone stands
     /// for the first of them.
     pub host_of: Vec<u32>,
+    /// The clipart's own view: its regions are drawn exactly (never simplified).
+    pub input: bool,
 }
 
 /// Premultiplied channels in 0–1, as both rasters accumulate them.
@@ -319,6 +321,7 @@ impl Scene {
                 })
                 .collect(),
             host_of: Vec::new(),
+            input: camera.input,
         };
         let mut front_surface = vec![0u32; model.instances.len()];
         let mut front_plane = vec![None; model.instances.len()];

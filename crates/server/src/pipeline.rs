@@ -3,7 +3,7 @@
 //!
 //! | method and path | answer |
 //! |---|---|
-//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings, the build's `warnings` (default paint-order pairs relaxed, with the parts named), and for the learned guide its suggested annotations (each with `part`, `key`, `value`, `confidence`, `source`, `applied`), the view it used and the structure as built (suggestions applied); a build that fails is a 422 `{error, key, parts, conflict, last_good, last_build}`: `conflict` the constraints at fault (`kind`, `key`, `parts`, `instances`, `text`), `last_good` the last annotations that built (also kept as `NAME.last-good.json`), `last_build` that build's answer, still what renders show |
+//! | `POST /api/build` | the layout (every instance's `z`, `d`, source), the cost, stage timings, the build's `warnings` (default paint-order pairs relaxed, with the parts named), every part's `profiles` entry (`part`, `profile`, `source`: annotation, suggested or flat, and why), and for the learned guide its suggested annotations (each with `part`, `key`, `value`, `confidence`, `source`, `applied`), the view it used and the structure as built (suggestions applied); a build that fails is a 422 `{error, key, parts, conflict, last_good, last_build}`: `conflict` the constraints at fault (`kind`, `key`, `parts`, `instances`, `text`), `last_good` the last annotations that built (also kept as `NAME.last-good.json`), `last_build` that build's answer, still what renders show |
 //! | `GET /api/render?view=NAME` or `?az=A&el=E`, `&format=svg|png`, `&size=N`, `&step=K` | the scaffold |
 //! | `GET /api/steps?view=NAME` or `?az=A&el=E` | the drawing steps, back to front, as instance ids |
 //!
@@ -280,6 +280,7 @@ fn build_json(built: &Built, t: Instant) -> serde_json::Value {
             "structure": built_structure,
             "samples": p.guide().samples.len(),
             "warnings": p.warnings(),
+            "profiles": p.profiles(),
             "ms": {
                 "total": ms(t.elapsed()),
                 "structure": ms(tm.structure),

@@ -1,6 +1,6 @@
 import { test } from 'node:test';
 import assert from 'node:assert/strict';
-import { setRole, setCopies, setLock, addGroup, removeAt, addInFront, setView, lockKey, setLabel, labelOf, displayName, setUnordered, restorePaintOrder, withLabels } from '../../app/src/core/annotations.js';
+import { setRole, setCopies, setLock, addGroup, removeAt, addInFront, setView, lockKey, setLabel, labelOf, displayName, setUnordered, restorePaintOrder, withLabels, setProfile } from '../../app/src/core/annotations.js';
 
 test('role and copies are written only when not the default', () => {
   let a = { version: 1 };
@@ -106,4 +106,13 @@ test('messages name labelled parts by their labels', () => {
     'same_depth[0]: `Seat (copy 2)` is locked to 1 but `path2/1` is locked to 5, and the group makes them equal',
   );
   assert.equal(withLabels(a, 'parts.path2/0.depth: `path2/0` has 2 copies'), 'parts.path2/0.depth: `Seat` has 2 copies');
+});
+
+test('a profile is set on every selected part and removed for the suggestion', () => {
+  let a = setProfile({ version: 2 }, ['leg', 'seat'], 'round');
+  assert.deepEqual(a.parts, { leg: { profile: 'round' }, seat: { profile: 'round' } });
+  a = setProfile(a, ['seat'], { bevel: 0.4 });
+  assert.deepEqual(a.parts.seat, { profile: { bevel: 0.4 } });
+  a = setProfile(a, ['leg', 'seat'], null);
+  assert.equal(a.parts, undefined, 'auto leaves nothing written');
 });

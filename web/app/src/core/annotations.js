@@ -144,6 +144,21 @@ export function setLabel(a, id, label) {
   return tidy(out);
 }
 
+/**
+ * The shape of parts across their slabs (`profile`): `flat`, `bevel`, `round` or a bevel
+ * object `{bevel: r}`; `null` removes it, so the guide's suggestion applies again.
+ * @param {Annotations} a @param {string[]} ids @param {string | {bevel: number} | null} profile
+ */
+export function setProfile(a, ids, profile) {
+  const out = clone(a);
+  for (const id of ids) {
+    const e = entry(out, id);
+    if (profile === null) delete e.profile;
+    else e.profile = profile;
+  }
+  return tidy(out);
+}
+
 /** The user's name of a part, else its id. @param {Annotations} a @param {string} id */
 export function labelOf(a, id) {
   return partOf(a, id).label ?? id;

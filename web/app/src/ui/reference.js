@@ -386,6 +386,23 @@ export class ReferenceArea {
       });
       rows.push(h('div', { class: 'row' }, [h('span', { class: 'lbl', text: 'Copies' }), copiesInput,
         h('span', { class: 'hint', text: copiesSuggestion ? `suggested (${S.percent(copiesSuggestion.confidence)})` : 'identical objects behind each other (legs, wheels)' })]));
+      // Shape across the slab: the annotation's, else what the build suggested ("auto").
+      const built = (/** @type {string} */ id) => app.layout?.profiles?.find((/** @type {any} */ q) => q.part === id);
+      const name = (/** @type {any} */ p) => (p && typeof p === 'object' ? 'bevel' : p);
+      const given = sel.map((id) => name(A.partOf(ann, id).profile) ?? 'auto');
+      const shape = given.every((g) => g === given[0]) ? given[0] : null;
+      const b0 = built(sel[0]);
+      const note = shape === 'auto' && b0 ? `${name(b0.profile)}${b0.reason ? `: ${b0.reason}` : ''}` : 'how the part fills its depth';
+      rows.push(h('div', { class: 'row', id: 'profile-row' }, [
+        h('span', { class: 'lbl', text: 'Shape' }),
+        h('span', { class: 'seg', role: 'radiogroup', 'aria-label': 'Shape' }, ['auto', 'flat', 'bevel', 'round'].map((p) =>
+          h('button', {
+            'data-profile': p, role: 'radio', 'aria-checked': String(shape === p), text: p,
+            title: p === 'auto' ? 'the guide suggests one (rods and blobs round, cushions bevelled, the rest flat)' : `profile ${p}`,
+            onclick: () => set(A.setProfile(ann, sel, p === 'auto' ? null : p), `shape ${p}`),
+          }))),
+        h('span', { class: 'hint', text: note }),
+      ]));
       if (sel.length === 1 && first) {
         rows.push(h('div', { class: 'row', id: 'drawn-as' }, [h('span', { class: 'lbl', text: 'Drawn as' }), h('span', { class: 'hint', text: drawnAs(first) })]));
         for (const field of /** @type {const} */ (['thickness', 'depth'])) {
@@ -442,7 +459,25 @@ export class ReferenceArea {
     (ann.in_front ?? []).forEach((/** @type {string[]} */ p, /** @type {number} */ i) => chips.push(chip('', p, 'in front of', 'in_front', i)));
     (ann.unordered ?? []).forEach((/** @type {string[]} */ p, /** @type {number} */ i) => chips.push(chip('no order:', p, '·', 'unordered', i)));
     if (chips.length) rows.push(h('div', { class: 'row constraints' }, chips));
+    // A build can land while the user types into a field (a lock, the copies, a name):
+    // the rebuilt field keeps what was typed, the caret and the focus, so the edit is
+    // saved when it is committed rather than lost.
+    const typing = /** @type {HTMLInputElement | null} */ (this.inspector.contains(document.activeElement) && document.activeElement instanceof HTMLInputElement && document.activeElement.type !== 'checkbox' ? document.activeElement : null);
+    const keyOf = (/** @type {Element} */ el) => el.id || el.getAttribute('data-lock') || el.getAttribute('aria-label') || '';
+    const typed = typing && { key: keyOf(typing), value: typing.value, start: typing.selectionStart, end: typing.selectionEnd };
     this.inspector.replaceChildren(...rows);
+    if (typed && typed.key) {
+      const again = [...this.inspector.querySelectorAll('input')].find((el) => keyOf(el) === typed.key);
+      if (again) {
+        again.value = typed.value;
+        again.focus();
+        try {
+          again.setSelectionRange(typed.start, typed.end);
+        } catch {
+          // number inputs have no selection
+        }
+      }
+    }
   }
 }
 
