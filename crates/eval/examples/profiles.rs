@@ -64,8 +64,10 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         cases.len(),
         if exact { "exact" } else { "learned" }
     );
-    // (category, [flat round, suggested round, flat whole, suggested whole], confusion)
-    let rows: Vec<(String, [f64; 4], [usize; 4])> = with_round
+    // (category, [flat round, suggested round, flat whole, suggested whole], confusion,
+    // the learned guide's (truth round, probability) per part)
+    type Row = (String, [f64; 4], [usize; 4], Vec<(bool, f64)>);
+    let rows: Vec<Row> = with_round
         .par_iter()
         .filter_map(|c| {
             let truth = Assembly::from_obj(c.truth_obj.as_bytes()).ok()?;
@@ -75,6 +77,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             // Parts by truth (round or not) and suggestion (round or not):
             // [round→round, round→other, other→round, other→other].
             let mut confusion = [0usize; 4];
+            let mut probs = Vec::new();
             for (k, profiles) in [Profiles::Flat, Profiles::Suggested]
                 .into_iter()
                 .enumerate()
@@ -104,6 +107,9 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                         let truth_round =
                             c.round.iter().any(|r| part_base(r) == part_base(&pp.part));
                         let said_round = pp.profile == clipflip_structure::Profile::Round;
+                        if let Some(p) = pp.round_probability {
+                            probs.push((truth_round, p));
+                        }
                         confusion[2 * usize::from(!truth_round) + usize::from(!said_round)] += 1;
                     }
                 }
@@ -122,17 +128,17 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 out[k] = volume_iou(&t_round, &r_round, 40_000, 7);
                 out[2 + k] = volume_iou(&truth, &recon, 40_000, 7);
             }
-            Some((c.category.clone(), out, confusion))
+            Some((c.category.clone(), out, confusion, probs))
         })
         .collect();
     let mut by: BTreeMap<String, (usize, [f64; 4])> = BTreeMap::new();
     let mut confusion = [0usize; 4];
-    for (_, _, c) in &rows {
+    for (_, _, c, _) in &rows {
         for (acc, x) in confusion.iter_mut().zip(c) {
             *acc += x;
         }
     }
-    for (cat, v, _) in &rows {
+    for (cat, v, _, _) in &rows {
         let e = by.entry(cat.clone()).or_default();
         e.0 += 1;
         for (acc, x) in e.1.iter_mut().zip(v) {
@@ -168,5 +174,19 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
         confusion[2],
         confusion[2] + confusion[3]
     );
+    let probs: Vec<(bool, f64)> = rows.iter().flat_map(|r| r.3.iter().copied()).collect();
+    if !probs.is_empty() {
+        println!("\nlearned round head, by threshold: precision / recall");
+        for t in [0.1, 0.2, 0.3, 0.4, 0.5] {
+            let tp = probs.iter().filter(|(r, p)| *r && *p >= t).count();
+            let fp = probs.iter().filter(|(r, p)| !*r && *p >= t).count();
+            let pos = probs.iter().filter(|(r, _)| *r).count();
+            println!(
+                "  {t:.1}: {:.3} / {:.3}",
+                tp as f64 / (tp + fp).max(1) as f64,
+                tp as f64 / pos.max(1) as f64
+            );
+        }
+    }
     Ok(())
 }

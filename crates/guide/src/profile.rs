@@ -25,6 +25,12 @@ const BLOB_CIRCULARITY: f64 = 0.7;
 /// Slab depth over width above which a part is a long bar seen end-on, kept flat.
 const TOO_DEEP: f64 = 4.0;
 
+/// The learned `round` head's probability from which a part is suggested round. The head
+/// is cautious (few round parts among the training rows): on generated cases it never
+/// saw (`cargo run -p clipflip-eval --release --example profiles -- 2 learned`), 0.5 gives
+/// precision 1.00 and recall 0.23, 0.2 gives 0.94 and 0.54, 0.1 gives 0.91 and 0.72.
+pub const LEARNED_ROUND: f64 = 0.2;
+
 /// Why a profile was suggested, for listings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum ProfileReason {
@@ -63,8 +69,8 @@ impl ProfileReason {
 }
 
 /// The profile suggested for a region extruded `depth` deep, given the learned guide's
-/// probability that the part is round across the view axis where it has one: round at
-/// one half or more, else the rule's bevel for a thick rounded rectangle, else flat.
+/// probability that the part is round across the view axis where it has one: round from
+/// [`LEARNED_ROUND`] up, else the rule's bevel for a thick rounded rectangle, else flat.
 /// Without a probability, [`suggest_profile`].
 pub fn suggest_profile_with(
     region: &Region,
@@ -74,7 +80,7 @@ pub fn suggest_profile_with(
     let Some(p) = round.filter(|p| p.is_finite()) else {
         return suggest_profile(region, depth);
     };
-    if p >= 0.5 {
+    if p >= LEARNED_ROUND {
         return (Profile::Round, ProfileReason::LearnedRound);
     }
     match suggest_profile(region, depth) {
