@@ -18,7 +18,7 @@ pub struct BuildOptions {
     pub tones: Tones,
     /// How far a profiled part's surface may stray from its exact profile, in SVG user
     /// units (chord error of the sampled profile and of its inset rings); default
-    /// `None`: 1/500 of the viewBox's longer side.
+    /// `None`: 1/250 of the viewBox's longer side (two pixels of a 512 px view).
     #[serde(default)]
     pub tolerance: Option<f64>,
 }

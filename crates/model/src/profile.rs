@@ -30,9 +30,10 @@ use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
 use crate::mesh::{FaceKind, FaceTag, Facet, Mesh};
 use crate::Tone;
 
-/// Fewest levels a curved profile is sampled at (a quarter turn in steps under 30°, the
-/// renderer's default crease angle, so that bands never read as creases).
-pub const MIN_LEVELS: usize = 4;
+/// Fewest levels a curved profile is sampled at: a round profile's 75° in steps of 25°
+/// (below the renderer's default crease angle of 30°, so that bands never read as
+/// creases; a bevel's quarter turn takes one more).
+pub const MIN_LEVELS: usize = 3;
 /// Most levels a profile is sampled at.
 pub const MAX_LEVELS: usize = 8;
 /// Most vertices one profiled instance may have (all levels, both sides).
@@ -70,7 +71,7 @@ impl Levels {
 /// The levels of `profile` for a region of inscribed radius `r`, a slab of half depth
 /// `half`, sampled to `tol`; `None` when the profile is flat or too small to see.
 pub(crate) fn levels(profile: &Profile, r: f64, half: f64, tol: f64) -> Option<Levels> {
-    let steps = |angle: f64, rho: f64| -> usize {
+    let steps = |angle: f64, rho: f64, min: usize| -> usize {
         // Chord error of an arc of radius rho in steps of a: rho (1 − cos(a/2)) ≤ tol.
         let c = (1.0 - tol / rho.max(1e-12)).clamp(-1.0, 1.0);
         let a = 2.0 * c.acos();
@@ -79,7 +80,7 @@ pub(crate) fn levels(profile: &Profile, r: f64, half: f64, tol: f64) -> Option<L
         } else {
             MAX_LEVELS
         };
-        n.clamp(MIN_LEVELS, MAX_LEVELS)
+        n.clamp(min, MAX_LEVELS)
     };
     match *profile {
         Profile::Flat => None,
@@ -87,7 +88,7 @@ pub(crate) fn levels(profile: &Profile, r: f64, half: f64, tol: f64) -> Option<L
             if r < 2.0 * tol || half <= 0.0 {
                 return None;
             }
-            let k = steps(ROUND_TOP, r.max(half));
+            let k = steps(ROUND_TOP, r.max(half), MIN_LEVELS);
             let top = ROUND_TOP.sin();
             Some(Levels(
                 (0..=k)
@@ -104,7 +105,11 @@ pub(crate) fn levels(profile: &Profile, r: f64, half: f64, tol: f64) -> Option<L
             if inplane < tol || depth < tol {
                 return None;
             }
-            let k = steps(std::f64::consts::FRAC_PI_2, inplane.max(depth));
+            let k = steps(
+                std::f64::consts::FRAC_PI_2,
+                inplane.max(depth),
+                MIN_LEVELS + 1,
+            );
             Some(Levels(
                 (0..=k)
                     .map(|j| {
@@ -590,8 +595,10 @@ fn build_levels(
                 }
             }
             let cap = (j == k).then_some(FaceKind::Front);
-            // One facet per triangle on the bands (each is its own plane); the top cap is
-            // one planar polygon.
+            // On the bands one facet per triangle (each is its own plane) or per pair of
+            // coplanar triangles making a convex quad (a band along a straight stretch of
+            // the outline is planar: half the faces to draw); the top cap is one planar
+            // polygon.
             if j == k {
                 let tf: Vec<[u32; 3]> = tris.iter().map(|t| t.map(|i| vid[i][0])).collect();
                 add_facet(&mut mesh, rings_f.clone(), &tf, cap);
@@ -601,11 +608,16 @@ fn build_levels(
                     .collect();
                 add_facet(&mut mesh, rings_b, &tb, Some(FaceKind::Back));
             } else {
-                for t in &tris {
-                    let f = t.map(|i| vid[i][0]);
-                    add_facet(&mut mesh, vec![f.to_vec()], &[f], None);
-                    let b = [vid[t[0]][1], vid[t[2]][1], vid[t[1]][1]];
-                    add_facet(&mut mesh, vec![b.to_vec()], &[b], None);
+                let front: Vec<[u32; 3]> = tris.iter().map(|t| t.map(|i| vid[i][0])).collect();
+                for (ring, pair) in planar_pairs(&mesh.positions, &front) {
+                    add_facet(&mut mesh, vec![ring], &pair, None);
+                }
+                let back: Vec<[u32; 3]> = tris
+                    .iter()
+                    .map(|t| [vid[t[0]][1], vid[t[2]][1], vid[t[1]][1]])
+                    .collect();
+                for (ring, pair) in planar_pairs(&mesh.positions, &back) {
+                    add_facet(&mut mesh, vec![ring], &pair, None);
                 }
             }
         }
@@ -637,6 +649,68 @@ fn build_levels(
         return None;
     }
     Some((mesh, lv))
+}
+
+/// The triangles as facets: each with its neighbour across an edge where the two are
+/// coplanar (to rounding) and make a convex quad, else alone. Returns each facet's ring
+/// (counter-clockwise from outside) and its triangles.
+fn planar_pairs(pos: &[P3], tris: &[[u32; 3]]) -> Vec<(Vec<u32>, Vec<[u32; 3]>)> {
+    let normal = |t: &[u32; 3]| {
+        let [a, b, c] = t.map(|i| pos[i as usize]);
+        (b - a).cross(&(c - a))
+    };
+    let mut edge: HashMap<(u32, u32), usize> = HashMap::new();
+    for (ti, t) in tris.iter().enumerate() {
+        for e in 0..3 {
+            edge.insert((t[e], t[(e + 1) % 3]), ti);
+        }
+    }
+    let mut used = vec![false; tris.len()];
+    let mut out = Vec::with_capacity(tris.len());
+    for ti in 0..tris.len() {
+        if used[ti] {
+            continue;
+        }
+        used[ti] = true;
+        let t = tris[ti];
+        let n = normal(&t);
+        let mut merged = None;
+        for e in 0..3 {
+            let (a, b, c) = (t[e], t[(e + 1) % 3], t[(e + 2) % 3]);
+            let Some(&ui) = edge.get(&(b, a)) else {
+                continue;
+            };
+            if used[ui] {
+                continue;
+            }
+            let u = tris[ui];
+            let m = normal(&u);
+            let scale = n.norm() * m.norm();
+            if !(scale > 0.0) || n.cross(&m).norm() > 1e-9 * scale || n.dot(&m) <= 0.0 {
+                continue;
+            }
+            let k = u.iter().position(|&i| i == a).unwrap_or(0);
+            let d = u[(k + 1) % 3];
+            // The quad a → d → b → c, convex where every corner turns the same way as
+            // the triangles (their normal).
+            let q = [a, d, b, c];
+            let convex = (0..4).all(|i| {
+                let (p0, p1, p2) = (
+                    pos[q[i] as usize],
+                    pos[q[(i + 1) % 4] as usize],
+                    pos[q[(i + 2) % 4] as usize],
+                );
+                (p1 - p0).cross(&(p2 - p1)).dot(&n) > 0.0
+            });
+            if convex {
+                used[ui] = true;
+                merged = Some((q.to_vec(), vec![t, u]));
+                break;
+            }
+        }
+        out.push(merged.unwrap_or_else(|| (t.to_vec(), vec![t])));
+    }
+    out
 }
 
 /// Newell's normal of a ring (area-weighted, robust for any planar polygon).

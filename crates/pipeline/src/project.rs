@@ -159,6 +159,12 @@ pub struct PartProfile {
     /// The learned guide's probability that the part is round, where it gave one.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub round_probability: Option<f64>,
+    /// What the guide suggests for a geometry part (applied with
+    /// [`Profiles::Suggested`]), and why.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suggestion: Option<Profile>,
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub suggestion_reason: Option<&'static str>,
 }
 
 /// The model, each part in its profile (see [`crate::Profiles`]).
@@ -172,38 +178,30 @@ fn build_model(
     let mut profiles = Vec::with_capacity(clipart.parts.len());
     for (pi, part) in clipart.parts.iter().enumerate() {
         let ps = &structure.parts[pi];
+        let round = prediction
+            .and_then(|pr| pr.parts.get(pi))
+            .and_then(|pp| pp.round);
+        let suggested = (ps.copies > 0).then(|| {
+            let d = layout.instances.get(ps.first_instance).map_or(0.0, |l| l.d);
+            clipflip_guide::suggest_profile_with(&part.region, d, round)
+        });
         let given = ps.profile.filter(|_| options.profiles != Profiles::Flat);
-        let entry = match given {
-            Some(p) => PartProfile {
-                part: part.id.to_string(),
-                profile: p,
-                source: "annotation",
-                reason: None,
-                round_probability: None,
-            },
-            None if options.profiles == Profiles::Suggested && ps.copies > 0 => {
-                let d = layout.instances.get(ps.first_instance).map_or(0.0, |l| l.d);
-                let round = prediction
-                    .and_then(|pr| pr.parts.get(pi))
-                    .and_then(|pp| pp.round);
-                let (p, why) = clipflip_guide::suggest_profile_with(&part.region, d, round);
-                PartProfile {
-                    part: part.id.to_string(),
-                    profile: p,
-                    source: "suggested",
-                    reason: Some(why.describe()),
-                    round_probability: round,
-                }
-            }
-            None => PartProfile {
-                part: part.id.to_string(),
-                profile: Profile::Flat,
-                source: "flat",
-                reason: None,
-                round_probability: None,
-            },
+        let (profile, source) = match (given, suggested) {
+            (Some(p), _) => (p, "annotation"),
+            (None, Some((p, _))) if options.profiles == Profiles::Suggested => (p, "suggested"),
+            _ => (Profile::Flat, "flat"),
         };
-        profiles.push(entry);
+        profiles.push(PartProfile {
+            part: part.id.to_string(),
+            profile,
+            source,
+            reason: (source == "suggested")
+                .then(|| suggested.map(|(_, why)| why.describe()))
+                .flatten(),
+            round_probability: round,
+            suggestion: suggested.map(|(p, _)| p),
+            suggestion_reason: suggested.map(|(_, why)| why.describe()),
+        });
     }
     let list: Vec<Profile> = profiles.iter().map(|p| p.profile).collect();
     let model = Model::build_profiled(clipart, structure, layout, &list, &options.model)?;
@@ -534,11 +532,11 @@ impl Project {
             guide["object_depth"] = serde_json::json!(p.depth);
         }
         v["guide"] = guide;
-        // Profiles other than flat, with where each came from.
+        // Profiles and suggestions other than flat, with where each came from.
         let shaped: Vec<&PartProfile> = self
             .profiles
             .iter()
-            .filter(|p| !p.profile.is_flat())
+            .filter(|p| !p.profile.is_flat() || p.suggestion.is_some_and(|s| !s.is_flat()))
             .collect();
         if !shaped.is_empty() {
             v["profiles"] = serde_json::to_value(&shaped).expect("serialises");

@@ -86,7 +86,11 @@ fn the_exact_guide_in_the_world_frame_scores_on_the_benchmark() {
         );
         // With the suggested profiles (rounder than these box-built truths), the same
         // layout: the input view unchanged, the solids inside their slabs.
-        let q = Project::open(&svg, Some(&ann), guide, &BuildOptions::default()).unwrap();
+        let suggested = BuildOptions {
+            profiles: Profiles::Suggested,
+            ..BuildOptions::default()
+        };
+        let q = Project::open(&svg, Some(&ann), guide, &suggested).unwrap();
         assert_eq!(
             q.layout(),
             p.layout(),

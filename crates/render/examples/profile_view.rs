@@ -1,6 +1,7 @@
 //! Runs one stage of a view `N` times, for instruction counts under callgrind:
 //! `valgrind --tool=callgrind target/release/examples/profile_view FILE.svg VIEW
-//! svg|png|both|resvg|resvg-png|resvg-fast [N] [SIZE]` (FILE relative to `fixtures/corpus` or absolute).
+//! svg|png|both|resvg|resvg-png|resvg-fast [N] [SIZE]` (FILE relative to `fixtures/corpus` or absolute;
+//! `PROFILED=1` for the suggested profiles).
 
 #[path = "../tests/common/mod.rs"]
 mod common;
@@ -11,7 +12,32 @@ fn main() {
     let args: Vec<String> = std::env::args().collect();
     let path = std::path::Path::new(&args[1]);
     let rel = path.canonicalize().unwrap();
-    let case = common::load_corpus(rel.to_str().unwrap());
+    let mut case = common::load_corpus(rel.to_str().unwrap());
+    // PROFILED=1: the parts in the profiles the guide suggests.
+    if std::env::var_os("PROFILED").is_some() {
+        case = common::with_suggested_profiles(&case, &common::corpus_layout(&case));
+    }
+    if std::env::var_os("COUNT").is_some() {
+        let facets: usize = case
+            .model
+            .instances
+            .iter()
+            .map(|m| m.mesh.facets.len())
+            .sum();
+        let walls: usize = case
+            .model
+            .instances
+            .iter()
+            .map(|m| m.mesh.walls.len())
+            .sum();
+        let verts: usize = case
+            .model
+            .instances
+            .iter()
+            .map(|m| m.mesh.positions.len())
+            .sum();
+        eprintln!("facets {facets} walls {walls} vertices {verts}");
+    }
     let cam = Camera::named(&args[2]).unwrap();
     let what = args[3].as_str();
     let n: usize = args.get(4).map_or(1, |s| s.parse().unwrap());

@@ -307,8 +307,10 @@ impl Scene {
                 .iter()
                 .map(|m| {
                     // No tolerance: a dent however slight keeps the face tests. A profiled
-                    // part's facets are tested against each other whatever its outline.
-                    m.mesh.facets.is_empty() && m.region.holes().is_empty() && {
+                    // part over a convex outline is convex too (its height is a concave
+                    // function of the distance to the outline, which is concave inside a
+                    // convex region), up to the facets' sampling.
+                    m.region.holes().is_empty() && {
                         let ring: Vec<[f64; 2]> = m
                             .region
                             .outer()

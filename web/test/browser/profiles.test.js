@@ -1,5 +1,5 @@
 // Issue 16 in Chromium against a real `clipflip serve`: a part's shape across its slab.
-// The build lists every part's profile and where it came from; the inspector's Shape
+// The build lists every part's profile, where it came from and the guide's suggestion; the inspector's Shape
 // control writes the annotation's `profile` (and "auto" removes it, so the guide's
 // suggestion applies again), and the scaffold is rebuilt with it. A build that lands
 // while a value is being typed keeps it.
@@ -46,13 +46,14 @@ test('profiles: suggested, set by the user, back to auto', { timeout: 180_000 },
 
     const profiles = await page.evaluate(() => window.clipflip.layout.profiles);
     assert.ok(profiles.length > 10, 'every part is listed');
-    assert.ok(profiles.some((p) => p.source === 'suggested' && p.profile === 'round'), JSON.stringify(profiles));
+    assert.ok(profiles.some((p) => p.suggestion === 'round'), JSON.stringify(profiles));
+    assert.ok(profiles.every((p) => p.source === 'flat'), 'suggestions are not applied by default');
 
     await page.locator('#reference').click({ position: { x: 2, y: 2 } });
     await page.locator('#reference path.part[data-id="path1"]').click();
     const auto = page.locator('#profile-row button[data-profile="auto"]');
     assert.equal(await auto.getAttribute('aria-checked'), 'true', 'no annotation: auto');
-    assert.match(await page.locator('#profile-row .hint').textContent(), /flat|bevel|round/);
+    assert.match(await page.locator('#profile-row .hint').textContent(), /suggested|flat/);
 
     await shape('round');
     assert.equal(onDisk().parts.path1.profile, 'round');

@@ -77,7 +77,7 @@ pub struct Args {
     pub attribution: AttributionChoice,
     /// Parts' profiles, as `clipflip build --profiles`: `suggested`, `annotated` or
     /// `flat` (straight extrusions, the paper's).
-    #[arg(long, default_value = "suggested")]
+    #[arg(long, default_value = "annotated")]
     pub profiles: Profiles,
     /// Print JSON instead of the table.
     #[arg(long)]

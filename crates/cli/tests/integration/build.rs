@@ -311,7 +311,8 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
         out
     };
     let a = ann.to_str().unwrap();
-    let shaped = build(&["-a", a], "shaped");
+    let shaped = build(&["-a", a, "--profiles", "suggested"], "shaped");
+    let annotated = build(&["-a", a], "annotated");
     let flat = build(&["-a", a, "--profiles", "flat"], "flat");
     let (ls, lf) = (read_layout(&shaped), read_layout(&flat));
     assert_eq!(
@@ -330,7 +331,25 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
             .any(|p| p["source"] == "suggested" && p["profile"] == "round"),
         "the chair's legs are suggested round: {profiles:?}"
     );
-    assert!(lf.get("profiles").is_none(), "{lf}");
+    // `flat` builds every part flat; the default (`annotated`) only the annotated ones,
+    // and both list the suggestions.
+    for p in lf["profiles"].as_array().unwrap() {
+        assert_eq!(p["profile"], "flat", "{p}");
+    }
+    let la = read_layout(&annotated);
+    for p in la["profiles"].as_array().unwrap() {
+        let want = if p["part"] == "path1" {
+            "annotation"
+        } else {
+            "flat"
+        };
+        assert_eq!(p["source"], want, "{p}");
+    }
+    assert!(la["profiles"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .any(|p| p["suggestion"] == "round"));
     let obj_s = std::fs::read_to_string(shaped.join("model.obj")).unwrap();
     let obj_f = std::fs::read_to_string(flat.join("model.obj")).unwrap();
     assert_eq!(assert_obj_closed(&obj_s), assert_obj_closed(&obj_f));

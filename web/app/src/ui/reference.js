@@ -392,7 +392,8 @@ export class ReferenceArea {
       const given = sel.map((id) => name(A.partOf(ann, id).profile) ?? 'auto');
       const shape = given.every((g) => g === given[0]) ? given[0] : null;
       const b0 = built(sel[0]);
-      const note = shape === 'auto' && b0 ? `${name(b0.profile)}${b0.reason ? `: ${b0.reason}` : ''}` : 'how the part fills its depth';
+      const hint = b0?.suggestion && name(b0.suggestion) !== name(b0.profile) ? ` (suggested: ${name(b0.suggestion)}, ${b0.suggestion_reason})` : '';
+      const note = shape === 'auto' && b0 ? `${name(b0.profile)}${b0.reason ? `: ${b0.reason}` : ''}${hint}` : 'how the part fills its depth';
       rows.push(h('div', { class: 'row', id: 'profile-row' }, [
         h('span', { class: 'lbl', text: 'Shape' }),
         h('span', { class: 'seg', role: 'radiogroup', 'aria-label': 'Shape' }, ['auto', 'flat', 'bevel', 'round'].map((p) =>
