@@ -25,11 +25,12 @@ const BLOB_CIRCULARITY: f64 = 0.7;
 /// Slab depth over width above which a part is a long bar seen end-on, kept flat.
 const TOO_DEEP: f64 = 4.0;
 
-/// The learned `round` head's probability from which a part is suggested round. The head
-/// is cautious (few round parts among the training rows): on generated cases it never
-/// saw (`cargo run -p clipflip-eval --release --example profiles -- 2 learned`), 0.5 gives
-/// precision 1.00 and recall 0.23, 0.2 gives 0.94 and 0.54, 0.1 gives 0.91 and 0.72.
-pub const LEARNED_ROUND: f64 = 0.2;
+/// The learned `round` head's probability from which a part is suggested round. On
+/// generated cases it never saw (`cargo run -p clipflip-eval --release --example
+/// profiles -- 2 learned`) 0.5 gives precision 1.00 and recall 0.23, 0.2 gives 0.94 and
+/// 0.54, 0.1 gives 0.91 and 0.72; on the real clipart of the corpus 0.2 also rounded
+/// wings, seats and a tent (judged by eye), so the cautious 0.5 it is.
+pub const LEARNED_ROUND: f64 = 0.5;
 
 /// Why a profile was suggested, for listings.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
