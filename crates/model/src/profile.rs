@@ -686,7 +686,11 @@ fn planar_pairs(pos: &[P3], tris: &[[u32; 3]]) -> Vec<(Vec<u32>, Vec<[u32; 3]>)>
             let u = tris[ui];
             let m = normal(&u);
             let scale = n.norm() * m.norm();
-            if scale.is_nan() || scale <= 0.0 || n.cross(&m).norm() > 1e-9 * scale || n.dot(&m) <= 0.0 {
+            if scale.is_nan()
+                || scale <= 0.0
+                || n.cross(&m).norm() > 1e-9 * scale
+                || n.dot(&m) <= 0.0
+            {
                 continue;
             }
             let k = u.iter().position(|&i| i == a).unwrap_or(0);

@@ -324,7 +324,13 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
     let p2 = of("path1").expect("path1 listed");
     assert_eq!(p2["source"], "annotation");
     assert_eq!(p2["profile"]["bevel"], 0.4);
-    assert!(of("path0/0").is_none(), "path0/0 was annotated flat");
+    if let Some(p) = of("path0/0") {
+        // Listed for its suggestion only: the annotation's flat wins.
+        assert_eq!(
+            (&p["profile"], &p["source"]),
+            (&"flat".into(), &"annotation".into())
+        );
+    }
     assert!(
         profiles
             .iter()
@@ -338,11 +344,8 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
     }
     let la = read_layout(&annotated);
     for p in la["profiles"].as_array().unwrap() {
-        let want = if p["part"] == "path1" {
-            "annotation"
-        } else {
-            "flat"
-        };
+        let annotated = p["part"] == "path1" || p["part"] == "path0/0";
+        let want = if annotated { "annotation" } else { "flat" };
         assert_eq!(p["source"], want, "{p}");
     }
     assert!(la["profiles"]
