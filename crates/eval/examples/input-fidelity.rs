@@ -3,7 +3,7 @@
 //! paints like resvg's rendering of the clipart at the same size.
 //!
 //! ```text
-//! cargo run -p clipflip-eval --release --example input-fidelity -- DIR [JOBS] [--svg] [--out FILE] [--diff DIR]
+//! cargo run -p clipflip-eval --release --example input-fidelity -- DIR [JOBS] [--svg] [--out FILE] [--diff DIR] [--profiles suggested]
 //! ```
 //!
 //! Agreement: of the pixels covered in either image (alpha > 32), the share where the two
@@ -15,7 +15,7 @@
 //! each file below 0.99 (`--diff-below X`), the scaffold, resvg's rendering and the
 //! disagreeing pixels side by side.
 
-use clipflip_pipeline::{BuildOptions, GuideInput, Project};
+use clipflip_pipeline::{BuildOptions, GuideInput, Profiles, Project};
 use rayon::prelude::*;
 
 const COVERED: u8 = 32;
@@ -100,9 +100,19 @@ fn diff_image(png: &tiny_skia::Pixmap, reference: &tiny_skia::Pixmap) -> Option<
 type Score = Result<(f64, Option<f64>), String>;
 
 /// A file's [`Score`]; with `diff`, the diff image of a file below `below` is written there.
-fn score(data: &[u8], svg: bool, diff: Option<&std::path::Path>, below: f64) -> Score {
-    let project = Project::open(data, None, GuideInput::Learned, &BuildOptions::default())
-        .map_err(|e| e.to_string())?;
+fn score(
+    data: &[u8],
+    svg: bool,
+    diff: Option<&std::path::Path>,
+    below: f64,
+    profiles: Profiles,
+) -> Score {
+    let options = BuildOptions {
+        profiles,
+        ..BuildOptions::default()
+    };
+    let project =
+        Project::open(data, None, GuideInput::Learned, &options).map_err(|e| e.to_string())?;
     let camera = project
         .cameras()
         .map_err(|e| e.to_string())?
@@ -169,6 +179,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
     let mut out = None;
     let mut diff: Option<std::path::PathBuf> = None;
     let mut below = 0.99;
+    let mut profiles = Profiles::default();
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -176,6 +187,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             "--out" => out = args.next(),
             "--diff" => diff = args.next().map(Into::into),
             "--diff-below" => below = args.next().ok_or("--diff-below takes a number")?.parse()?,
+            "--profiles" => profiles = args.next().ok_or("--profiles takes a mode")?.parse()?,
             _ if dir.is_none() => dir = Some(std::path::PathBuf::from(a)),
             _ => jobs = a.parse()?,
         }
@@ -203,7 +215,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
                 let r = std::fs::read(f).map_err(|e| e.to_string()).and_then(|d| {
                     let stem = f.file_stem().unwrap_or_default().to_string_lossy();
                     let path = diff.as_ref().map(|d| d.join(format!("{stem}.png")));
-                    std::panic::catch_unwind(|| score(&d, svg, path.as_deref(), below))
+                    std::panic::catch_unwind(|| score(&d, svg, path.as_deref(), below, profiles))
                         .unwrap_or_else(|_| Err("PANIC".to_string()))
                 });
                 (name, r)

@@ -65,7 +65,7 @@ impl Model {
     ) -> Result<Model, Error> {
         let tol = options
             .tolerance
-            .unwrap_or_else(|| clipart.view_box.width().max(clipart.view_box.height()) / 500.0);
+            .unwrap_or_else(|| clipart.view_box.width().max(clipart.view_box.height()) / 250.0);
         if !(tol.is_finite() && tol > 0.0) {
             return Err(Error::Value {
                 id: "tolerance".into(),

@@ -30,10 +30,11 @@ use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
 use crate::mesh::{FaceKind, FaceTag, Facet, Mesh};
 use crate::Tone;
 
-/// Fewest levels a curved profile is sampled at: a round profile's 75° in steps of 25°
-/// (below the renderer's default crease angle of 30°, so that bands never read as
-/// creases; a bevel's quarter turn takes one more).
-pub const MIN_LEVELS: usize = 3;
+/// Fewest levels a curved profile is sampled at: a round profile's 75° in steps under
+/// 20°, a bevel's quarter turn in 22.5° (below the renderer's default crease angle of
+/// 30°, so that bands never read as creases, and fine enough that the cel bands' borders
+/// stay smooth).
+pub const MIN_LEVELS: usize = 4;
 /// Most levels a profile is sampled at.
 pub const MAX_LEVELS: usize = 8;
 /// Most vertices one profiled instance may have (all levels, both sides).

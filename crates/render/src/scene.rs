@@ -307,10 +307,10 @@ impl Scene {
                 .iter()
                 .map(|m| {
                     // No tolerance: a dent however slight keeps the face tests. A profiled
-                    // part over a convex outline is convex too (its height is a concave
-                    // function of the distance to the outline, which is concave inside a
-                    // convex region), up to the facets' sampling.
-                    m.region.holes().is_empty() && {
+                    // part is tested facet against facet whatever its outline: its bands
+                    // are convex only up to their sampling, and facets drawn twice where
+                    // they fold would not tile.
+                    m.mesh.facets.is_empty() && m.region.holes().is_empty() && {
                         let ring: Vec<[f64; 2]> = m
                             .region
                             .outer()
@@ -328,7 +328,11 @@ impl Scene {
         let mut front_surface = vec![0u32; model.instances.len()];
         let mut front_plane = vec![None; model.instances.len()];
         for (mi, m) in model.instances.iter().enumerate() {
-            if !m.mesh.facets.is_empty() {
+            // From the input view a profiled part is drawn as its prism's front cap: the
+            // clipart draws it flat, and its curved surface, dipping to the slab's middle
+            // at the outline, would let a flat part behind show through along its rim.
+            let profiled = !m.mesh.facets.is_empty();
+            if profiled && !camera.input {
                 if let Some(host) = s.add_profiled(model, mi, camera, cos_crease, options) {
                     front_surface[mi] = host;
                     front_plane[mi] = Some([0.0; 3]);
@@ -446,13 +450,25 @@ impl Scene {
             };
             for (t, tag) in triangles.iter().zip(&m.mesh.tags) {
                 let surf = match tag.kind {
+                    // A profiled part's facets facing the input viewer, flattened onto
+                    // its front cap (see above); the rest faces away.
+                    _ if profiled => match tag.kind {
+                        FaceKind::Front | FaceKind::Band if tag.tone == Tone::Fill => fs,
+                        _ => continue,
+                    },
                     FaceKind::Front => fs,
                     FaceKind::Back => bs,
                     FaceKind::Wall | FaceKind::Band => wall0 + tag.wall,
                 };
                 if faces_camera(surf) {
                     let p = t.map(|i| {
-                        let (x, y, d) = camera.project(&pos[i as usize]);
+                        let q = if profiled {
+                            let v = frame.to_view(pos[i as usize]);
+                            frame.to_world(P3::new(v.x, v.y, m.front))
+                        } else {
+                            pos[i as usize]
+                        };
+                        let (x, y, d) = camera.project(&q);
                         [x, y, d]
                     });
                     s.tris.push(Tri { p, surface: surf });
