@@ -64,7 +64,7 @@ pub struct BuildOptions {
 
 /// Where parts' profiles (their shape across the slab) come from. The guide's suggestion
 /// is worked out and reported whatever the choice; it is applied only with `Suggested`,
-/// not yet the default: a view of curved parts costs 3–7× a flat one today (BENCHMARKS.md,
+/// not yet the default: a view of curved parts costs 3–12× a flat one today (BENCHMARKS.md,
 /// "Profiles"), beyond what the app's instant re-solve can spend.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Profiles {
