@@ -47,7 +47,17 @@ pub struct Mesh {
     /// curved bands. Empty for a prism, whose caps are its region.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub facets: Vec<Facet>,
+    /// Whether a profiled part's solid is convex: the plane of every facet and wall has
+    /// every vertex on its inner side (see [`Mesh::supports_every_plane`]). Its faces
+    /// facing a camera then never hide each other. False for a prism, whose convexity
+    /// follows from its region.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub convex: bool,
 }
+
+/// Most `faces × vertices` for which [`Mesh::supports_every_plane`] checks convexity
+/// (a few milliseconds).
+pub const CONVEXITY_CHECK_LIMIT: usize = 4_000_000;
 
 /// One planar face of a profiled part.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -78,6 +88,41 @@ impl Mesh {
             .collect();
         bad.sort_unstable();
         bad
+    }
+
+    /// Whether every vertex lies on the inner side of the plane of every facet and wall
+    /// (to `tol`, a distance): the definition of a convex polyhedron, checked directly,
+    /// in `O(faces × vertices)`; false past [`CONVEXITY_CHECK_LIMIT`] of that product
+    /// (such a part keeps its faces' tests against each other: slower, never wrong).
+    pub fn supports_every_plane(&self, tol: f64) -> bool {
+        let faces = self.facets.len() + self.walls.len();
+        if faces == 0 || faces.saturating_mul(self.positions.len()) > CONVEXITY_CHECK_LIMIT {
+            return false;
+        }
+        let rings = self
+            .facets
+            .iter()
+            .map(|f| f.rings[0].as_slice())
+            .chain(self.walls.iter().map(|w| w.as_slice()));
+        rings.into_iter().all(|ring| {
+            let p = |i: u32| self.positions[i as usize];
+            let mut n = clipflip_geom::V3::zeros();
+            for i in 0..ring.len() {
+                let (a, b) = (p(ring[i]), p(ring[(i + 1) % ring.len()]));
+                n += clipflip_geom::V3::new(
+                    (a.y - b.y) * (a.z + b.z),
+                    (a.z - b.z) * (a.x + b.x),
+                    (a.x - b.x) * (a.y + b.y),
+                );
+            }
+            let len = n.norm();
+            if !(len > 0.0) {
+                return false;
+            }
+            let n = n / len;
+            let o = p(ring[0]);
+            self.positions.iter().all(|q| n.dot(&(q - o)) <= tol)
+        })
     }
 
     /// Signed volume (positive for outward-facing triangles).

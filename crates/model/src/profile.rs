@@ -5,8 +5,11 @@
 //! surface as far behind (`h` rises from the outline to 1, so the solid touches both faces
 //! of the slab). Each level is the region inset by `δ_j` (i_overlay's outline offset with
 //! round joins: the level sets of the region's distance transform); consecutive levels are
-//! joined by a band triangulated between their rings (earcut), and the innermost level is
-//! a flat cap. Level 0 is the region's own outline, so the silhouette from the input view
+//! joined by a band, and the innermost level is a flat cap. A band between one ring and
+//! the one ring inside it is lofted, a strip of triangles each spanning both rings (over
+//! convex rings their convex hull, so that a convex outline gives a convex solid, whose
+//! faces the renderer need not test against each other); a band whose level changes
+//! topology (a lobe splits off, a hole meets the outline) is triangulated by earcut. Level 0 is the region's own outline, so the silhouette from the input view
 //! is the region exactly. A round profile samples an ellipse over the distance
 //! (`δ = R (1 − cos θ)`, `h ∝ sin θ`, `R` the inscribed radius), as Igarashi et al.'s Teddy
 //! (1999) and Dvorožňák et al.'s Monster Mash (2020) inflate a drawn region: a rod of even
@@ -17,7 +20,8 @@
 //! than a body of revolution would be (its depth follows the distance to the outline, not
 //! the local width). The number of levels follows the tolerance (chord error of the
 //! sampled ellipse), between [`MIN_LEVELS`] and [`MAX_LEVELS`]; each inset ring is
-//! simplified to the tolerance. A profile that would need more than
+//! simplified to the tolerance where every band can then be lofted (a strip with no fold
+//! proves the rings nested), else to a third of the gap between levels. A profile that would need more than
 //! [`MAX_PROFILE_VERTICES`] vertices, or whose bands do not close, is left flat.
 
 use std::collections::HashMap;
@@ -30,11 +34,11 @@ use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
 use crate::mesh::{FaceKind, FaceTag, Facet, Mesh};
 use crate::Tone;
 
-/// Fewest levels a curved profile is sampled at: a round profile's 75° in steps under
-/// 20°, a bevel's quarter turn in 22.5° (below the renderer's default crease angle of
-/// 30°, so that bands never read as creases, and fine enough that the cel bands' borders
-/// stay smooth).
-pub const MIN_LEVELS: usize = 4;
+/// Fewest steps a round profile is sampled in (its 75° in steps of 25° at most; a bevel's
+/// quarter turn takes one fewer). More where the tolerance needs them: the steps follow
+/// the chord error of the profile's ellipse. The renderer draws no crease between the
+/// facets of a profile, so coarse steps read as one smooth surface with flat tones.
+pub const MIN_LEVELS: usize = 3;
 /// Most levels a profile is sampled at.
 pub const MAX_LEVELS: usize = 8;
 /// Most vertices one profiled instance may have (all levels, both sides).
@@ -109,7 +113,7 @@ pub(crate) fn levels(profile: &Profile, r: f64, half: f64, tol: f64) -> Option<L
             let k = steps(
                 std::f64::consts::FRAC_PI_2,
                 inplane.max(depth),
-                MIN_LEVELS + 1,
+                MIN_LEVELS - 1,
             );
             Some(Levels(
                 (0..=k)
@@ -327,16 +331,24 @@ pub(crate) fn profiled(
     // vanishes) two levels' rings can pass too close for earcut, which then leaves a gap
     // and the solid does not close: the levels are tried again a little further out,
     // where the rings meet elsewhere.
-    [1.0, 0.93, 0.85].into_iter().find_map(|scale| {
-        let mut l = lv.clone();
-        for s in &mut l.0 {
-            s[0] *= scale;
-        }
-        build_levels(region, &base, mid, half, frame, l, tol)
-    })
+    //
+    // First with every inset ring simplified to the tolerance (few facets; accepted only
+    // when every band could be lofted, which proves the rings nested), then to a share of
+    // the gap between levels (rings that keep their order wherever they are).
+    [(true, 1.0), (false, 1.0), (false, 0.93), (false, 0.85)]
+        .into_iter()
+        .find_map(|(loose, scale)| {
+            let mut l = lv.clone();
+            for s in &mut l.0 {
+                s[0] *= scale;
+            }
+            build_levels(region, &base, mid, half, frame, l, tol, loose)
+        })
 }
 
-/// [`profiled`] at the given levels.
+/// [`profiled`] at the given levels; `loose`: inset rings simplified to `tol`, and
+/// every band lofted (else `None`).
+#[allow(clippy::too_many_arguments)]
 fn build_levels(
     region: &Region,
     base: &[Vec<[f64; 2]>],
@@ -345,6 +357,7 @@ fn build_levels(
     frame: &Frame,
     mut lv: Levels,
     tol: f64,
+    loose: bool,
 ) -> Option<(Mesh, Levels)> {
     let k = lv.0.len() - 1;
 
@@ -367,7 +380,7 @@ fn build_levels(
         } else {
             f64::INFINITY
         });
-        let level_tol = tol.min(0.3 * gap);
+        let level_tol = if loose { tol } else { tol.min(0.3 * gap) };
         let mut level = inset(base, lv.0[j][0], level_tol);
         if level.is_empty() && j == k {
             // Shrink the top level until it has area.
@@ -495,7 +508,27 @@ fn build_levels(
                 rings_f.push(rf);
                 rings_b.push(rb);
             }
-            let idx = earcutr::earcut(&flat, &holes, 2).ok()?;
+            // A band between one ring and one ring inside it (the usual case) is lofted:
+            // a strip of triangles each spanning both rings, which over convex rings is
+            // their convex hull (no fold, and coplanar pairs merge into trapezoids).
+            // Anything else, or a strip that would fold in the plane, is left to earcut.
+            let lofted = match face.as_slice() {
+                [_, _] if j < k => {
+                    let n0 = holes[0];
+                    let outer: Vec<usize> = (0..n0).collect();
+                    // The inner ring runs clockwise as the face's hole: counter-clockwise
+                    // reversed.
+                    let inner: Vec<usize> = (n0..vid.len()).rev().collect();
+                    loft(&flat, &outer, &inner)
+                }
+                _ => None,
+            };
+            let idx = match lofted {
+                Some(idx) => idx,
+                // Loose rings may cross where they could not be lofted.
+                None if loose && j < k => return None,
+                None => earcutr::earcut(&flat, &holes, 2).ok()?,
+            };
             if idx.is_empty() {
                 return None;
             }
@@ -649,7 +682,126 @@ fn build_levels(
     if !mesh.open_edges().is_empty() || mesh.volume() <= 0.0 {
         return None;
     }
+    // A fold far below the tolerance cannot be seen, and the faces' tests against each
+    // other are what a curved part costs a view.
+    let extent = mesh.bounds().map_or(0.0, |(lo, hi)| (hi - lo).amax());
+    mesh.convex = mesh.supports_every_plane(1e-7 * extent);
     Some((mesh, lv))
+}
+
+/// A strip of triangles between the counter-clockwise ring `outer` and the
+/// counter-clockwise ring `inner` lying inside it (indices into `flat`, x y pairs), each
+/// triangle with corners on both rings, counter-clockwise; `None` when no strip without a
+/// fold was found.
+///
+/// Over two convex rings the strip merges their edges by direction (as the convex hull of
+/// two convex polygons in parallel planes is made): each edge of one ring is joined to the
+/// other ring's vertex farthest out along the edge's normal. Otherwise the strip advances
+/// on the ring whose next diagonal is shorter (Fuchs, Kedem and Uselton's greedy rule).
+/// Either way every triangle must turn counter-clockwise: the strip's boundary is the two
+/// nested rings, so triangles all positively oriented cover the annulus between them
+/// exactly once (the degree of the map), a valid triangulation.
+fn loft(flat: &[f64], outer: &[usize], inner: &[usize]) -> Option<Vec<usize>> {
+    let at = |i: usize| [flat[2 * i], flat[2 * i + 1]];
+    let cross = |a: [f64; 2], b: [f64; 2], c: [f64; 2]| {
+        (b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1])
+    };
+    let (n, m) = (outer.len(), inner.len());
+    if n < 3 || m < 3 {
+        return None;
+    }
+    let ring = |r: &[usize]| -> Vec<[f64; 2]> { r.iter().map(|&i| at(i)).collect() };
+    let (a, b) = (ring(outer), ring(inner));
+    let convex = |p: &[[f64; 2]]| {
+        let k = p.len();
+        (0..k).all(|i| cross(p[i], p[(i + 1) % k], p[(i + 2) % k]) >= 0.0)
+    };
+    // The size of the rings, for the fold test's tolerance.
+    let scale = a
+        .iter()
+        .fold(0.0f64, |s, p| s.max(p[0].abs()).max(p[1].abs()))
+        .max(1e-300);
+    let min_area = 1e-12 * scale * scale;
+    let mut tris: Vec<usize> = Vec::with_capacity(3 * (n + m));
+    if convex(&a) && convex(&b) {
+        // Start both at their lowest vertex (the leftmost of ties): the edge leaving it
+        // has a direction in [0, π), and the directions then grow by each turn to < 2π.
+        let lowest = |p: &[[f64; 2]]| {
+            (0..p.len())
+                .min_by(|&x, &y| {
+                    p[x][1]
+                        .total_cmp(&p[y][1])
+                        .then(p[x][0].total_cmp(&p[y][0]))
+                })
+                .unwrap_or(0)
+        };
+        let angles = |p: &[[f64; 2]], s: usize| -> Vec<f64> {
+            let k = p.len();
+            let dir = |i: usize| {
+                let (u, v) = (p[(s + i) % k], p[(s + i + 1) % k]);
+                [v[0] - u[0], v[1] - u[1]]
+            };
+            let d0 = dir(0);
+            let mut acc = d0[1].atan2(d0[0]);
+            let mut out = Vec::with_capacity(k);
+            out.push(acc);
+            for i in 1..k {
+                let (u, v) = (dir(i - 1), dir(i));
+                acc += (u[0] * v[1] - u[1] * v[0]).atan2(u[0] * v[0] + u[1] * v[1]);
+                out.push(acc);
+            }
+            out
+        };
+        let (sa, sb) = (lowest(&a), lowest(&b));
+        let (ta, tb) = (angles(&a, sa), angles(&b, sb));
+        let (mut i, mut j) = (0, 0);
+        while i < n || j < m {
+            let take_a = j == m || (i < n && ta[i] <= tb[j]);
+            if take_a {
+                tris.extend([
+                    outer[(sa + i) % n],
+                    outer[(sa + i + 1) % n],
+                    inner[(sb + j) % m],
+                ]);
+                i += 1;
+            } else {
+                tris.extend([
+                    outer[(sa + i) % n],
+                    inner[(sb + j + 1) % m],
+                    inner[(sb + j) % m],
+                ]);
+                j += 1;
+            }
+        }
+    } else {
+        let d2 = |p: [f64; 2], q: [f64; 2]| (p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2);
+        let sb = (0..m)
+            .min_by(|&x, &y| d2(a[0], b[x]).total_cmp(&d2(a[0], b[y])))
+            .unwrap_or(0);
+        let (mut i, mut j) = (0, 0);
+        while i < n || j < m {
+            let (p, q) = (a[i % n], b[(sb + j) % m]);
+            let (p1, q1) = (a[(i + 1) % n], b[(sb + j + 1) % m]);
+            let ok_a = i < n && cross(p, p1, q) > min_area;
+            let ok_b = j < m && cross(p, q1, q) > min_area;
+            let take_a = match (ok_a, ok_b) {
+                (true, true) => d2(p1, q) <= d2(p, q1),
+                (true, false) => true,
+                (false, true) => false,
+                (false, false) => return None,
+            };
+            if take_a {
+                tris.extend([outer[i % n], outer[(i + 1) % n], inner[(sb + j) % m]]);
+                i += 1;
+            } else {
+                tris.extend([outer[i % n], inner[(sb + j + 1) % m], inner[(sb + j) % m]]);
+                j += 1;
+            }
+        }
+    }
+    tris.chunks_exact(3)
+        .all(|t| cross(at(t[0]), at(t[1]), at(t[2])) > min_area)
+        .then_some(tris)
 }
 
 /// The triangles as facets: each with its neighbour across an edge where the two are
@@ -924,6 +1076,106 @@ mod tests {
             .filter(|f| f.kind == FaceKind::Front)
             .count();
         assert_eq!(caps, 1);
+    }
+
+    /// Over a convex outline the bands are lofted between convex rings, and the solid is
+    /// convex (every facet's plane supports it), round or bevelled, in every view frame;
+    /// a band along a straight stretch of the outline is planar, so most band facets are
+    /// trapezoids. A ring with a hole or an L is not convex, and still closes.
+    #[test]
+    fn convex_outlines_give_convex_solids_and_others_close() {
+        let profiles = [Profile::Round, Profile::Bevel { radius: 0.25 }];
+        for view in View::ALL {
+            let f = Frame::new(view, 4.0);
+            for profile in &profiles {
+                for region in [
+                    disc(10.0, 96),
+                    Region::new(rect(0.0, 0.0, 30.0, 8.0), vec![]),
+                ] {
+                    let (m, _) = profiled(&region, 3.0, -5.0, &f, profile, 0.05).unwrap();
+                    assert!(m.open_edges().is_empty(), "{view} {profile:?}");
+                    assert!(m.convex, "{view} {profile:?} {:?}", region.bbox());
+                }
+                let rect_solid = profiled(
+                    &Region::new(rect(0.0, 0.0, 30.0, 8.0), vec![]),
+                    3.0,
+                    -5.0,
+                    &f,
+                    profile,
+                    0.05,
+                )
+                .unwrap()
+                .0;
+                let bands: Vec<&Facet> = rect_solid
+                    .facets
+                    .iter()
+                    .filter(|x| x.kind == FaceKind::Band)
+                    .collect();
+                let quads = bands.iter().filter(|x| x.rings[0].len() == 4).count();
+                assert!(2 * quads >= bands.len(), "{quads} of {}", bands.len());
+                let l = Region::new(
+                    Ring::new(vec![
+                        Point::new(0.0, 0.0),
+                        Point::new(20.0, 0.0),
+                        Point::new(20.0, 6.0),
+                        Point::new(6.0, 6.0),
+                        Point::new(6.0, 20.0),
+                        Point::new(0.0, 20.0),
+                    ])
+                    .unwrap(),
+                    vec![],
+                );
+                let tyre = Region::new(
+                    disc(10.0, 64).outer().clone(),
+                    vec![disc(5.0, 48).outer().clone()],
+                );
+                for region in [l, tyre] {
+                    let (m, _) = profiled(&region, 3.0, -5.0, &f, profile, 0.05).unwrap();
+                    assert!(m.open_edges().is_empty(), "{view} {profile:?}");
+                    assert!(m.volume() > 0.0);
+                    assert!(!m.convex, "{view} {profile:?} {:?}", region.bbox());
+                }
+            }
+        }
+    }
+
+    /// The strip between two nested rings covers the annulus once: its triangles all
+    /// turn counter-clockwise and their areas add up to the annulus's, convex or not.
+    #[test]
+    fn a_loft_triangulates_the_annulus() {
+        let ring = |pts: &[[f64; 2]]| pts.to_vec();
+        let square = ring(&[[0.0, 0.0], [10.0, 0.0], [10.0, 10.0], [0.0, 10.0]]);
+        let inner = ring(&[[2.0, 2.0], [8.0, 2.0], [8.0, 8.0], [5.0, 8.5], [2.0, 8.0]]);
+        // A star-ish outer ring (not convex) round a small square.
+        let star: Vec<[f64; 2]> = (0..16)
+            .map(|i| {
+                let a = std::f64::consts::TAU * i as f64 / 16.0;
+                let r = if i % 2 == 0 { 10.0 } else { 7.0 };
+                [r * a.cos(), r * a.sin()]
+            })
+            .collect();
+        let small = ring(&[[-2.0, -2.0], [2.0, -2.0], [2.0, 2.0], [-2.0, 2.0]]);
+        for (o, i) in [(&square, &inner), (&star, &small)] {
+            let mut flat: Vec<f64> = o.iter().chain(i.iter()).flatten().copied().collect();
+            flat.shrink_to_fit();
+            let outer: Vec<usize> = (0..o.len()).collect();
+            let inner_idx: Vec<usize> = (o.len()..o.len() + i.len()).collect();
+            let tris = loft(&flat, &outer, &inner_idx).expect("a strip");
+            assert_eq!(tris.len(), 3 * (o.len() + i.len()));
+            let at = |k: usize| [flat[2 * k], flat[2 * k + 1]];
+            let sum: f64 = tris
+                .chunks_exact(3)
+                .map(|t| {
+                    let (a, b, c) = (at(t[0]), at(t[1]), at(t[2]));
+                    let area =
+                        0.5 * ((b[0] - a[0]) * (c[1] - a[1]) - (c[0] - a[0]) * (b[1] - a[1]));
+                    assert!(area > 0.0);
+                    area
+                })
+                .sum();
+            let want = signed_area(o) - signed_area(i);
+            assert!((sum - want).abs() < 1e-9 * want, "{sum} vs {want}");
+        }
     }
 
     #[test]

@@ -37,6 +37,21 @@ fn main() {
             .map(|m| m.mesh.positions.len())
             .sum();
         eprintln!("facets {facets} walls {walls} vertices {verts}");
+        if std::env::var("COUNT").as_deref() == Ok("2") {
+            for m in &case.model.instances {
+                if !m.mesh.facets.is_empty() {
+                    eprintln!(
+                        "  {} {:?} levels {} facets {} outline {} convex {}",
+                        m.id,
+                        m.profile,
+                        m.levels.0.len(),
+                        m.mesh.facets.len(),
+                        m.region.outer().points().len(),
+                        m.mesh.convex
+                    );
+                }
+            }
+        }
     }
     let cam = Camera::named(&args[2]).unwrap();
     let what = args[3].as_str();

@@ -307,10 +307,13 @@ impl Scene {
                 .iter()
                 .map(|m| {
                     // No tolerance: a dent however slight keeps the face tests. A profiled
-                    // part is tested facet against facet whatever its outline: its bands
-                    // are convex only up to their sampling, and facets drawn twice where
-                    // they fold would not tile.
-                    m.mesh.facets.is_empty() && m.region.holes().is_empty() && {
+                    // part is convex when its mesh is (checked plane by plane when it was
+                    // built), not by its outline: facets drawn twice where a band folds
+                    // would not tile.
+                    if !m.mesh.facets.is_empty() {
+                        return m.mesh.convex;
+                    }
+                    m.region.holes().is_empty() && {
                         let ring: Vec<[f64; 2]> = m
                             .region
                             .outer()
@@ -722,7 +725,11 @@ impl Scene {
                 continue;
             };
             let (f1, f2) = (facing[k1], facing[k2]);
-            let crease = normals[k1].dot(&normals[k2]) < cos_crease;
+            // The profile is smooth across its levels (its samples are points of one
+            // curved surface, whatever angle two neighbouring facets make): only the
+            // corners of the outline, between walls, are creases, as on a prism.
+            let walls = m.mesh.facets.len();
+            let crease = k1 >= walls && k2 >= walls && normals[k1].dot(&normals[k2]) < cos_crease;
             if f1 != f2 || (f1 && f2 && crease) {
                 self.edges.push(Edge {
                     a: proj(a),

@@ -141,7 +141,9 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     await page.waitForFunction(() => /^1 \/ \d+$/.test(document.getElementById('step-label').textContent));
     const label = await page.locator('#step-label').textContent();
     const n = Number(label.split('/')[1]);
-    assert.ok(n >= 10, `${n} steps`);
+    // The chair's parts seen from the top, hidden ones skipped (how many the guide's
+    // layout hides varies; the chair has 13 parts).
+    assert.ok(n >= 5 && n <= 19, `${n} steps`);
     // Steps skip what the view hides: each names the server's step that highlights it.
     const server = await page.evaluate(() => window.clipflip.stepServer);
     assert.equal(server.length, n);

@@ -124,36 +124,55 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
   await t.test('snapping to the scaffold: the marker, the snapped corners, the toggle', { skip: !pipeline && 'this build has no scaffold renderer' }, async () => {
     await page.locator('#views button[data-view="top"]').click();
     await scaffoldReady('top');
-    // A vertex of the seat's outline in the top view, in document units.
+    // A vertex of the seat's outline in the top view, in document units: the one with the
+    // most room round it (no other vertex or edge midpoint of the scaffold near), so that
+    // the pointer beside it can only snap to it, whatever the guide's layout.
     const v = await page.evaluate(() => {
-      const lines = window.clipflip.editor.scaffoldLines.filter((l) => l.instance === 'path5' && l.closed);
-      const pts = lines.flatMap((l) => l.points);
-      pts.sort((a, b) => a[0] + a[1] - (b[0] + b[1]));
-      return pts[0];
+      const all = window.clipflip.editor.scaffoldLines;
+      const others = all.flatMap((l) => l.points.flatMap((p, i) => {
+        const n = l.points.length;
+        if (i === n - 1 && !l.closed) return [p];
+        const q = l.points[(i + 1) % n];
+        return [p, [(p[0] + q[0]) / 2, (p[1] + q[1]) / 2]];
+      }));
+      const room = (v) => Math.min(...others.filter((o) => o[0] !== v[0] || o[1] !== v[1]).map((o) => Math.hypot(o[0] - v[0], o[1] - v[1])));
+      // Room on the canvas (512 units) for a rectangle drawn from it to the lower right.
+      const seat = all.filter((l) => l.instance === 'path5' && l.closed).flatMap((l) => l.points).filter((p) => p[0] < 380 && p[1] < 340);
+      seat.sort((a, b) => room(b) - room(a));
+      return seat.length && room(seat[0]) > 6 ? seat[0] : null;
     });
-    assert.ok(v, 'the seat is in the top view');
+    assert.ok(v, 'the seat is in the top view, with a vertex clear of the others');
     await page.locator('#tools button[data-tool="rect"]').click();
-    const near1 = await toScreen(v[0] + 3, v[1] + 2);
+    const near1 = await toScreen(v[0] + 1.5, v[1] + 1);
     await page.mouse.move(near1[0], near1[1]);
     await page.waitForSelector('#canvas .snap-marker');
     assert.equal(await page.locator('#canvas .snap-marker').getAttribute('data-kind'), 'vertex');
-    await drag([v[0] + 3, v[1] + 2], [v[0] + 150, v[1] + 90]);
+    // The far corner where nothing of the scaffold is near (the line below snaps to it).
+    const far = await page.evaluate((v) => {
+      const pts = window.clipflip.editor.scaffoldLines.flatMap((l) => l.points);
+      const room = (p) => Math.min(...pts.map((o) => Math.hypot(o[0] - p[0], o[1] - p[1])));
+      for (const [dx, dy] of [[100, 60], [120, 80], [80, 50], [60, 90], [110, 30], [40, 40]]) {
+        if (room([v[0] + dx, v[1] + dy]) > 12) return [v[0] + dx, v[1] + dy];
+      }
+      return [v[0] + 100, v[1] + 60];
+    }, v);
+    await drag([v[0] + 1.5, v[1] + 1], far);
     const r = (await shapes()).at(-1);
     assert.equal(r.kind, 'rect');
     assert.ok(near(r.x, v[0], 1e-9) && near(r.y, v[1], 1e-9), `corner ${r.x},${r.y} on the vertex ${v}`);
     await page.screenshot({ path: screenshotPath('snapping.png') });
     // The toggle off: the same gesture is not pulled.
     await page.locator('#snap').uncheck();
-    await drag([v[0] + 3, v[1] + 2], [v[0] + 150, v[1] + 90]);
+    await drag([v[0] + 1.5, v[1] + 1], far);
     const free = (await shapes()).at(-1);
-    assert.ok(!near(free.x, v[0], 0.5), 'not snapped with the toggle off');
+    assert.ok(!near(free.x, v[0], 0.2), 'not snapped with the toggle off');
     assert.equal(await page.locator('#canvas .snap-marker').count(), 0);
     await page.locator('#snap').check();
     // Snapping to the user's own shapes: a line from the first rectangle's far corner.
     await page.locator('#tools button[data-tool="line"]').click();
-    await drag([r.x + r.w - 3, r.y + r.h + 2], [r.x + r.w + 60, r.y + r.h + 70]);
+    await drag([r.x + r.w - 1.5, r.y + r.h + 1], [r.x + r.w - 50, r.y + r.h + 50]);
     const l = (await shapes()).at(-1);
-    assert.ok(near(l.x1, r.x + r.w, 1e-9) && near(l.y1, r.y + r.h, 1e-9), 'the line starts on the rectangle’s corner');
+    assert.ok(near(l.x1, r.x + r.w, 1e-9) && near(l.y1, r.y + r.h, 1e-9), `the line starts on the rectangle’s corner: ${JSON.stringify(l)} ${JSON.stringify(r)}`);
   });
 
   await t.test('copy, paste and duplicate with the keyboard', async () => {
@@ -334,8 +353,25 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     const { z, d } = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path3/1'));
     const other = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path3/2'));
     assert.ok(near(other.z, z, 1e-9) && near(other.d, d, 1e-9), 'the posts coincide in the side view');
-    // A point inside both posts' bands and no other: near their front face, at the top.
-    const at = await toScreen(-(z + d / 2) + d * 0.1, 5, 'sideview');
+    // A point inside both posts' bands and no other, away from every band's faces (whose
+    // edges a click would take): looked up, as the layout is the guide's.
+    const pt = await page.evaluate(() => {
+      const side = window.clipflip.side;
+      const bands = side.bands();
+      const b = bands.find((o) => o.inst.id === 'path3/1');
+      // The farthest from any band's faces at its height.
+      let best = null, room = 0;
+      for (let j = 1; j < 40; j++) for (let i = 1; i < 40; i++) {
+        const p = [b.x0 + ((b.x1 - b.x0) * i) / 40, b.y0 + ((b.y1 - b.y0) * j) / 40];
+        const ids = side.bandsAt(p).map((o) => o.inst.id).sort();
+        if (ids.join() !== 'path3/1,path3/2' || side.edgeAt(p)) continue;
+        const r = Math.min(...bands.filter((o) => p[1] >= o.y0 && p[1] <= o.y1).flatMap((o) => [Math.abs(o.x0 - p[0]), Math.abs(o.x1 - p[0])]));
+        if (r > room) [best, room] = [p, r];
+      }
+      return best;
+    });
+    assert.ok(pt, 'a point on the posts alone');
+    const at = await toScreen(pt[0], pt[1], 'sideview');
     await page.mouse.click(at[0], at[1]);
     const first = await page.evaluate(() => window.clipflip.side.picked);
     assert.ok(['path3/1', 'path3/2'].includes(first), first);
@@ -343,7 +379,8 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     assert.deepEqual((await page.locator('#side-stack button').allTextContents()).sort(), ['path3/1', 'path3/2']);
     await page.mouse.click(at[0], at[1]);
     const second = await page.evaluate(() => window.clipflip.side.picked);
-    assert.notEqual(second, first, 'the second click picks the other post');
+    const why = await page.evaluate((p) => JSON.stringify({ stack: window.clipflip.side.stack, edge: !!window.clipflip.side.edgeAt(p), under: window.clipflip.side.bandsAt(p).map((b) => b.inst.id) }), pt);
+    assert.notEqual(second, first, `the second click picks the other post ${why} ${at}`);
     assert.equal(await page.locator('#inspector-title').textContent(), second);
     await page.mouse.click(at[0], at[1]);
     assert.equal(await page.evaluate(() => window.clipflip.side.picked), first, 'and round again');
@@ -357,12 +394,33 @@ test('the canvas and the side view', { timeout: 240_000 }, async (t) => {
     const inst = await page.evaluate(() => window.clipflip.layout.instances.find((i) => i.id === 'path1'));
     const back = inst.z - inst.d / 2;
     const front = inst.z + inst.d / 2;
-    // Screen x is −w: the front face is the band's left edge. Drag it 2 units to the front.
+    // Screen x is −w: the front face is the band's left edge. A click on the band picks it
+    // (its edges then come first where another band's face lies on the same line), then
+    // its front face is dragged 2 units to the front. Where the band is alone is looked
+    // up, as the layout is the guide's.
+    const inside = await page.evaluate(() => {
+      const side = window.clipflip.side;
+      const b = side.bands().find((o) => o.inst.id === 'path1');
+      for (let k = 1; k < 40; k++) {
+        const p = [(b.x0 + b.x1) / 2, b.y0 + ((b.y1 - b.y0) * k) / 40];
+        if (side.bandsAt(p).length === 1 && !side.edgeAt(p)) return p;
+      }
+      return [(b.x0 + b.x1) / 2, (b.y0 + b.y1) / 2];
+    });
+    const y = inside[1];
+    const click = await toScreen(inside[0], y, 'sideview');
+    await page.mouse.click(click[0], click[1]);
+    if ((await page.evaluate(() => window.clipflip.side.picked)) !== 'path1') {
+      // Other bands lie over it there: the list of the click's bands picks it.
+      await page.locator('#side-stack button[data-instance="path1"]').click();
+    }
+    assert.equal(await page.evaluate(() => window.clipflip.side.picked), 'path1');
     const build = page.waitForResponse((r) => r.url().includes('/api/build'));
-    await drag([-front, 6], [-(front + 2), 6], { id: 'sideview', steps: 6 });
+    await drag([-front, y], [-(front + 2), y], { id: 'sideview', steps: 6 });
     await build;
     await settled();
     const a = annotationsOnDisk().parts.path1;
+    assert.ok(a, `a lock on path1: ${JSON.stringify(annotationsOnDisk())} at ${y}, front ${front}`);
     // (Locks are written with 4 decimals.)
     assert.ok(near(a.depth - a.thickness / 2, back, 2e-4), `back face ${a.depth - a.thickness / 2} vs ${back}`);
     assert.ok(near(a.depth + a.thickness / 2, front + 2, 0.3), `front face ${a.depth + a.thickness / 2} vs ${front + 2}`);

@@ -27,6 +27,24 @@ export class ReferenceArea {
     this.box = /** @type {HTMLElement} */ (this.svg.parentElement);
     this.inspector = /** @type {HTMLElement} */ (document.getElementById('inspector'));
     this.errors = /** @type {HTMLElement} */ (document.getElementById('errors'));
+    // A field being typed into is "dirty" until its change commits it (the capture runs
+    // before the field's own handler); an inspector drawn meanwhile waits for the field
+    // to be left (see drawInspector).
+    /** @type {boolean} */
+    this.inspectorDeferred = false;
+    this.inspector.addEventListener('input', (e) => {
+      if (e.target instanceof HTMLInputElement) e.target.dataset.dirty = 'true';
+    });
+    this.inspector.addEventListener('change', (e) => {
+      if (e.target instanceof HTMLInputElement) delete e.target.dataset.dirty;
+    }, true);
+    this.inspector.addEventListener('focusout', () => {
+      if (!this.inspectorDeferred) return;
+      // After focus has landed (on another field of the inspector, kept by the redraw).
+      setTimeout(() => {
+        if (this.inspectorDeferred) this.drawInspector(this.app.editor.annotations());
+      }, 0);
+    });
     const c = app.project.clipart;
     const [x0, y0, x1, y1] = c.view_box;
     this.svg.setAttribute('viewBox', `${x0} ${y0} ${x1 - x0} ${y1 - y0}`);
@@ -329,6 +347,16 @@ export class ReferenceArea {
 
   /** @param {any} ann */
   drawInspector(ann) {
+    // A build can land while the user types into a field: replacing the field would blur
+    // it, and Chromium commits a blurred field's text (a change from an element no longer
+    // shown, saved with the annotations it was drawn with), so the inspector is left as it
+    // is until the field is committed or left.
+    const active = document.activeElement;
+    if (active instanceof HTMLInputElement && this.inspector.contains(active) && active.dataset.dirty) {
+      this.inspectorDeferred = true;
+      return;
+    }
+    this.inspectorDeferred = false;
     const app = this.app;
     const sel = this.selection;
     const parts = new Map(app.project.clipart.parts.map((/** @type {any} */ p) => [p.id, p]));
