@@ -116,7 +116,8 @@ impl Mesh {
                 );
             }
             let len = n.norm();
-            if !(len > 0.0) {
+            // Zero or NaN: a degenerate face proves nothing.
+            if len.is_nan() || len <= 0.0 {
                 return false;
             }
             let n = n / len;
