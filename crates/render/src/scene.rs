@@ -710,20 +710,26 @@ impl Scene {
             }
         }
         // Edges shared by two polygons: silhouettes and creases.
-        let mut owner: HashMap<(u32, u32), usize> = HashMap::new();
+        // Each directed ring edge as (low, high, forward, polygon), sorted: an edge two
+        // polygons share is two neighbours, one in each direction (a sort rather than a
+        // hash map: this runs per view over every facet).
+        let mut directed: Vec<(u32, u32, bool, u32)> = Vec::new();
         for (k, (rings, _)) in polys.iter().enumerate() {
             for r in rings.iter() {
                 for i in 0..r.len() {
-                    owner.insert((r[i], r[(i + 1) % r.len()]), k);
+                    let (a, b) = (r[i], r[(i + 1) % r.len()]);
+                    directed.push((a.min(b), a.max(b), a < b, k as u32));
                 }
             }
         }
-        let mut keys: Vec<&(u32, u32)> = owner.keys().filter(|(a, b)| a < b).collect();
-        keys.sort_unstable();
-        for &(a, b) in keys {
-            let (Some(&k1), Some(&k2)) = (owner.get(&(a, b)), owner.get(&(b, a))) else {
+        directed.sort_unstable();
+        for w in directed.windows(2) {
+            let ((a, b, fwd1, k2), (a2, b2, fwd2, k1)) = (w[0], w[1]);
+            // (a, b) forward in k1 and backward in k2, as the map had them.
+            if (a, b) != (a2, b2) || fwd1 || !fwd2 {
                 continue;
-            };
+            }
+            let (k1, k2) = (k1 as usize, k2 as usize);
             let (f1, f2) = (facing[k1], facing[k2]);
             // The profile is smooth across its levels (its samples are points of one
             // curved surface, whatever angle two neighbouring facets make): only the
