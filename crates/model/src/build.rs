@@ -114,11 +114,22 @@ impl Model {
             } else {
                 let s = profiled(&part.region, front, back, &frame, &profile, tol);
                 if s.is_none() {
-                    warnings.push(format!(
-                        "instance `{}`: its {} profile could not be built; left flat",
-                        inst.id,
-                        profile.name()
-                    ));
+                    warnings.push(
+                        if crate::profile::too_small(&part.region, front, back, &profile, tol) {
+                            format!(
+                                "instance `{}`: too small for its {} profile to show at the \
+                                 mesh tolerance ({tol}); drawn flat",
+                                inst.id,
+                                profile.name()
+                            )
+                        } else {
+                            format!(
+                                "instance `{}`: its {} profile could not be built; left flat",
+                                inst.id,
+                                profile.name()
+                            )
+                        },
+                    );
                 }
                 s
             };

@@ -309,6 +309,19 @@ fn inscribed_radius(region: &Region) -> f64 {
 /// Grid points per side for [`inscribed_radius`].
 const RADIUS_GRID: usize = 24;
 
+/// Whether `profile` is too small to see on `region` over `w ∈ [back, front]` at `tol`
+/// (a round part's inscribed radius under twice the tolerance, a bevel narrower than it):
+/// [`profiled`] then leaves it flat, as it would look anyway.
+pub(crate) fn too_small(
+    region: &Region,
+    front: f64,
+    back: f64,
+    profile: &Profile,
+    tol: f64,
+) -> bool {
+    levels(profile, inscribed_radius(region), 0.5 * (front - back), tol).is_none()
+}
+
 /// A profiled solid of `region` over `w ∈ [back, front]`, or `None` when the profile
 /// leaves it flat (too small to see, too many vertices, a band that did not close).
 pub(crate) fn profiled(

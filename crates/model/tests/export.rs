@@ -140,6 +140,14 @@ fn every_profiled_instance_is_a_closed_solid_inside_its_slab() {
                 m.id
             );
         }
+        // A profile is left flat only where it would not show (smaller than the mesh
+        // tolerance); never because its mesh failed.
+        let failed: Vec<&String> = model
+            .warnings
+            .iter()
+            .filter(|w| !w.contains("too small for its"))
+            .collect();
+        assert!(failed.is_empty(), "{name}: {failed:?}");
         let left_flat = model.warnings.len();
         assert!(
             left_flat * 20 <= model.instances.len().max(20),
