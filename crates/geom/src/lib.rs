@@ -22,7 +22,7 @@ pub use color::{ParseColorError, Rgba};
 pub use decimal::Decimals;
 pub use frame::{Frame, ParseViewError, View};
 pub use kurbo::{Point, Rect, Vec2};
-pub use region::{bbox_of, segment_distance, Region, Ring};
+pub use region::{bbox_of, ring_area, ring_contains, segment_distance, Region, Ring};
 pub use rng::Rng;
 
 /// A point in 3D (view frame or world frame, as the context says).

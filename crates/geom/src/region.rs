@@ -244,6 +244,36 @@ pub fn bbox_of(points: impl IntoIterator<Item = Point>) -> Rect {
     it.fold(Rect::from_points(first, first), |r, p| r.union_pt(p))
 }
 
+/// The shoelace area of a ring of `[x, y]` points: positive counter-clockwise (x right,
+/// y up).
+pub fn ring_area(c: &[[f64; 2]]) -> f64 {
+    let n = c.len();
+    (0..n)
+        .map(|i| {
+            let (p, q) = (c[i], c[(i + 1) % n]);
+            p[0] * q[1] - q[0] * p[1]
+        })
+        .sum::<f64>()
+        * 0.5
+}
+
+/// Whether `p` is inside a ring of `[x, y]` points (even–odd: the parity of its crossings
+/// to the right).
+pub fn ring_contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
+    let mut inside = false;
+    let n = ring.len();
+    for i in 0..n {
+        let (a, b) = (ring[i], ring[(i + 1) % n]);
+        if (a[1] > p[1]) != (b[1] > p[1]) {
+            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
+            if p[0] < x {
+                inside = !inside;
+            }
+        }
+    }
+    inside
+}
+
 /// Distance from `p` to the segment `ab`.
 pub fn segment_distance(p: Point, a: Point, b: Point) -> f64 {
     let ab = b - a;

@@ -322,16 +322,7 @@ fn extrude(region: &Region, front: f64, back: f64, frame: &Frame) -> Option<Mesh
             vid(&mut mesh, b),
             vid(&mut mesh, a),
         ];
-        let wall = mesh.walls.len() as u32;
-        mesh.walls.push(q);
-        let tag = FaceTag {
-            kind: FaceKind::Wall,
-            wall,
-            tone,
-        };
-        mesh.triangles.push([q[0], q[1], q[2]]);
-        mesh.triangles.push([q[0], q[2], q[3]]);
-        mesh.tags.extend([tag, tag]);
+        mesh.push_wall(q, tone);
     }
     Some(mesh)
 }

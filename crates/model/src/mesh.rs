@@ -105,25 +105,48 @@ impl Mesh {
             .map(|f| f.rings[0].as_slice())
             .chain(self.walls.iter().map(|w| w.as_slice()));
         rings.into_iter().all(|ring| {
-            let p = |i: u32| self.positions[i as usize];
-            let mut n = clipflip_geom::V3::zeros();
-            for i in 0..ring.len() {
-                let (a, b) = (p(ring[i]), p(ring[(i + 1) % ring.len()]));
-                n += clipflip_geom::V3::new(
-                    (a.y - b.y) * (a.z + b.z),
-                    (a.z - b.z) * (a.x + b.x),
-                    (a.x - b.x) * (a.y + b.y),
-                );
-            }
+            let n = self.normal_of(ring);
             let len = n.norm();
             // Zero or NaN: a degenerate face proves nothing.
             if len.is_nan() || len <= 0.0 {
                 return false;
             }
             let n = n / len;
-            let o = p(ring[0]);
+            let o = self.positions[ring[0] as usize];
             self.positions.iter().all(|q| n.dot(&(q - o)) <= tol)
         })
+    }
+
+    /// Newell's normal of a ring of vertex indices: area-weighted, outward for a
+    /// counter-clockwise ring, robust for any planar polygon.
+    pub fn normal_of(&self, ring: &[u32]) -> clipflip_geom::V3 {
+        let mut n = clipflip_geom::V3::zeros();
+        for i in 0..ring.len() {
+            let (a, b) = (
+                self.positions[ring[i] as usize],
+                self.positions[ring[(i + 1) % ring.len()] as usize],
+            );
+            n += clipflip_geom::V3::new(
+                (a.y - b.y) * (a.z + b.z),
+                (a.z - b.z) * (a.x + b.x),
+                (a.x - b.x) * (a.y + b.y),
+            );
+        }
+        n
+    }
+
+    /// Adds the wall quad `q` (`[a_back, b_back, b_front, a_front]`) in `tone`, with its
+    /// two triangles.
+    pub(crate) fn push_wall(&mut self, q: [u32; 4], tone: Tone) {
+        let tag = FaceTag {
+            kind: FaceKind::Wall,
+            wall: self.walls.len() as u32,
+            tone,
+        };
+        self.walls.push(q);
+        self.triangles.push([q[0], q[1], q[2]]);
+        self.triangles.push([q[0], q[2], q[3]]);
+        self.tags.extend([tag, tag]);
     }
 
     /// Signed volume (positive for outward-facing triangles).

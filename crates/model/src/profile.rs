@@ -26,7 +26,7 @@
 
 use std::collections::HashMap;
 
-use clipflip_geom::{Frame, Region, P3};
+use clipflip_geom::{ring_area, ring_contains, Frame, Region, P3};
 use clipflip_structure::Profile;
 use i_overlay::mesh::float::outline::offset::OutlineOffset;
 use i_overlay::mesh::float::style::{LineJoin, OutlineStyle};
@@ -139,32 +139,6 @@ struct LevelRing {
     area: f64,
 }
 
-fn signed_area(c: &[[f64; 2]]) -> f64 {
-    let n = c.len();
-    (0..n)
-        .map(|i| {
-            let (p, q) = (c[i], c[(i + 1) % n]);
-            p[0] * q[1] - q[0] * p[1]
-        })
-        .sum::<f64>()
-        * 0.5
-}
-
-fn ring_contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
-    let mut inside = false;
-    let n = ring.len();
-    for i in 0..n {
-        let (a, b) = (ring[i], ring[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-            if p[0] < x {
-                inside = !inside;
-            }
-        }
-    }
-    inside
-}
-
 /// The region in `(u, v)` (`v = −y`), outer counter-clockwise, holes clockwise, with
 /// repeated and exactly collinear points dropped (as earcut drops them; the shape is the
 /// same, and every level then keeps every point it has).
@@ -194,7 +168,7 @@ fn base_shape(region: &Region) -> Vec<Vec<[f64; 2]>> {
                     pts.retain(|_| *it.next().unwrap_or(&true));
                 }
             }
-            let ccw = signed_area(&pts) > 0.0;
+            let ccw = ring_area(&pts) > 0.0;
             if ccw == (k > 0) {
                 pts.reverse();
             }
@@ -270,7 +244,7 @@ fn inset(shape: &[Vec<[f64; 2]>], delta: f64, tol: f64) -> Vec<LevelRing> {
                 continue;
             }
             let mut pts = simplify_ring(&ring, tol);
-            let a = signed_area(&pts);
+            let a = ring_area(&pts);
             let hole = k > 0;
             if (a > 0.0) == hole {
                 pts.reverse();
@@ -383,7 +357,7 @@ fn build_levels(
             .map(|(i, pts)| LevelRing {
                 pts: pts.clone(),
                 hole: i > 0,
-                area: signed_area(pts).abs(),
+                area: ring_area(pts).abs(),
             })
             .collect(),
     );
@@ -445,18 +419,7 @@ fn build_levels(
     let add_facet =
         |mesh: &mut Mesh, rings: Vec<Vec<u32>>, tris: &[[u32; 3]], cap: Option<FaceKind>| {
             let index = mesh.facets.len() as u32;
-            let p = |i: u32| mesh.positions[i as usize];
-            // Newell's normal of the outer ring: robust for any planar polygon.
-            let outer = &rings[0];
-            let mut n = clipflip_geom::V3::zeros();
-            for i in 0..outer.len() {
-                let (a, b) = (p(outer[i]), p(outer[(i + 1) % outer.len()]));
-                n += clipflip_geom::V3::new(
-                    (a.y - b.y) * (a.z + b.z),
-                    (a.z - b.z) * (a.x + b.x),
-                    (a.x - b.x) * (a.y + b.y),
-                );
-            }
+            let n = mesh.normal_of(&rings[0]);
             let kind = cap.unwrap_or(FaceKind::Band);
             // Facets facing the input viewer keep the fill (so the input view paints exactly
             // like the clipart); those facing away are toned below, by smoothed normals.
@@ -680,17 +643,7 @@ fn build_levels(
         let (dx, dy) = (pb.x - pa.x, pb.y - pa.y);
         let len = dx.hypot(dy).max(f64::MIN_POSITIVE);
         let tone = Tone::of_wall(dy / len, -dx / len);
-        let q = [ba, bb, fb, fa];
-        let wall = mesh.walls.len() as u32;
-        mesh.walls.push(q);
-        let tag = FaceTag {
-            kind: FaceKind::Wall,
-            wall,
-            tone,
-        };
-        mesh.triangles.push([q[0], q[1], q[2]]);
-        mesh.triangles.push([q[0], q[2], q[3]]);
-        mesh.tags.extend([tag, tag]);
+        mesh.push_wall([ba, bb, fb, fa], tone);
     }
     if !mesh.open_edges().is_empty() || mesh.volume() <= 0.0 {
         return None;
@@ -883,23 +836,6 @@ fn planar_pairs(pos: &[P3], tris: &[[u32; 3]]) -> Vec<(Vec<u32>, Vec<[u32; 3]>)>
     out
 }
 
-/// Newell's normal of a ring (area-weighted, robust for any planar polygon).
-fn newell(pos: &[P3], ring: &[u32]) -> clipflip_geom::V3 {
-    let mut n = clipflip_geom::V3::zeros();
-    for i in 0..ring.len() {
-        let (a, b) = (
-            pos[ring[i] as usize],
-            pos[ring[(i + 1) % ring.len()] as usize],
-        );
-        n += clipflip_geom::V3::new(
-            (a.y - b.y) * (a.z + b.z),
-            (a.z - b.z) * (a.x + b.x),
-            (a.x - b.x) * (a.y + b.y),
-        );
-    }
-    n
-}
-
 /// Tones the band facets turned away from the input viewer by the surface's smoothed
 /// normal (the sum of its corners' vertex normals, each the area-weighted sum over the
 /// facets around it) rather than by the facet's own: a band's triangles alternate
@@ -908,7 +844,7 @@ fn newell(pos: &[P3], ring: &[u32]) -> clipflip_geom::V3 {
 fn tone_back_bands(mesh: &mut Mesh, frame: &Frame) {
     let mut vn = vec![clipflip_geom::V3::zeros(); mesh.positions.len()];
     for f in &mesh.facets {
-        let n = newell(&mesh.positions, &f.rings[0]);
+        let n = mesh.normal_of(&f.rings[0]);
         for &i in f.rings.iter().flatten() {
             vn[i as usize] += n;
         }
@@ -1186,7 +1122,7 @@ mod tests {
                     area
                 })
                 .sum();
-            let want = signed_area(o) - signed_area(i);
+            let want = ring_area(o) - ring_area(i);
             assert!((sum - want).abs() < 1e-9 * want, "{sum} vs {want}");
         }
     }

@@ -208,32 +208,7 @@ pub(crate) fn point_key(p: [f64; 2]) -> PointKey {
     ((p[0] + 0.0).to_bits(), (p[1] + 0.0).to_bits())
 }
 
-/// Whether `p` is inside the ring (even–odd: the parity of its crossings to the right).
-pub(crate) fn ring_contains(ring: &[[f64; 2]], p: [f64; 2]) -> bool {
-    let mut inside = false;
-    let n = ring.len();
-    for i in 0..n {
-        let (a, b) = (ring[i], ring[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-            if p[0] < x {
-                inside = !inside;
-            }
-        }
-    }
-    inside
-}
-
-pub(crate) fn signed_area(c: &[[f64; 2]]) -> f64 {
-    let n = c.len();
-    (0..n)
-        .map(|i| {
-            let (p, q) = (c[i], c[(i + 1) % n]);
-            p[0] * q[1] - q[0] * p[1]
-        })
-        .sum::<f64>()
-        * 0.5
-}
+pub(crate) use clipflip_geom::{ring_area as signed_area, ring_contains};
 
 /// Orients contours of one planar face: the first (outer) ring positive, flipping every
 /// ring together (the projection is affine, so it flips all rings alike).
@@ -641,18 +616,7 @@ impl Scene {
         let mut host: Option<u32> = None;
         for (rings, tone) in &polys {
             let outer = &rings[0];
-            let mut n = V3::zeros();
-            for i in 0..outer.len() {
-                let (a, b) = (
-                    pos[outer[i] as usize],
-                    pos[outer[(i + 1) % outer.len()] as usize],
-                );
-                n += V3::new(
-                    (a.y - b.y) * (a.z + b.z),
-                    (a.z - b.z) * (a.x + b.x),
-                    (a.x - b.x) * (a.y + b.y),
-                );
-            }
+            let n = m.mesh.normal_of(outer);
             let c = model.color(m, *tone);
             self.surfaces.push(Surface {
                 instance: mi,

@@ -2,6 +2,7 @@
 //! drawing needs (union of a solid's pieces, what later paint hides, clipping a shading
 //! shape to its part), through `i_overlay`.
 
+use clipflip_geom::ring_contains as point_in;
 use i_overlay::core::fill_rule::FillRule;
 use i_overlay::core::overlay_rule::OverlayRule;
 use i_overlay::float::single::SingleFloatOverlay;
@@ -151,33 +152,10 @@ impl Shape2 {
 }
 
 /// Signed area, positive for counter-clockwise in (x, y) (clockwise on screen, y down).
-pub fn signed_area(c: &[P2]) -> f64 {
-    let n = c.len();
-    0.5 * (0..n)
-        .map(|i| {
-            let (p, q) = (c[i], c[(i + 1) % n]);
-            p[0] * q[1] - q[0] * p[1]
-        })
-        .sum::<f64>()
-}
+pub use clipflip_geom::ring_area as signed_area;
 
 pub fn dist(a: P2, b: P2) -> f64 {
     ((a[0] - b[0]).powi(2) + (a[1] - b[1]).powi(2)).sqrt()
-}
-
-fn point_in(c: &[P2], p: P2) -> bool {
-    let mut inside = false;
-    let n = c.len();
-    for i in 0..n {
-        let (a, b) = (c[i], c[(i + 1) % n]);
-        if (a[1] > p[1]) != (b[1] > p[1]) {
-            let x = a[0] + (p[1] - a[1]) / (b[1] - a[1]) * (b[0] - a[0]);
-            if x > p[0] {
-                inside = !inside;
-            }
-        }
-    }
-    inside
 }
 
 /// Convex hull (Andrew's monotone chain), counter-clockwise in (x, y); collinear points
