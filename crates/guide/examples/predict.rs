@@ -29,5 +29,37 @@ fn main() -> Result<(), String> {
             q.thickness
         );
     }
+    if std::env::args().any(|a| a == "--raw") {
+        // Every per-part head's raw output, before look-alikes are averaged.
+        let pr = clipflip_guide::learned::prior(
+            &clipart,
+            clipflip_guide::learned::ViewClass::of(p.view),
+            f.scale,
+        );
+        let rows: Vec<Vec<f64>> = (0..f.parts.len()).map(|i| f.part_row(i, &pr)).collect();
+        let names: Vec<&str> = model.heads.keys().map(|k| k.as_str()).collect();
+        println!(
+            "{:10} {}",
+            "",
+            names
+                .iter()
+                .map(|n| format!("{:>9}", &n[..n.len().min(9)]))
+                .collect::<String>()
+        );
+        let cols: Vec<Vec<f64>> = model
+            .heads
+            .values()
+            .map(|h| h.predict_rows(&rows))
+            .collect();
+        for (i, part) in clipart.parts.iter().enumerate() {
+            println!(
+                "{:10} {}",
+                part.id.to_string(),
+                cols.iter()
+                    .map(|c| format!("{:9.3}", c[i]))
+                    .collect::<String>()
+            );
+        }
+    }
     Ok(())
 }

@@ -9,8 +9,12 @@
 //! the one ring inside it is lofted, a strip of triangles each spanning both rings (over
 //! convex rings their convex hull, so that a convex outline gives a convex solid, whose
 //! faces the renderer need not test against each other); a band whose level changes
-//! topology (a lobe splits off, a hole meets the outline) is triangulated by earcut. Level 0 is the region's own outline, so the silhouette from the input view
-//! is the region exactly. A round profile samples an ellipse over the distance
+//! topology (a lobe splits off, a hole meets the outline) is triangulated by earcut. Level
+//! 0 is the region's outline simplified to the tolerance like every inset ring (a subset
+//! of its points, so within the tolerance of the region; as drawn where the simplified
+//! one cannot be lofted): a flattened curve has many more points than a surface within
+//! the tolerance needs, and each is a column of facets down every band. The input view
+//! never shows it: the renderer draws a profiled part from there as its region, exactly. A round profile samples an ellipse over the distance
 //! (`δ = R (1 − cos θ)`, `h ∝ sin θ`, `R` the inscribed radius), as Igarashi et al.'s Teddy
 //! (1999) and Dvorožňák et al.'s Monster Mash (2020) inflate a drawn region: a rod of even
 //! width gets an elliptic cross-section and a disc a dome. A bevel rounds the outline's
@@ -319,26 +323,41 @@ pub(crate) fn profiled(
     // and the solid does not close: the levels are tried again a little further out,
     // where the rings meet elsewhere.
     //
-    // First with every inset ring simplified to the tolerance (few facets; accepted only
-    // when every band could be lofted, which proves the rings nested), then to a share of
-    // the gap between levels (rings that keep their order wherever they are).
-    [(true, 1.0), (false, 1.0), (false, 0.93), (false, 0.85)]
-        .into_iter()
-        .find_map(|(loose, scale)| {
-            let mut l = lv.clone();
-            for s in &mut l.0 {
-                s[0] *= scale;
-            }
-            build_levels(region, &base, mid, half, frame, l, tol, loose)
-        })
+    // First with every ring, the outline too, simplified to the tolerance (few facets;
+    // accepted only when every band could be lofted, which proves the rings nested), then
+    // the outline to half of it, then as drawn; then the inset rings simplified to a share
+    // of the gap between levels (rings that keep their order wherever they are).
+    let coarse: Vec<Vec<[f64; 2]>> = base.iter().map(|r| simplify_ring(r, tol)).collect();
+    let finer: Vec<Vec<[f64; 2]>> = base.iter().map(|r| simplify_ring(r, 0.5 * tol)).collect();
+    let mut tries = vec![(&coarse, true, 1.0)];
+    if finer != coarse {
+        tries.push((&finer, true, 1.0));
+    }
+    if base != finer {
+        tries.push((&base, true, 1.0));
+    }
+    tries.extend([
+        (&base, false, 1.0),
+        (&base, false, 0.93),
+        (&base, false, 0.85),
+    ]);
+    tries.into_iter().find_map(|(outline, loose, scale)| {
+        let mut l = lv.clone();
+        for s in &mut l.0 {
+            s[0] *= scale;
+        }
+        build_levels(region, &base, outline, mid, half, frame, l, tol, loose)
+    })
 }
 
-/// [`profiled`] at the given levels; `loose`: inset rings simplified to `tol`, and
+/// [`profiled`] at the given levels, insets of `base` joined to `outline` (level 0:
+/// `base` itself, or simplified to `tol`); `loose`: inset rings simplified to `tol`, and
 /// every band lofted (else `None`).
 #[allow(clippy::too_many_arguments)]
 fn build_levels(
     region: &Region,
     base: &[Vec<[f64; 2]>],
+    outline: &[Vec<[f64; 2]>],
     mid: f64,
     half: f64,
     frame: &Frame,
@@ -348,11 +367,12 @@ fn build_levels(
 ) -> Option<(Mesh, Levels)> {
     let k = lv.0.len() - 1;
 
-    // Level rings; level 0 is the region's own. The top level must leave something: it
+    // Level rings; level 0 is the outline. The top level must leave something: it
     // is sampled below the inscribed radius, but bisection and offsets are approximate.
     let mut rings: Vec<Vec<LevelRing>> = Vec::with_capacity(k + 1);
     rings.push(
-        base.iter()
+        outline
+            .iter()
             .enumerate()
             .map(|(i, pts)| LevelRing {
                 pts: pts.clone(),
@@ -975,7 +995,7 @@ mod tests {
     #[test]
     fn the_silhouette_from_the_input_view_is_the_region() {
         // Every vertex projects inside the region (or onto its outline), and the outline's
-        // own points are all vertices.
+        // own points are all vertices (a rectangle's outline has none to simplify).
         let region = Region::new(rect(0.0, 0.0, 30.0, 8.0), vec![rect(5.0, 2.0, 9.0, 6.0)]);
         let f = Frame::new(View::Front, 0.0);
         let (m, _) = profiled(&region, 2.0, -2.0, &f, &Profile::Round, 0.02).unwrap();

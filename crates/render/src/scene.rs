@@ -426,27 +426,47 @@ impl Scene {
             } else {
                 &[]
             };
+            if profiled && options.raster == Raster::ZBuffer {
+                // A profiled part from the input view: its front cap, the region as drawn
+                // (the mesh's outline is simplified to the profile's tolerance), by
+                // earcut over the cap face made above.
+                if let Some(cap) = s.faces.iter().rev().find(|f| f.surface == fs) {
+                    let mut flat: Vec<f64> = Vec::new();
+                    let mut holes = Vec::new();
+                    for (i, c) in cap.contours.iter().enumerate() {
+                        if i > 0 {
+                            holes.push(flat.len() / 2);
+                        }
+                        for p in c {
+                            flat.extend(p);
+                        }
+                    }
+                    let q = cap.plane;
+                    if let Ok(idx) = earcutr::earcut(&flat, &holes, 2) {
+                        let corner = |i: usize| {
+                            let (x, y) = (flat[2 * i], flat[2 * i + 1]);
+                            [x, y, q[0] * x + q[1] * y + q[2]]
+                        };
+                        for t in idx.chunks_exact(3) {
+                            s.tris.push(Tri {
+                                p: [corner(t[0]), corner(t[1]), corner(t[2])],
+                                surface: fs,
+                            });
+                        }
+                    }
+                }
+            }
             for (t, tag) in triangles.iter().zip(&m.mesh.tags) {
                 let surf = match tag.kind {
-                    // A profiled part's facets facing the input viewer, flattened onto
-                    // its front cap (see above); the rest faces away.
-                    _ if profiled => match tag.kind {
-                        FaceKind::Front | FaceKind::Band if tag.tone == Tone::Fill => fs,
-                        _ => continue,
-                    },
+                    // A profiled part's facets: its front cap stands for them (above).
+                    _ if profiled => continue,
                     FaceKind::Front => fs,
                     FaceKind::Back => bs,
                     FaceKind::Wall | FaceKind::Band => wall0 + tag.wall,
                 };
                 if faces_camera(surf) {
                     let p = t.map(|i| {
-                        let q = if profiled {
-                            let v = frame.to_view(pos[i as usize]);
-                            frame.to_world(P3::new(v.x, v.y, m.front))
-                        } else {
-                            pos[i as usize]
-                        };
-                        let (x, y, d) = camera.project(&q);
+                        let (x, y, d) = camera.project(&pos[i as usize]);
                         [x, y, d]
                     });
                     s.tris.push(Tri { p, surface: surf });

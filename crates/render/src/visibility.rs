@@ -258,13 +258,36 @@ fn stack(a: [f64; 2], b: [f64; 2], toward_w: f64, eps: f64) -> Stack {
     Stack::Mixed
 }
 
+/// How instance `b` stands to instance `a` by their depth along the camera's rays:
+/// `a` and `b` are the `[nearest-back, nearest-front]` depth ranges of their front faces
+/// (larger is nearer the camera), `b_wins_tie` whether `b` is drawn over `a` where their
+/// faces are coplanar (the later-painted part, as [`occluder`] decides).
+///
+/// The camera is orthographic, so depth is a plane's distance: a range wholly above
+/// another is in front along every ray that meets both, whatever the shapes (the
+/// separating-axis test along the view direction). This orders what [`stack`] cannot: from
+/// the side, where the camera is square to the slabs, parts apart along the clipart's
+/// own x or y (a chair's legs, seen from its right) stand one behind the other. Ranges
+/// that touch share at most a plane square to the rays, where the tie rule decides.
+fn stack_by_depth(a: [f64; 2], b: [f64; 2], b_wins_tie: bool, eps: f64) -> Stack {
+    let ([a0, a1], [b0, b1]) = (a, b);
+    if b0 > a1 + eps || (b0 >= a1 - eps && b_wins_tie) {
+        Stack::Front
+    } else if b1 < a0 - eps || (b1 <= a0 + eps && !b_wins_tie) {
+        Stack::Behind
+    } else {
+        Stack::Mixed
+    }
+}
+
 /// The visible part of every face of the scene, as i_overlay shapes (outer contour
 /// first, then holes), in the order of `scene.faces`.
 ///
-/// An instance wholly in front of a face's instance (see [`stack`]) hides it by its
-/// silhouette, the union of its faces, made once per view: one occluder with no inner
-/// edges in place of its every face, and the pair tests skipped. Instances wholly behind
-/// are skipped; the rest, and the face's own instance, go face by face.
+/// An instance wholly in front of a face's instance (see [`stack`] and
+/// [`stack_by_depth`]) hides it by its silhouette, the union of its faces, made once per
+/// view: one occluder with no inner edges in place of its every face, and the pair tests
+/// skipped. Instances wholly behind are skipped; the rest, and the face's own instance,
+/// go face by face.
 pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
     let faces = &scene.faces;
     let n_inst = scene.slab.len();
@@ -304,6 +327,38 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
         )
     };
     let inst_bbox: Vec<[f64; 4]> = members.iter().map(|m| bbox_of(m)).collect();
+    // Each face's and each instance's depth range over its front faces' corners (depth is
+    // affine over a face, so its extremes are at corners).
+    let face_range: Vec<[f64; 2]> = faces
+        .iter()
+        .map(|f| {
+            let q = f.plane;
+            f.contours
+                .iter()
+                .flatten()
+                .map(|p| q[0] * p[0] + q[1] * p[1] + q[2])
+                .fold([f64::INFINITY, f64::NEG_INFINITY], |[l, u], z| {
+                    [l.min(z), u.max(z)]
+                })
+        })
+        .collect();
+    let depth_range: Vec<[f64; 2]> = members
+        .iter()
+        .map(|m| {
+            m.iter()
+                .fold([f64::INFINITY, f64::NEG_INFINITY], |[l, u], &fi| {
+                    [l.min(face_range[fi][0]), u.max(face_range[fi][1])]
+                })
+        })
+        .collect();
+    // The tie rule of `occluder` for whole instances: the later-painted part wins.
+    let prio: Vec<(usize, usize)> = (0..n_inst)
+        .map(|i| {
+            members[i].first().map_or((0, i), |&fi| {
+                (scene.surfaces[faces[fi].surface as usize].prio, i)
+            })
+        })
+        .collect();
     let opaque = &scene.opaque;
     // Silhouettes, made when first needed.
     let mut silhouettes: Vec<Option<Vec<Contour>>> = vec![None; n_inst];
@@ -321,10 +376,15 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
             continue;
         }
         for (b, st) in stacks.iter_mut().enumerate() {
-            *st = if b == a {
+            *st = if b == a || members[b].is_empty() {
                 Stack::Mixed
             } else {
-                stack(scene.slab[a], scene.slab[b], scene.toward_w, scene.eps)
+                match stack(scene.slab[a], scene.slab[b], scene.toward_w, scene.eps) {
+                    Stack::Mixed => {
+                        stack_by_depth(depth_range[a], depth_range[b], prio[b] > prio[a], scene.eps)
+                    }
+                    known => known,
+                }
             };
         }
         for &fi in &members[a] {
@@ -351,22 +411,20 @@ pub(crate) fn visible_faces(scene: &Scene) -> Vec<Vec<Vec<Contour>>> {
                 clip.push_clipped(sil, None, f.bbox, None);
             }
             grid.near(&f.bbox, &mut near);
-            // The boxes that overlap (the grid's cells hold more), then in order.
-            near.retain(|&g| overlaps(&f.bbox, &faces[g as usize].bbox));
+            // The faces that may hide some of this one (the grid's cells hold more, and a
+            // curved part's own facets crowd round each of its facets), then in order.
+            near.retain(|&g| {
+                let gi = g as usize;
+                let b = instance(gi);
+                gi != fi
+                    && !(b == a && scene.convex[a])
+                    && stacks[b] == Stack::Mixed
+                    && (b == a || opaque[b])
+                    && overlaps(&f.bbox, &faces[gi].bbox)
+            });
             near.sort_unstable_by_key(|&g| rank[g as usize]);
             for &gi in &near {
-                let gi = gi as usize;
-                let g = &faces[gi];
-                let b = instance(gi);
-                if gi == fi
-                    || (b == a && scene.convex[a])
-                    || stacks[b] != Stack::Mixed
-                    || (b != a && !opaque[b])
-                    || !overlaps(&f.bbox, &g.bbox)
-                {
-                    continue;
-                }
-                occluder(scene, g, f, &mut clip);
+                occluder(scene, &faces[gi as usize], f, &mut clip);
             }
             result[fi] = if clip.len == 0 {
                 vec![f.contours.clone()]

@@ -356,9 +356,22 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
     let obj_s = std::fs::read_to_string(shaped.join("model.obj")).unwrap();
     let obj_f = std::fs::read_to_string(flat.join("model.obj")).unwrap();
     assert_eq!(assert_obj_closed(&obj_s), assert_obj_closed(&obj_f));
+    // Curved parts have vertices between their slab's faces: more depths than the two
+    // faces of every flat part.
+    let depths = |obj: &str| {
+        let mut z: Vec<u64> = obj
+            .lines()
+            .filter(|l| l.starts_with("v "))
+            .filter_map(|l| l[2..].split_whitespace().nth(2)?.parse::<f64>().ok())
+            .map(f64::to_bits)
+            .collect();
+        z.sort_unstable();
+        z.dedup();
+        z.len()
+    };
     assert!(
-        obj_s.len() > obj_f.len(),
-        "curved parts have more triangles"
+        depths(&obj_s) > depths(&obj_f),
+        "curved parts have depths inside their slabs"
     );
     // The profiled model fits inside the flat one's box: the slabs bound it.
     let bounds = |obj: &str| {
