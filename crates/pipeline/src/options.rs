@@ -58,21 +58,21 @@ pub struct BuildOptions {
     /// Also write `scaffold-<view>-step<k>.svg` for every view, k = 1, 2, … back to
     /// front. Default false.
     pub steps: bool,
-    /// Where parts' profiles come from; default [`Profiles::Annotated`].
+    /// Where parts' profiles come from; default [`Profiles::Suggested`].
     pub profiles: Profiles,
 }
 
 /// Where parts' profiles (their shape across the slab) come from. The guide's suggestion
-/// is worked out and reported whatever the choice; it is applied only with `Suggested`,
-/// not yet the default: a view of curved parts costs 3–12× a flat one today (BENCHMARKS.md,
-/// "Profiles"), beyond what the app's instant re-solve can spend.
+/// is worked out and reported whatever the choice, and applied by default: a view of the
+/// corpus's cliparts with the parts it suggests curved costs 1.0–1.9× the same view with
+/// every part flat (instructions; BENCHMARKS.md, "Profiles").
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Profiles {
     /// The annotation's `profile` where given, else the guide's suggestion
     /// ([`clipflip_guide::suggest_profile_with`]).
+    #[default]
     Suggested,
     /// The annotation's `profile` where given, else flat; the suggestions are listed.
-    #[default]
     Annotated,
     /// Every part flat, whatever the annotations say: straight extrusions.
     Flat,

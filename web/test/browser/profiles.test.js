@@ -47,7 +47,9 @@ test('profiles: suggested, set by the user, back to auto', { timeout: 180_000 },
     const profiles = await page.evaluate(() => window.clipflip.layout.profiles);
     assert.ok(profiles.length > 10, 'every part is listed');
     assert.ok(profiles.some((p) => p.suggestion === 'round'), JSON.stringify(profiles));
-    assert.ok(profiles.every((p) => p.source === 'flat'), 'suggestions are not applied by default');
+    // Applied by default: the chair's legs read as round.
+    assert.ok(profiles.every((p) => p.source === 'suggested'), JSON.stringify(profiles));
+    assert.ok(profiles.some((p) => p.profile === 'round'), 'suggestions are applied by default');
 
     await page.locator('#reference').click({ position: { x: 2, y: 2 } });
     await page.locator('#reference path.part[data-id="path1"]').click();

@@ -39,7 +39,7 @@ pub struct Args {
     #[arg(short, long, default_value_t = 2)]
     pub jobs: usize,
     /// Parts' profiles, as `clipflip build --profiles`: `suggested`, `annotated` or `flat`.
-    #[arg(long, default_value = "annotated")]
+    #[arg(long, default_value = "suggested")]
     pub profiles: Profiles,
 }
 

@@ -71,12 +71,12 @@ pub struct Args {
     /// adaptively supersampled z-buffer, independently of the vector visibility.
     #[arg(long, default_value = "vector", value_parser = ["vector", "zbuffer"])]
     pub raster: String,
-    /// Parts' shapes across their slabs: `annotated` (the annotation's `profile`, else
-    /// flat; the guide's suggestions are listed in layout.json), `suggested` (the
-    /// annotation's, else the guide's suggestion: rods and blobs round, thick rounded
-    /// rectangles bevelled, the rest flat) or `flat` (straight extrusions only, the
-    /// annotations' profiles ignored).
-    #[arg(long, default_value = "annotated")]
+    /// Parts' shapes across their slabs: `suggested` (the annotation's `profile`, else
+    /// the guide's suggestion: rods and blobs round, thick rounded rectangles bevelled,
+    /// the rest flat), `annotated` (the annotation's, else flat; the guide's suggestions
+    /// are listed in layout.json) or `flat` (straight extrusions only, the annotations'
+    /// profiles ignored).
+    #[arg(long, default_value = "suggested")]
     pub profiles: Profiles,
     /// Lay shading parts onto their caps (`--shading false` to leave them out).
     #[arg(long, default_value_t = true, action = clap::ArgAction::Set)]

@@ -76,7 +76,9 @@ pub struct Args {
     #[arg(long, value_enum, default_value = "attributed")]
     pub attribution: AttributionChoice,
     /// Parts' profiles, as `clipflip build --profiles`: `suggested`, `annotated` or
-    /// `flat` (straight extrusions, the paper's).
+    /// `flat` (straight extrusions, the paper's). Unlike `build`, `annotated` by default:
+    /// the scores measure the slabs the guide and the solver find, against truths that
+    /// are boxes and prisms (`--profiles suggested` scores what `build` makes).
     #[arg(long, default_value = "annotated")]
     pub profiles: Profiles,
     /// Print JSON instead of the table.

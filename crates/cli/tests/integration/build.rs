@@ -312,7 +312,8 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
     };
     let a = ann.to_str().unwrap();
     let shaped = build(&["-a", a, "--profiles", "suggested"], "shaped");
-    let annotated = build(&["-a", a], "annotated");
+    let default = build(&["-a", a], "default");
+    let annotated = build(&["-a", a, "--profiles", "annotated"], "annotated");
     let flat = build(&["-a", a, "--profiles", "flat"], "flat");
     let (ls, lf) = (read_layout(&shaped), read_layout(&flat));
     assert_eq!(
@@ -337,8 +338,10 @@ fn profiles_come_from_annotations_or_suggestions_and_flat_turns_them_off() {
             .any(|p| p["source"] == "suggested" && p["profile"] == "round"),
         "the chair's legs are suggested round: {profiles:?}"
     );
-    // `flat` builds every part flat; the default (`annotated`) only the annotated ones,
-    // and both list the suggestions.
+    // The suggestions are the default.
+    assert_eq!(read_layout(&default)["profiles"], ls["profiles"]);
+    // `flat` builds every part flat; `annotated` only the annotated ones, and both list
+    // the suggestions.
     for p in lf["profiles"].as_array().unwrap() {
         assert_eq!(p["profile"], "flat", "{p}");
     }

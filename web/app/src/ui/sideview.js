@@ -162,9 +162,13 @@ export class SideView {
     const first = all.filter((b) => b.inst.id === this.picked).concat(all.filter((b) => b.inst.id !== this.picked));
     for (const band of first) {
       if (p[1] < band.y0 || p[1] > band.y1) continue;
-      // Thin bands: the nearer edge, and only near the outside of the band.
-      if (Math.abs(p[0] - band.x0) <= tol && (band.x1 - band.x0 > 4 * tol || p[0] <= band.x0)) return { band, side: 'front' };
-      if (Math.abs(p[0] - band.x1) <= tol && (band.x1 - band.x0 > 4 * tol || p[0] >= band.x1)) return { band, side: 'back' };
+      const [df, db] = [Math.abs(p[0] - band.x0), Math.abs(p[0] - band.x1)];
+      // Thin bands: the nearer edge, and only near the outside of the band; the picked
+      // band's nearer edge from either side (another band's face on the same line must
+      // not take the press a hair inside it).
+      const wide = band.x1 - band.x0 > 4 * tol || band.inst.id === this.picked;
+      if (df <= tol && df <= db && (wide || p[0] <= band.x0)) return { band, side: 'front' };
+      if (db <= tol && (wide || p[0] >= band.x1)) return { band, side: 'back' };
     }
     return null;
   }
