@@ -1,11 +1,11 @@
 //! A whole build of an icon-sized clipart with the learned guide (the default) and with
 //! the rules guide (parse, structure, guide, solve, model; the learned build's target is
 //! at most 1.2× the rules build), and every output file (four views as SVG and 512 px
-//! PNG, GLB, OBJ, PLY).
+//! PNG, GLB, OBJ, PLY); a view with the suggested profiles against all flat.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 
-use clipflip_pipeline::{BuildOptions, GuideInput, Project};
+use clipflip_pipeline::{BuildOptions, Camera, GuideInput, Profiles, Project, RenderOptions};
 
 fn bench(c: &mut Criterion) {
     let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
@@ -58,9 +58,39 @@ fn overlap_stack(c: &mut Criterion) {
     g.finish();
 }
 
+/// A new view of the corpus's cliparts with curved parts as `clipflip build` makes them
+/// (learned guide, no annotations, the profiles it suggests) next to the same with every
+/// part flat: the target is at most 2×.
+fn profiles_as_built(c: &mut Criterion) {
+    let root = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../..");
+    let render = RenderOptions::default();
+    for rel in ["twemoji/1fa91", "twemoji/1f5a5", "openmoji/1F4BA"] {
+        let svg = std::fs::read(root.join(format!("fixtures/corpus/{rel}.svg"))).unwrap();
+        let open = |profiles| {
+            let opts = BuildOptions {
+                profiles,
+                ..BuildOptions::default()
+            };
+            Project::open(&svg, None, GuideInput::Learned, &opts).unwrap()
+        };
+        let (flat, shaped) = (open(Profiles::Flat), open(Profiles::Suggested));
+        let name = rel.rsplit('/').next().unwrap_or(rel);
+        let mut g = c.benchmark_group(format!("profiles_as_built_{name}"));
+        for view in ["upper45", "right", "top"] {
+            let cam = Camera::named(view).unwrap();
+            for (label, p) in [("flat", &flat), ("suggested", &shaped)] {
+                g.bench_function(format!("{view}_{label}"), |b| {
+                    b.iter(|| clipflip_render::render(p.model(), p.style(), &cam, &render).unwrap())
+                });
+            }
+        }
+        g.finish();
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10);
-    targets = bench, overlap_stack
+    targets = bench, overlap_stack, profiles_as_built
 }
 criterion_main!(benches);

@@ -24,13 +24,17 @@ fn main() -> Result<(), String> {
     };
     let project =
         Project::open(&svg, None, GuideInput::Learned, &opts).map_err(|e| format!("{e}"))?;
-    let curved = project
+    let curved: Vec<_> = project
         .model()
         .instances
         .iter()
         .filter(|m| !m.mesh.facets.is_empty())
-        .count();
-    eprintln!("{curved} curved instances");
+        .collect();
+    eprintln!(
+        "{} curved instances, {} facets",
+        curved.len(),
+        curved.iter().map(|m| m.mesh.facets.len()).sum::<usize>()
+    );
     let camera = Camera::named(view).map_err(|e| format!("{e}"))?;
     let options = RenderOptions::default();
     for _ in 0..n {

@@ -53,8 +53,9 @@ fn bench(c: &mut Criterion) {
     g.finish();
 }
 
-/// A new view of cliparts with round and bevelled parts (the profiles the guide
-/// suggests) next to the same cliparts all flat: the target is at most 2×.
+/// A new view of cliparts with every part in the profile the rule suggests (most of them
+/// round or bevelled: the worst case) next to the same cliparts all flat, on a layout of
+/// overlapping slabs. The pipeline's `profiles_as_built` measures what a user gets.
 fn profiles(c: &mut Criterion) {
     let opts = RenderOptions::default();
     for rel in [
@@ -65,7 +66,7 @@ fn profiles(c: &mut Criterion) {
         let flat = common::load_corpus(rel);
         let shaped = common::with_suggested_profiles(&flat, &common::corpus_layout(&flat));
         let mut g = c.benchmark_group(format!("profiles_{}", flat.name));
-        for view in ["upper45", "right"] {
+        for view in ["upper45", "right", "top"] {
             let cam = Camera::named(view).unwrap();
             for (label, case) in [("flat", &flat), ("suggested", &shaped)] {
                 g.bench_function(format!("{view}_{label}"), |b| {
