@@ -259,9 +259,9 @@ fn stack(a: [f64; 2], b: [f64; 2], toward_w: f64, eps: f64) -> Stack {
 }
 
 /// How instance `b` stands to instance `a` by their depth along the camera's rays:
-/// `a` and `b` are the `[nearest-back, nearest-front]` depth ranges of their front faces
-/// (larger is nearer the camera), `b_wins_tie` whether `b` is drawn over `a` where their
-/// faces are coplanar (the later-painted part, as [`occluder`] decides).
+/// `a` and `b` are the `[lowest, highest]` depths over their front faces (higher is
+/// nearer the camera), `b_wins_tie` whether `b` is drawn over `a` where their faces are
+/// coplanar (the later-painted part, as [`occluder`] decides).
 ///
 /// The camera is orthographic, so depth is a plane's distance: a range wholly above
 /// another is in front along every ray that meets both, whatever the shapes (the
@@ -630,6 +630,21 @@ mod tests {
         assert_eq!(stack(front, back, -0.7, 1e-9), Stack::Front);
         assert_eq!(stack(back, [0.5, 2.0], 0.7, 1e-9), Stack::Mixed);
         assert_eq!(stack(back, front, 0.0, 1e-9), Stack::Mixed);
+    }
+
+    /// Depth ranges apart stack by which is nearer the camera; ranges that share depth
+    /// leave it to the faces; ranges that only touch go to the part that wins a tie.
+    #[test]
+    fn depth_ranges_apart_stack_by_the_nearer() {
+        let (far, near) = ([0.0, 1.0], [2.0, 3.0]);
+        assert_eq!(stack_by_depth(far, near, false, 1e-9), Stack::Front);
+        assert_eq!(stack_by_depth(near, far, true, 1e-9), Stack::Behind);
+        assert_eq!(stack_by_depth(far, [0.5, 2.0], true, 1e-9), Stack::Mixed);
+        let touching = [1.0, 2.0];
+        assert_eq!(stack_by_depth(far, touching, true, 1e-9), Stack::Front);
+        assert_eq!(stack_by_depth(far, touching, false, 1e-9), Stack::Mixed);
+        assert_eq!(stack_by_depth(touching, far, false, 1e-9), Stack::Behind);
+        assert_eq!(stack_by_depth(touching, far, true, 1e-9), Stack::Mixed);
     }
 
     /// A convex slab's faces skip the tests against each other, a dented or holed one's
