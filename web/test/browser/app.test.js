@@ -33,6 +33,9 @@ async function drag(from, to, steps = 8) {
 const shapes = () => page.evaluate(() => window.clipflip.editor.shapes().map((s) => ({ kind: s.kind, id: s.id })));
 const annotationsOnDisk = () => JSON.parse(readFileSync(join(dir, 'chair.annotations.json'), 'utf8'));
 const waitForPut = (path) => page.waitForResponse((r) => r.url().includes(path) && r.request().method() === 'PUT');
+// Saved, built and shown: the app's state after a change is read only once its build has
+// landed (a PUT's answer comes before the build it starts).
+const idle = () => page.waitForFunction(() => window.clipflip.annotationQueue.idle() && window.clipflip.buildQueue.idle(), null, { timeout: 30_000 });
 
 async function open(url) {
   await page.goto(url);
@@ -84,13 +87,18 @@ test('the app end to end', { timeout: 180_000 }, async (t) => {
     await page.locator('#copies').press('Tab');
     assert.equal((await put).status(), 200);
     assert.equal(annotationsOnDisk().parts['path0/0'].copies, 2);
+    await idle();
     const ids = await page.evaluate(() => window.clipflip.project.structure.instances.map((i) => i.id));
     assert.ok(ids.includes('path0/0@1'), ids.join(' '));
   });
 
   await t.test('shows a structure error next to the parts at fault, and undo clears it', async () => {
     const lock = async (id, value) => {
+      await idle();
       await page.locator(`#reference path.part[data-id="${id}"]`).click();
+      // The inspector shows the part clicked before its field is typed into (the one it
+      // showed for the last selection is still there until it redraws).
+      await page.waitForFunction((i) => document.getElementById('inspector-title')?.textContent === i, id);
       const put = waitForPut('/api/annotations');
       await page.locator('#inspector input[data-lock="depth"]').fill(String(value));
       await page.locator('#inspector input[data-lock="depth"]').press('Tab');
