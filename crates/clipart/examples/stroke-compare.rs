@@ -50,17 +50,12 @@ fn contours(bez: &BezPath, tol: f64) -> Contours {
 }
 
 fn area(shapes: &[Contours]) -> f64 {
-    let ring = |c: &Vec<[f64; 2]>| {
-        let n = c.len();
-        (0..n)
-            .map(|i| {
-                let (a, b) = (c[i], c[(i + 1) % n]);
-                a[0] * b[1] - b[0] * a[1]
-            })
-            .sum::<f64>()
-            / 2.0
-    };
-    shapes.iter().flatten().map(ring).sum::<f64>().abs()
+    shapes
+        .iter()
+        .flatten()
+        .map(|c| clipflip_geom::ring_area(c))
+        .sum::<f64>()
+        .abs()
 }
 
 fn walk(g: &usvg::Group, out: &mut Vec<usvg::Path>) {

@@ -345,23 +345,9 @@ pub(crate) fn render_pixmap(
     let mut decal_tris: Vec<DecalTris> = Vec::new();
     for d in &scene.decals {
         let k = class_of(d.color);
-        let mut flat: Vec<f64> = Vec::new();
-        let mut holes = Vec::new();
-        for (i, c) in d.contours.iter().enumerate() {
-            if i > 0 {
-                holes.push(flat.len() / 2);
-            }
-            for p in c {
-                flat.extend(p);
-            }
-        }
-        let Ok(idx) = earcutr::earcut(&flat, &holes, 2) else {
+        let Some(tris) = crate::scene::triangulate(&d.contours) else {
             continue;
         };
-        let tris = idx
-            .chunks_exact(3)
-            .map(|t| [t[0], t[1], t[2]].map(|i| [flat[2 * i], flat[2 * i + 1]]))
-            .collect();
         decal_tris.push((d.host, k, tris));
     }
     let passes = Passes {

@@ -182,6 +182,27 @@ fn plane_of(cam: &Camera, normal: V3, p0: &P3) -> Option<[f64; 3]> {
     Some([a, b, d0 - a * x0 - b * y0])
 }
 
+/// Earcut's triangles of `contours` (the outer ring first, then holes), in their own
+/// coordinates; `None` where earcut fails.
+pub(crate) fn triangulate(contours: &[Contour]) -> Option<Vec<[[f64; 2]; 3]>> {
+    let mut flat: Vec<f64> = Vec::new();
+    let mut holes = Vec::new();
+    for (i, c) in contours.iter().enumerate() {
+        if i > 0 {
+            holes.push(flat.len() / 2);
+        }
+        for p in c {
+            flat.extend(p);
+        }
+    }
+    let idx = earcutr::earcut(&flat, &holes, 2).ok()?;
+    Some(
+        idx.chunks_exact(3)
+            .map(|t| [t[0], t[1], t[2]].map(|i| [flat[2 * i], flat[2 * i + 1]]))
+            .collect(),
+    )
+}
+
 fn bbox(contours: &[Contour]) -> [f64; 4] {
     let mut b = [
         f64::INFINITY,
@@ -431,28 +452,13 @@ impl Scene {
                 // (the mesh's outline is simplified to the profile's tolerance), by
                 // earcut over the cap face made above.
                 if let Some(cap) = s.faces.iter().rev().find(|f| f.surface == fs) {
-                    let mut flat: Vec<f64> = Vec::new();
-                    let mut holes = Vec::new();
-                    for (i, c) in cap.contours.iter().enumerate() {
-                        if i > 0 {
-                            holes.push(flat.len() / 2);
-                        }
-                        for p in c {
-                            flat.extend(p);
-                        }
-                    }
                     let q = cap.plane;
-                    if let Ok(idx) = earcutr::earcut(&flat, &holes, 2) {
-                        let corner = |i: usize| {
-                            let (x, y) = (flat[2 * i], flat[2 * i + 1]);
-                            [x, y, q[0] * x + q[1] * y + q[2]]
-                        };
-                        for t in idx.chunks_exact(3) {
-                            s.tris.push(Tri {
-                                p: [corner(t[0]), corner(t[1]), corner(t[2])],
-                                surface: fs,
-                            });
-                        }
+                    let corner = |[x, y]: [f64; 2]| [x, y, q[0] * x + q[1] * y + q[2]];
+                    for t in triangulate(&cap.contours).unwrap_or_default() {
+                        s.tris.push(Tri {
+                            p: t.map(corner),
+                            surface: fs,
+                        });
                     }
                 }
             }
